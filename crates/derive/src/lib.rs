@@ -1,0 +1,1 @@
+//! `hopf-derive`: the panel model, characteristic polynomial and Hurwitz minors.

@@ -1,0 +1,1 @@
+//! `hopf-eval`: compiled evaluators (to come).

@@ -1,0 +1,72 @@
+//! The error type of `hopf-poly`.
+
+/// Everything that can go wrong in exact polynomial work. Library code returns these instead of
+/// panicking on user input.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum Error {
+    /// Text could not be read as a polynomial; `line` and `column` are 1-based.
+    #[error("{line}:{column}: {message}")]
+    Parse {
+        /// 1-based line of the offending character.
+        line: usize,
+        /// 1-based column (in characters) of the offending character.
+        column: usize,
+        /// What was found and what was expected.
+        message: String,
+    },
+    /// Division by the zero constant or the zero polynomial.
+    #[error("division by zero")]
+    DivisionByZero,
+    /// An exact polynomial division left a remainder.
+    #[error("the division is not exact")]
+    NotDivisible,
+    /// An exponent would not fit the representation (at most 65535 per variable).
+    #[error("exponent {exponent} of `{variable}` is above the limit 65535")]
+    ExponentOverflow {
+        /// The variable whose exponent overflows.
+        variable: String,
+        /// The exponent that was asked for.
+        exponent: u64,
+    },
+    /// A computation would produce an unreasonably large result (terms or digits).
+    #[error("result too large: {0}")]
+    TooLarge(String),
+    /// A matrix row has a different number of entries from the first row.
+    #[error("row {row} has {found} entries but row 1 has {expected}")]
+    RaggedMatrix {
+        /// 1-based row number.
+        row: usize,
+        /// Entries in the first row.
+        expected: usize,
+        /// Entries in this row.
+        found: usize,
+    },
+    /// A square matrix was needed.
+    #[error("the matrix is {rows}x{cols}; a square matrix is needed")]
+    NotSquare {
+        /// Number of rows.
+        rows: usize,
+        /// Number of columns.
+        cols: usize,
+    },
+    /// A matrix with no entries.
+    #[error("the matrix is empty (no rows)")]
+    EmptyMatrix,
+    /// The number of values given for evaluation differs from the number of variables.
+    #[error("{found} values given for {expected} variables")]
+    ArityMismatch {
+        /// Number of variables.
+        expected: usize,
+        /// Number of values.
+        found: usize,
+    },
+    /// Evaluation by name was not given a value for a variable the polynomial uses.
+    #[error("no value given for variable `{0}`")]
+    MissingValue(String),
+    /// A variable name was looked up that the polynomial does not have.
+    #[error("unknown variable `{0}`")]
+    UnknownVariable(String),
+}
+
+/// Result alias of `hopf-poly`.
+pub type Result<T> = std::result::Result<T, Error>;

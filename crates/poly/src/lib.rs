@@ -1,0 +1,38 @@
+//! `hopf-poly`: exact multivariate polynomials over Q and matrices of them.
+//!
+//! The principal types are [`Poly`] (a sparse polynomial in flat, sorted form over a shared
+//! [`VarMap`]) and [`PolyMatrix`] (dense, with Bareiss, Berkowitz and Laplace determinants).
+//! Text goes in through [`Poly::parse`] and out through [`Poly::print`] in plain, SymPy or
+//! LaTeX [`Syntax`]. Nothing here knows about panels or flutter.
+//!
+//! ```
+//! use hopf_poly::Poly;
+//! let p = Poly::parse("(x + 1/2)^2 - x^2").unwrap();
+//! assert_eq!(p.to_plain(), "x + 1/4");
+//! ```
+
+mod arith;
+mod bareiss;
+mod berkowitz;
+mod divide;
+mod error;
+mod laplace;
+mod matrix;
+mod matrix_text;
+mod mul;
+mod pack;
+mod parse;
+mod poly;
+mod print;
+mod transform;
+mod vars;
+
+pub use error::{Error, Result};
+pub use matrix::PolyMatrix;
+pub use mul::MulMethod;
+pub use num_bigint::BigInt;
+pub use num_rational::BigRational;
+pub use poly::{ratio, rational, Poly, MAX_EXPONENT};
+pub use print::{latex_name, latex_rational, Syntax};
+pub use transform::rational_to_f64;
+pub use vars::VarMap;

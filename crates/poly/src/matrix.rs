@@ -1,0 +1,185 @@
+//! `PolyMatrix`: a dense matrix of polynomials over one shared variable map.
+
+use crate::error::{Error, Result};
+use crate::poly::Poly;
+use crate::vars::VarMap;
+
+/// A dense row-major matrix of polynomials.
+///
+/// **Invariant:** every entry is written over the same `VarMap` (`vars`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PolyMatrix {
+    rows: usize,
+    cols: usize,
+    vars: VarMap,
+    entries: Vec<Poly>,
+}
+
+impl PolyMatrix {
+    /// A matrix from rows of entries; the entries' variable maps are merged into one.
+    /// `Err(EmptyMatrix)` for no rows, `Err(RaggedMatrix)` for rows of unequal length.
+    pub fn from_rows(rows: Vec<Vec<Poly>>) -> Result<PolyMatrix> {
+        let first = rows.first().ok_or(Error::EmptyMatrix)?;
+        let cols = first.len();
+        if cols == 0 {
+            return Err(Error::EmptyMatrix);
+        }
+        if let Some((r, row)) = rows.iter().enumerate().find(|(_, row)| row.len() != cols) {
+            return Err(Error::RaggedMatrix {
+                row: r + 1,
+                expected: cols,
+                found: row.len(),
+            });
+        }
+        let vars = rows
+            .iter()
+            .flatten()
+            .fold(VarMap::empty(), |acc, p| acc.union(p.vars()));
+        let nrows = rows.len();
+        let entries = rows
+            .into_iter()
+            .flatten()
+            .map(|p| p.with_vars(&vars).expect("union holds every variable"))
+            .collect();
+        Ok(PolyMatrix {
+            rows: nrows,
+            cols,
+            vars,
+            entries,
+        })
+    }
+
+    /// The `n x n` matrix `f(r, c)` over `vars` (each entry is rewritten over `vars`, which
+    /// must contain every variable used).
+    pub fn from_fn(n: usize, vars: &VarMap, mut f: impl FnMut(usize, usize) -> Poly) -> PolyMatrix {
+        let entries = (0..n * n)
+            .map(|k| {
+                f(k / n, k % n)
+                    .with_vars(vars)
+                    .expect("entry uses a variable outside the map")
+            })
+            .collect();
+        PolyMatrix {
+            rows: n,
+            cols: n,
+            vars: vars.clone(),
+            entries,
+        }
+    }
+
+    /// The `n x n` identity over `vars`.
+    pub fn identity(n: usize, vars: &VarMap) -> PolyMatrix {
+        let one = Poly::constant_in(vars, crate::poly::rational(1));
+        PolyMatrix::from_fn(n, vars, |r, c| if r == c { one.clone() } else { one.zero() })
+    }
+
+    /// Number of rows.
+    pub fn rows(&self) -> usize {
+        self.rows
+    }
+
+    /// Number of columns.
+    pub fn cols(&self) -> usize {
+        self.cols
+    }
+
+    /// The shared variable map.
+    pub fn vars(&self) -> &VarMap {
+        &self.vars
+    }
+
+    /// Entry at row `r`, column `c` (0-based). Panics if out of range.
+    pub fn get(&self, r: usize, c: usize) -> &Poly {
+        assert!(r < self.rows && c < self.cols, "matrix index out of range");
+        &self.entries[r * self.cols + c]
+    }
+
+    /// All entries, row by row.
+    pub fn entries(&self) -> &[Poly] {
+        &self.entries
+    }
+
+    /// `Err(NotSquare)` unless the matrix is square.
+    pub fn require_square(&self) -> Result<usize> {
+        if self.rows == self.cols {
+            Ok(self.rows)
+        } else {
+            Err(Error::NotSquare {
+                rows: self.rows,
+                cols: self.cols,
+            })
+        }
+    }
+
+    /// The same matrix over a larger variable map.
+    pub fn with_vars(&self, vars: &VarMap) -> Result<PolyMatrix> {
+        let entries = self
+            .entries
+            .iter()
+            .map(|p| p.with_vars(vars))
+            .collect::<Result<_>>()?;
+        Ok(PolyMatrix {
+            vars: vars.clone(),
+            entries,
+            ..*self
+        })
+    }
+
+    /// Each entry mapped through `f` (which must keep the variable map).
+    pub fn map(&self, f: impl FnMut(&Poly) -> Poly) -> PolyMatrix {
+        PolyMatrix {
+            entries: self.entries.iter().map(f).collect(),
+            vars: self.vars.clone(),
+            ..*self
+        }
+    }
+
+    /// The leading principal `k x k` submatrix.
+    pub fn leading(&self, k: usize) -> PolyMatrix {
+        PolyMatrix::from_fn(k, &self.vars, |r, c| self.get(r, c).clone())
+    }
+
+    /// The matrix without row `r` and column `c`.
+    pub fn minor_matrix(&self, r: usize, c: usize) -> PolyMatrix {
+        let n = self.rows - 1;
+        PolyMatrix::from_fn(n, &self.vars, |i, j| {
+            self.get(i + usize::from(i >= r), j + usize::from(j >= c))
+                .clone()
+        })
+    }
+
+    /// Rows as vectors of entries (for algorithms that work in place).
+    pub(crate) fn to_rows(&self) -> Vec<Vec<Poly>> {
+        self.entries
+            .chunks(self.cols)
+            .map(<[Poly]>::to_vec)
+            .collect()
+    }
+
+    /// Product of two matrices (dimensions must agree).
+    pub fn mul(&self, other: &PolyMatrix) -> Result<PolyMatrix> {
+        if self.cols != other.rows {
+            return Err(Error::NotSquare {
+                rows: self.cols,
+                cols: other.rows,
+            });
+        }
+        let vars = self.vars.union(&other.vars);
+        let mut entries = Vec::with_capacity(self.rows * other.cols);
+        for r in 0..self.rows {
+            for c in 0..other.cols {
+                let mut acc = Poly::zero_in(&vars);
+                for k in 0..self.cols {
+                    acc += &self.get(r, k).checked_mul(other.get(k, c))?;
+                }
+                entries.push(acc);
+            }
+        }
+        Ok(PolyMatrix {
+            rows: self.rows,
+            cols: other.cols,
+            vars,
+            entries,
+        })
+    }
+}

@@ -1,0 +1,226 @@
+//! Polynomial multiplication: a monomial shortcut, schoolbook with sorting, a dense buffer and a
+//! heap merge (Johnson), chosen by size.
+
+use std::collections::BinaryHeap;
+
+use num_rational::BigRational;
+use num_traits::Zero;
+
+use crate::error::{Error, Result};
+use crate::pack::Packing;
+use crate::poly::{Poly, MAX_EXPONENT};
+
+/// How to multiply two polynomials. `Auto` picks by size; the others exist for benchmarks and
+/// tests that compare the methods.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MulMethod {
+    /// Choose by the number of terms and the density of the product.
+    Auto,
+    /// Form every product, sort by packed key, combine.
+    Schoolbook,
+    /// Accumulate into a dense array indexed by the exponents (falls back when too large).
+    Dense,
+    /// Merge the rows `a_i * b` with a binary heap, producing terms in order.
+    Heap,
+}
+
+/// Largest dense buffer, in entries, the dense method may allocate.
+const MAX_DENSE_ENTRIES: u64 = 1 << 22;
+/// Below this many term products, schoolbook is cheapest.
+const SCHOOLBOOK_PRODUCTS: usize = 64;
+
+impl Poly {
+    /// The product, or `Err(ExponentOverflow)` when a degree would pass 65535.
+    pub fn checked_mul(&self, other: &Poly) -> Result<Poly> {
+        self.mul_with(other, MulMethod::Auto)
+    }
+
+    /// The product by the given method.
+    pub fn mul_with(&self, other: &Poly, method: MulMethod) -> Result<Poly> {
+        let (a, b) = Poly::aligned(self, other);
+        let (a, b) = (a.as_ref(), b.as_ref());
+        if a.is_zero() || b.is_zero() {
+            return Ok(a.zero());
+        }
+        let bounds = product_degree_bounds(a, b)?;
+        if a.nterms() == 1 || b.nterms() == 1 {
+            return Ok(mul_by_monomial(a, b));
+        }
+        let Some(packing) = Packing::new(&bounds) else {
+            return Ok(mul_unpacked(a, b));
+        };
+        let dense_entries: u64 = bounds
+            .iter()
+            .try_fold(1u64, |acc, &d| acc.checked_mul(u64::from(d) + 1))
+            .unwrap_or(u64::MAX);
+        let products = a.nterms() * b.nterms();
+        let method = match method {
+            MulMethod::Auto if products <= SCHOOLBOOK_PRODUCTS => MulMethod::Schoolbook,
+            MulMethod::Auto if dense_entries <= 4 * products as u64 => MulMethod::Dense,
+            MulMethod::Auto => MulMethod::Heap,
+            MulMethod::Dense if dense_entries > MAX_DENSE_ENTRIES => MulMethod::Heap,
+            m => m,
+        };
+        let out = match method {
+            MulMethod::Schoolbook => mul_schoolbook(a, b, &packing),
+            MulMethod::Dense => mul_dense(a, b, &bounds),
+            _ => mul_heap(a, b, &packing),
+        };
+        out.debug_check();
+        Ok(out)
+    }
+}
+
+/// Per-variable degree bounds of the product, or the overflow error.
+fn product_degree_bounds(a: &Poly, b: &Poly) -> Result<Vec<u32>> {
+    let da = a.degrees();
+    let db = b.degrees();
+    da.iter()
+        .zip(&db)
+        .enumerate()
+        .map(|(v, (x, y))| {
+            let d = x + y;
+            if d > MAX_EXPONENT {
+                Err(Error::ExponentOverflow {
+                    variable: a.vars.names()[v].clone(),
+                    exponent: u64::from(d),
+                })
+            } else {
+                Ok(d)
+            }
+        })
+        .collect()
+}
+
+/// Product when one factor is a single term: the order of the other factor is kept.
+fn mul_by_monomial(a: &Poly, b: &Poly) -> Poly {
+    let (mono, many) = if a.nterms() == 1 { (a, b) } else { (b, a) };
+    let mc = &mono.coeffs[0];
+    let me = mono.exponents(0);
+    let mut out = many.zero();
+    out.coeffs = many.coeffs.iter().map(|c| c * mc).collect();
+    let n = many.nvars();
+    out.exps = if n == 0 {
+        Vec::new()
+    } else {
+        many.exps
+            .chunks(n)
+            .flat_map(|e| e.iter().zip(me).map(|(x, y)| x + y))
+            .collect()
+    };
+    out
+}
+
+/// Product over exponent vectors when packing does not fit in 64 bits.
+fn mul_unpacked(a: &Poly, b: &Poly) -> Poly {
+    let mut terms = Vec::with_capacity(a.nterms() * b.nterms());
+    for (ca, ea) in a.terms() {
+        for (cb, eb) in b.terms() {
+            let e: Vec<u16> = ea.iter().zip(eb).map(|(x, y)| x + y).collect();
+            terms.push((ca * cb, e));
+        }
+    }
+    Poly::from_terms(&a.vars, terms)
+}
+
+/// Writes `(key, coefficient)` pairs, sorted descending by key with like keys adjacent, into a
+/// polynomial, combining like terms.
+fn collect_sorted(like: &Poly, packing: &Packing, pairs: impl Iterator<Item = (u64, BigRational)>) -> Poly {
+    let n = like.nvars();
+    let mut out = like.zero();
+    let mut last: Option<u64> = None;
+    let mut e = vec![0u16; n];
+    for (k, c) in pairs {
+        if last == Some(k) {
+            let l = out.coeffs.len() - 1;
+            out.coeffs[l] += c;
+            continue;
+        }
+        if let Some(l) = out.coeffs.len().checked_sub(1) {
+            if out.coeffs[l].is_zero() {
+                out.coeffs.pop();
+                out.exps.truncate(l * n);
+            }
+        }
+        packing.unpack(k, &mut e);
+        out.coeffs.push(c);
+        out.exps.extend_from_slice(&e);
+        last = Some(k);
+    }
+    if let Some(l) = out.coeffs.len().checked_sub(1) {
+        if out.coeffs[l].is_zero() {
+            out.coeffs.pop();
+            out.exps.truncate(l * n);
+        }
+    }
+    out
+}
+
+fn packed_keys(p: &Poly, packing: &Packing) -> Vec<u64> {
+    (0..p.nterms()).map(|i| packing.pack(p.exponents(i))).collect()
+}
+
+fn mul_schoolbook(a: &Poly, b: &Poly, packing: &Packing) -> Poly {
+    let ka = packed_keys(a, packing);
+    let kb = packed_keys(b, packing);
+    let mut pairs = Vec::with_capacity(ka.len() * kb.len());
+    for (i, &x) in ka.iter().enumerate() {
+        for (j, &y) in kb.iter().enumerate() {
+            pairs.push((x + y, &a.coeffs[i] * &b.coeffs[j]));
+        }
+    }
+    pairs.sort_unstable_by(|p, q| q.0.cmp(&p.0));
+    collect_sorted(a, packing, pairs.into_iter())
+}
+
+fn mul_dense(a: &Poly, b: &Poly, bounds: &[u32]) -> Poly {
+    let n = a.nvars();
+    // Mixed radix with variable 0 most significant: index order is term order.
+    let radix: Vec<usize> = bounds.iter().map(|&d| d as usize + 1).collect();
+    let index = |e: &[u16]| e.iter().zip(&radix).fold(0usize, |acc, (&x, &r)| acc * r + x as usize);
+    let size: usize = radix.iter().product();
+    let mut buf: Vec<BigRational> = vec![BigRational::zero(); size];
+    let ia: Vec<usize> = (0..a.nterms()).map(|i| index(a.exponents(i))).collect();
+    let ib: Vec<usize> = (0..b.nterms()).map(|j| index(b.exponents(j))).collect();
+    for (i, &x) in ia.iter().enumerate() {
+        for (j, &y) in ib.iter().enumerate() {
+            buf[x + y] += &a.coeffs[i] * &b.coeffs[j];
+        }
+    }
+    let mut out = a.zero();
+    let mut e = vec![0u16; n];
+    for (k, c) in buf.into_iter().enumerate().rev() {
+        if c.is_zero() {
+            continue;
+        }
+        let mut rest = k;
+        for v in (0..n).rev() {
+            e[v] = (rest % radix[v]) as u16;
+            rest /= radix[v];
+        }
+        out.coeffs.push(c);
+        out.exps.extend_from_slice(&e);
+    }
+    out
+}
+
+fn mul_heap(a: &Poly, b: &Poly, packing: &Packing) -> Poly {
+    let ka = packed_keys(a, packing);
+    let kb = packed_keys(b, packing);
+    // Max-heap of (key, row i, column j): the next product of row i is a_i * b_j.
+    let mut heap: BinaryHeap<(u64, u32, u32)> = ka
+        .iter()
+        .enumerate()
+        .map(|(i, &x)| (x + kb[0], i as u32, 0u32))
+        .collect();
+    let pairs = std::iter::from_fn(move || {
+        let (key, i, j) = heap.pop()?;
+        let (iu, ju) = (i as usize, j as usize);
+        let c = &a.coeffs[iu] * &b.coeffs[ju];
+        if ju + 1 < kb.len() {
+            heap.push((ka[iu] + kb[ju + 1], i, j + 1));
+        }
+        Some((key, c))
+    });
+    collect_sorted(a, packing, pairs)
+}

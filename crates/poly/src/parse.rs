@@ -1,0 +1,463 @@
+//! Reading polynomials from text: `+ - * / ^ **`, parentheses, exact integers, rationals and
+//! decimals, identifiers. Errors carry the 1-based line and column.
+
+use num_bigint::BigInt;
+use num_rational::BigRational;
+use num_traits::{Signed, ToPrimitive, Zero};
+
+use crate::error::{Error, Result};
+use crate::poly::{Poly, MAX_EXPONENT};
+use crate::vars::VarMap;
+
+/// Largest power of ten a decimal exponent (`1e400`) may carry.
+const MAX_DECIMAL_EXPONENT: i64 = 4096;
+/// Deepest nesting of parentheses and unary signs accepted.
+const MAX_DEPTH: usize = 256;
+
+#[derive(Clone, Debug, PartialEq)]
+enum Token {
+    Number(BigRational),
+    Ident(String),
+    Plus,
+    Minus,
+    Star,
+    Slash,
+    Caret,
+    LParen,
+    RParen,
+    End,
+}
+
+impl Token {
+    fn describe(&self) -> String {
+        match self {
+            Token::Number(_) => "a number".into(),
+            Token::Ident(s) => format!("`{s}`"),
+            Token::Plus => "`+`".into(),
+            Token::Minus => "`-`".into(),
+            Token::Star => "`*`".into(),
+            Token::Slash => "`/`".into(),
+            Token::Caret => "`^`".into(),
+            Token::LParen => "`(`".into(),
+            Token::RParen => "`)`".into(),
+            Token::End => "the end of the expression".into(),
+        }
+    }
+}
+
+/// A token and where it starts.
+#[derive(Clone, Debug)]
+struct Spanned {
+    token: Token,
+    line: usize,
+    column: usize,
+}
+
+fn error_at(line: usize, column: usize, message: impl Into<String>) -> Error {
+    Error::Parse {
+        line,
+        column,
+        message: message.into(),
+    }
+}
+
+/// Splits text into tokens, tracking line and column.
+struct Lexer<'a> {
+    chars: std::iter::Peekable<std::str::CharIndices<'a>>,
+    text: &'a str,
+    line: usize,
+    column: usize,
+}
+
+impl<'a> Lexer<'a> {
+    fn new(text: &'a str, line: usize, column: usize) -> Lexer<'a> {
+        Lexer {
+            chars: text.char_indices().peekable(),
+            text,
+            line,
+            column,
+        }
+    }
+
+    fn bump(&mut self) -> Option<(usize, char)> {
+        let next = self.chars.next();
+        if let Some((_, c)) = next {
+            if c == '\n' {
+                self.line += 1;
+                self.column = 1;
+            } else {
+                self.column += 1;
+            }
+        }
+        next
+    }
+
+    fn peek_char(&mut self) -> Option<char> {
+        self.chars.peek().map(|&(_, c)| c)
+    }
+
+    fn tokens(mut self) -> Result<Vec<Spanned>> {
+        let mut out = Vec::new();
+        loop {
+            while self.peek_char().is_some_and(char::is_whitespace) {
+                self.bump();
+            }
+            let (line, column) = (self.line, self.column);
+            let Some(&(start, c)) = self.chars.peek() else {
+                out.push(Spanned {
+                    token: Token::End,
+                    line,
+                    column,
+                });
+                return Ok(out);
+            };
+            let token = match c {
+                '0'..='9' | '.' => self.number(line, column)?,
+                c if c.is_ascii_alphabetic() || c == '_' => self.ident(start),
+                '+' | '-' | '/' | '^' | '(' | ')' => {
+                    self.bump();
+                    match c {
+                        '+' => Token::Plus,
+                        '-' => Token::Minus,
+                        '/' => Token::Slash,
+                        '^' => Token::Caret,
+                        '(' => Token::LParen,
+                        _ => Token::RParen,
+                    }
+                }
+                '*' => {
+                    self.bump();
+                    if self.peek_char() == Some('*') {
+                        self.bump();
+                        Token::Caret
+                    } else {
+                        Token::Star
+                    }
+                }
+                other => {
+                    return Err(error_at(
+                        line,
+                        column,
+                        format!(
+                            "unexpected character {other:?}; expected a number, a variable, \
+                             an operator (+ - * / ^ **) or a parenthesis"
+                        ),
+                    ))
+                }
+            };
+            out.push(Spanned {
+                token,
+                line,
+                column,
+            });
+        }
+    }
+
+    fn ident(&mut self, start: usize) -> Token {
+        let mut end = start;
+        while let Some(c) = self.peek_char() {
+            if c.is_ascii_alphanumeric() || c == '_' {
+                let (i, c) = self.bump().expect("peeked");
+                end = i + c.len_utf8();
+            } else {
+                break;
+            }
+        }
+        Token::Ident(self.text[start..end].to_string())
+    }
+
+    fn take_digits(&mut self) -> String {
+        let mut s = String::new();
+        while let Some(c) = self.peek_char().filter(char::is_ascii_digit) {
+            s.push(c);
+            self.bump();
+        }
+        s
+    }
+
+    /// `digits [. digits] [e [+-] digits]`, read exactly.
+    fn number(&mut self, line: usize, column: usize) -> Result<Token> {
+        let int_part = self.take_digits();
+        let mut frac_part = String::new();
+        if self.peek_char() == Some('.') {
+            self.bump();
+            frac_part = self.take_digits();
+        }
+        if int_part.is_empty() && frac_part.is_empty() {
+            return Err(error_at(line, column, "a lone `.` is not a number; expected digits"));
+        }
+        let mut exponent: i64 = 0;
+        if matches!(self.peek_char(), Some('e' | 'E')) {
+            let mut ahead = self.chars.clone();
+            ahead.next();
+            let sign_or_digit = ahead.next().map(|(_, c)| c);
+            let digit_after_sign = ahead.next().map(|(_, c)| c);
+            let has_exponent = match sign_or_digit {
+                Some(c) if c.is_ascii_digit() => true,
+                Some('+' | '-') => digit_after_sign.is_some_and(|c| c.is_ascii_digit()),
+                _ => false,
+            };
+            if has_exponent {
+                self.bump();
+                let negative = match self.peek_char() {
+                    Some('-') => {
+                        self.bump();
+                        true
+                    }
+                    Some('+') => {
+                        self.bump();
+                        false
+                    }
+                    _ => false,
+                };
+                let digits = self.take_digits();
+                let value = digits
+                    .parse::<i64>()
+                    .ok()
+                    .filter(|v| *v <= MAX_DECIMAL_EXPONENT)
+                    .ok_or_else(|| {
+                        error_at(
+                            line,
+                            column,
+                            format!("decimal exponent e{digits} is too large (at most {MAX_DECIMAL_EXPONENT})"),
+                        )
+                    })?;
+                exponent = if negative { -value } else { value };
+            }
+        }
+        let digits = format!("{int_part}{frac_part}");
+        let mantissa: BigInt = digits.parse().expect("digits only");
+        let scale = exponent - frac_part.len() as i64;
+        let ten = BigInt::from(10);
+        let value = if scale >= 0 {
+            BigRational::from_integer(mantissa * num_traits::pow::pow(ten, scale as usize))
+        } else {
+            BigRational::new(mantissa, num_traits::pow::pow(ten, (-scale) as usize))
+        };
+        Ok(Token::Number(value))
+    }
+}
+
+/// Recursive-descent parser over the token list.
+struct Parser {
+    tokens: Vec<Spanned>,
+    pos: usize,
+    vars: VarMap,
+    depth: usize,
+}
+
+impl Parser {
+    fn peek(&self) -> &Spanned {
+        &self.tokens[self.pos]
+    }
+
+    fn advance(&mut self) -> Spanned {
+        let t = self.tokens[self.pos].clone();
+        if self.pos + 1 < self.tokens.len() {
+            self.pos += 1;
+        }
+        t
+    }
+
+    fn unexpected(&self, expected: &str) -> Error {
+        let t = self.peek();
+        error_at(
+            t.line,
+            t.column,
+            format!("expected {expected}, found {}", t.token.describe()),
+        )
+    }
+
+    fn enter(&mut self) -> Result<()> {
+        self.depth += 1;
+        if self.depth > MAX_DEPTH {
+            let t = self.peek();
+            return Err(error_at(t.line, t.column, format!("nesting deeper than {MAX_DEPTH} levels")));
+        }
+        Ok(())
+    }
+
+    /// expr = term (('+' | '-') term)*
+    fn expr(&mut self) -> Result<Poly> {
+        let mut acc = self.term()?;
+        loop {
+            match self.peek().token {
+                Token::Plus => {
+                    self.advance();
+                    acc = &acc + &self.term()?;
+                }
+                Token::Minus => {
+                    self.advance();
+                    acc = &acc - &self.term()?;
+                }
+                _ => return Ok(acc),
+            }
+        }
+    }
+
+    /// term = unary (('*' | '/') unary)*; division only by a non-zero constant.
+    fn term(&mut self) -> Result<Poly> {
+        let mut acc = self.unary()?;
+        loop {
+            match self.peek().token {
+                Token::Star => {
+                    self.advance();
+                    let rhs = self.unary()?;
+                    acc = acc.checked_mul(&rhs).map_err(|e| self.locate(e))?;
+                }
+                Token::Slash => {
+                    let at = self.advance();
+                    let rhs = self.unary()?;
+                    let Some(c) = rhs.constant_value() else {
+                        return Err(error_at(
+                            at.line,
+                            at.column,
+                            "division is allowed only by a constant (the divisor has variables)",
+                        ));
+                    };
+                    if c.is_zero() {
+                        return Err(error_at(at.line, at.column, "division by zero"));
+                    }
+                    acc = acc.scale(&c.recip());
+                }
+                _ => return Ok(acc),
+            }
+        }
+    }
+
+    /// unary = ('-' | '+') unary | power
+    fn unary(&mut self) -> Result<Poly> {
+        match self.peek().token {
+            Token::Minus => {
+                self.advance();
+                self.enter()?;
+                let p = -self.unary()?;
+                self.depth -= 1;
+                Ok(p)
+            }
+            Token::Plus => {
+                self.advance();
+                self.enter()?;
+                let p = self.unary()?;
+                self.depth -= 1;
+                Ok(p)
+            }
+            _ => self.power(),
+        }
+    }
+
+    /// power = atom [('^' | '**') exponent], exponent a non-negative integer; right-associative.
+    fn power(&mut self) -> Result<Poly> {
+        let base = self.atom()?;
+        if self.peek().token != Token::Caret {
+            return Ok(base);
+        }
+        let at = self.advance();
+        let exponent_start = self.peek().clone();
+        self.enter()?;
+        let exponent = self.unary()?;
+        self.depth -= 1;
+        let e = integer_exponent(&exponent).map_err(|message| {
+            error_at(exponent_start.line, exponent_start.column, message)
+        })?;
+        base.pow(e).map_err(|err| match err {
+            Error::ExponentOverflow { .. } | Error::TooLarge(_) => {
+                error_at(at.line, at.column, err.to_string())
+            }
+            other => other,
+        })
+    }
+
+    /// atom = number | identifier | '(' expr ')'
+    fn atom(&mut self) -> Result<Poly> {
+        let t = self.peek().clone();
+        match t.token {
+            Token::Number(c) => {
+                self.advance();
+                Ok(Poly::constant_in(&self.vars, c))
+            }
+            Token::Ident(name) => {
+                self.advance();
+                let p = Poly::zero_in(&self.vars).var_named(&name);
+                self.vars = p.vars().clone();
+                Ok(p)
+            }
+            Token::LParen => {
+                self.advance();
+                self.enter()?;
+                let inner = self.expr()?;
+                self.depth -= 1;
+                if self.peek().token != Token::RParen {
+                    return Err(self.unexpected(&format!(
+                        "`)` to close the `(` at {}:{}",
+                        t.line, t.column
+                    )));
+                }
+                self.advance();
+                Ok(inner)
+            }
+            Token::RParen => Err(self.unexpected("a number, a variable or `(` (unbalanced `)`?)")),
+            _ => Err(self.unexpected("a number, a variable or `(`")),
+        }
+    }
+
+    /// Gives a location to an arithmetic error raised at the current token.
+    fn locate(&self, err: Error) -> Error {
+        match err {
+            Error::Parse { .. } => err,
+            other => {
+                let t = self.peek();
+                error_at(t.line, t.column, other.to_string())
+            }
+        }
+    }
+}
+
+/// The exponent as a `u32` within the limit, or a message saying what is allowed.
+fn integer_exponent(p: &Poly) -> std::result::Result<u32, String> {
+    let c = p
+        .constant_value()
+        .ok_or("an exponent must be a constant non-negative integer, not an expression in variables")?;
+    if !c.is_integer() {
+        return Err(format!("an exponent must be a non-negative integer, not {c}"));
+    }
+    if c.is_negative() {
+        return Err(format!("an exponent must be a non-negative integer, not {c}"));
+    }
+    c.to_integer()
+        .to_u32()
+        .filter(|&e| e <= MAX_EXPONENT)
+        .ok_or_else(|| format!("exponent {c} is above the limit {MAX_EXPONENT}"))
+}
+
+impl Poly {
+    /// Reads a polynomial from text; variables appear in the map in order of first use.
+    pub fn parse(text: &str) -> Result<Poly> {
+        Poly::parse_in(text, &VarMap::empty())
+    }
+
+    /// Reads a polynomial whose variable map starts with `vars` (new names are appended).
+    pub fn parse_in(text: &str, vars: &VarMap) -> Result<Poly> {
+        Poly::parse_at(text, vars, 1, 1)
+    }
+
+    /// Like `parse_in`, with positions in errors counted from `line`, `column` (for text cut out
+    /// of a larger file).
+    pub fn parse_at(text: &str, vars: &VarMap, line: usize, column: usize) -> Result<Poly> {
+        let tokens = Lexer::new(text, line, column).tokens()?;
+        let mut parser = Parser {
+            tokens,
+            pos: 0,
+            vars: vars.clone(),
+            depth: 0,
+        };
+        if parser.peek().token == Token::End {
+            return Err(parser.unexpected("an expression"));
+        }
+        let p = parser.expr()?;
+        if parser.peek().token != Token::End {
+            return Err(parser.unexpected("an operator (+ - * / ^) or the end of the expression"));
+        }
+        Ok(p.with_vars(&parser.vars).expect("the parser's map holds every name read"))
+    }
+}
