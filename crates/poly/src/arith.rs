@@ -6,6 +6,7 @@ use std::ops::{Add, AddAssign, Mul, Neg, Sub, SubAssign};
 use num_rational::BigRational;
 use num_traits::Zero;
 
+use crate::coeff;
 use crate::error::{Error, Result};
 use crate::poly::{Poly, MAX_EXPONENT};
 
@@ -40,11 +41,12 @@ impl Poly {
                     j += 1;
                 }
                 Ordering::Equal => {
-                    let c = if negate_other {
-                        &a.coeffs[i] - &b.coeffs[j]
+                    let mut c = a.coeffs[i].clone();
+                    if negate_other {
+                        coeff::sub_assign(&mut c, &b.coeffs[j]);
                     } else {
-                        &a.coeffs[i] + &b.coeffs[j]
-                    };
+                        coeff::add_assign(&mut c, &b.coeffs[j]);
+                    }
                     push(&mut out, c, a.exponents(i));
                     i += 1;
                     j += 1;
@@ -69,7 +71,7 @@ impl Poly {
         }
         Poly {
             vars: self.vars.clone(),
-            coeffs: self.coeffs.iter().map(|x| x * c).collect(),
+            coeffs: self.coeffs.iter().map(|x| coeff::mul(x, c)).collect(),
             exps: self.exps.clone(),
         }
     }

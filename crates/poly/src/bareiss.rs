@@ -1,6 +1,8 @@
 //! Fraction-free Bareiss elimination: determinants with exact division, and every leading
 //! principal minor in one pass.
 
+use num_rational::BigRational;
+
 use crate::error::Result;
 use crate::matrix::PolyMatrix;
 use crate::poly::Poly;
@@ -27,7 +29,8 @@ impl PolyMatrix {
     /// zero. Every division is exact.
     pub fn det_bareiss(&self) -> Result<Poly> {
         let n = self.require_square()?;
-        let mut m = self.to_rows();
+        let (scaled, l) = self.integer_scaled();
+        let mut m = scaled.to_rows();
         let mut negate = false;
         let mut previous = Poly::constant_in(self.vars(), crate::poly::rational(1));
         for k in 0..n.saturating_sub(1) {
@@ -41,7 +44,7 @@ impl PolyMatrix {
             eliminate(&mut m, k, &previous)?;
             previous = m[k][k].clone();
         }
-        let det = m[n - 1][n - 1].clone();
+        let det = m[n - 1][n - 1].div_scalar(&power(&l, n))?;
         Ok(if negate { -det } else { det })
     }
 
@@ -52,16 +55,18 @@ impl PolyMatrix {
     /// by one with pivoting.
     pub fn leading_principal_minors(&self) -> Result<Vec<Poly>> {
         let n = self.require_square()?;
-        let mut m = self.to_rows();
+        let (scaled, l) = self.integer_scaled();
+        let mut m = scaled.to_rows();
         let mut minors = Vec::with_capacity(n);
         let mut previous = Poly::constant_in(self.vars(), crate::poly::rational(1));
         for k in 0..n {
-            minors.push(m[k][k].clone());
+            minors.push(m[k][k].div_scalar(&power(&l, k + 1))?);
             if k + 1 == n {
                 break;
             }
             if m[k][k].is_zero() {
                 for size in k + 2..=n {
+                    // The unscaled matrix: det_bareiss scales on its own.
                     minors.push(self.leading(size).det_bareiss()?);
                 }
                 break;
@@ -71,4 +76,9 @@ impl PolyMatrix {
         }
         Ok(minors)
     }
+}
+
+/// `l^k`.
+fn power(l: &BigRational, k: usize) -> BigRational {
+    num_traits::pow::pow(l.clone(), k)
 }

@@ -14,7 +14,22 @@ impl PolyMatrix {
     /// Toeplitz matrix with first column `(1, -a, -R C, -R M C, -R M^2 C, ...)` times that of
     /// `M_(k+1)`.
     pub fn charpoly_berkowitz(&self) -> Result<Vec<Poly>> {
-        let n = self.require_square()?;
+        self.require_square()?;
+        let (scaled, l) = self.integer_scaled();
+        let coefficients = scaled.charpoly_berkowitz_raw()?;
+        // c_k(L M) = L^k c_k(M).
+        let mut l_power = num_rational::BigRational::from_integer(1.into());
+        let mut out = Vec::with_capacity(coefficients.len());
+        for c in coefficients {
+            out.push(c.div_scalar(&l_power)?);
+            l_power *= &l;
+        }
+        Ok(out)
+    }
+
+    /// Berkowitz on the matrix as it is (no scaling).
+    fn charpoly_berkowitz_raw(&self) -> Result<Vec<Poly>> {
+        let n = self.rows();
         let one = Poly::constant_in(self.vars(), crate::poly::rational(1));
         let mut vector = vec![one.clone(), -self.get(n - 1, n - 1)];
         for k in (0..n - 1).rev() {

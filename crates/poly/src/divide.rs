@@ -5,6 +5,7 @@ use std::collections::BTreeMap;
 use num_rational::BigRational;
 use num_traits::Zero;
 
+use crate::coeff;
 use crate::error::{Error, Result};
 use crate::pack::Packing;
 use crate::poly::Poly;
@@ -37,11 +38,13 @@ impl Poly {
             return div_exact_unpacked(a, b);
         };
         let n = a.nvars();
-        let kb: Vec<u64> = (0..b.nterms()).map(|j| packing.pack(b.exponents(j))).collect();
+        let kb: Vec<u64> = (0..b.nterms())
+            .map(|j| packing.pack(b.exponents(j)))
+            .collect();
         let mut remainder: BTreeMap<u64, BigRational> = (0..a.nterms())
             .map(|i| (packing.pack(a.exponents(i)), a.coeffs[i].clone()))
             .collect();
-        let lead_inverse = b.coeffs[0].recip();
+        let lead = &b.coeffs[0];
         let mut quotient = a.zero();
         let mut e = vec![0u16; n];
         while let Some((key, c)) = remainder.pop_last() {
@@ -53,10 +56,10 @@ impl Poly {
             if (0..n).any(|v| packing.field(qkey, v) + db[v] > da[v]) {
                 return Err(Error::NotDivisible);
             }
-            let qc = c * &lead_inverse;
+            let qc = coeff::div(&c, lead);
             for (j, &bk) in kb.iter().enumerate().skip(1) {
                 let entry = remainder.entry(qkey + bk).or_insert_with(BigRational::zero);
-                *entry -= &qc * &b.coeffs[j];
+                coeff::sub_assign(entry, &coeff::mul(&qc, &b.coeffs[j]));
                 if entry.is_zero() {
                     remainder.remove(&(qkey + bk));
                 }
@@ -72,10 +75,8 @@ impl Poly {
 
 /// Division on exponent vectors, for degrees too large to pack in 64 bits.
 fn div_exact_unpacked(a: &Poly, b: &Poly) -> Result<Poly> {
-    let mut remainder: BTreeMap<Vec<u16>, BigRational> = a
-        .terms()
-        .map(|(c, e)| (e.to_vec(), c.clone()))
-        .collect();
+    let mut remainder: BTreeMap<Vec<u16>, BigRational> =
+        a.terms().map(|(c, e)| (e.to_vec(), c.clone())).collect();
     let lead = b.exponents(0).to_vec();
     let lead_inverse = b.coeffs[0].recip();
     let mut terms = Vec::new();

@@ -19,7 +19,11 @@ impl PolyMatrix {
                 continue;
             }
             let term = entry.checked_mul(&self.minor_matrix(0, c).det_laplace()?)?;
-            det = if c % 2 == 0 { &det + &term } else { &det - &term };
+            det = if c % 2 == 0 {
+                &det + &term
+            } else {
+                &det - &term
+            };
         }
         Ok(det)
     }

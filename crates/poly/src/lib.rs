@@ -14,6 +14,7 @@
 mod arith;
 mod bareiss;
 mod berkowitz;
+mod coeff;
 mod divide;
 mod error;
 mod laplace;
@@ -24,6 +25,7 @@ mod pack;
 mod parse;
 mod poly;
 mod print;
+mod rational_function;
 mod transform;
 mod vars;
 
@@ -34,5 +36,6 @@ pub use num_bigint::BigInt;
 pub use num_rational::BigRational;
 pub use poly::{ratio, rational, Poly, MAX_EXPONENT};
 pub use print::{latex_name, latex_rational, Syntax};
+pub use rational_function::RationalFunction;
 pub use transform::rational_to_f64;
 pub use vars::VarMap;

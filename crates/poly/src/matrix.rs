@@ -1,5 +1,8 @@
 //! `PolyMatrix`: a dense matrix of polynomials over one shared variable map.
 
+use num_rational::BigRational;
+use num_traits::One;
+
 use crate::error::{Error, Result};
 use crate::poly::Poly;
 use crate::vars::VarMap;
@@ -7,7 +10,7 @@ use crate::vars::VarMap;
 /// A dense row-major matrix of polynomials.
 ///
 /// **Invariant:** every entry is written over the same `VarMap` (`vars`).
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug)]
 pub struct PolyMatrix {
     rows: usize,
     cols: usize,
@@ -70,7 +73,11 @@ impl PolyMatrix {
     /// The `n x n` identity over `vars`.
     pub fn identity(n: usize, vars: &VarMap) -> PolyMatrix {
         let one = Poly::constant_in(vars, crate::poly::rational(1));
-        PolyMatrix::from_fn(n, vars, |r, c| if r == c { one.clone() } else { one.zero() })
+        PolyMatrix::from_fn(
+            n,
+            vars,
+            |r, c| if r == c { one.clone() } else { one.zero() },
+        )
     }
 
     /// Number of rows.
@@ -148,6 +155,18 @@ impl PolyMatrix {
         })
     }
 
+    /// `(L * self, L)` with `L` the least common multiple of every coefficient's denominator, so
+    /// that the scaled matrix has integer coefficients (its arithmetic then skips gcds). A
+    /// `k x k` minor of the scaled matrix is `L^k` times the original minor.
+    pub(crate) fn integer_scaled(&self) -> (PolyMatrix, BigRational) {
+        let l = crate::coeff::denominator_lcm(self.entries.iter().flat_map(|p| p.coefficients()));
+        let l = BigRational::from_integer(l);
+        if l.is_one() {
+            return (self.clone(), l);
+        }
+        (self.map(|p| p.scale(&l)), l)
+    }
+
     /// Rows as vectors of entries (for algorithms that work in place).
     pub(crate) fn to_rows(&self) -> Vec<Vec<Poly>> {
         self.entries
@@ -181,5 +200,12 @@ impl PolyMatrix {
             vars,
             entries,
         })
+    }
+}
+
+impl PartialEq for PolyMatrix {
+    /// Equal shapes and equal entries as polynomials (variable maps may differ).
+    fn eq(&self, other: &PolyMatrix) -> bool {
+        self.rows == other.rows && self.cols == other.cols && self.entries == other.entries
     }
 }

@@ -12,7 +12,10 @@ fn word_column(text: &str, word: &str) -> Option<usize> {
     while let Some(found) = text[from..].find(word) {
         let start = from + found;
         let end = start + word.len();
-        let before_ok = text[..start].chars().next_back().is_none_or(|c| !is_ident(c));
+        let before_ok = text[..start]
+            .chars()
+            .next_back()
+            .is_none_or(|c| !is_ident(c));
         let after_ok = text[end..].chars().next().is_none_or(|c| !is_ident(c));
         if before_ok && after_ok {
             return Some(text[..start].chars().count() + 1);

@@ -6,6 +6,7 @@ use std::collections::BinaryHeap;
 use num_rational::BigRational;
 use num_traits::Zero;
 
+use crate::coeff;
 use crate::error::{Error, Result};
 use crate::pack::Packing;
 use crate::poly::{Poly, MAX_EXPONENT};
@@ -98,7 +99,7 @@ fn mul_by_monomial(a: &Poly, b: &Poly) -> Poly {
     let mc = &mono.coeffs[0];
     let me = mono.exponents(0);
     let mut out = many.zero();
-    out.coeffs = many.coeffs.iter().map(|c| c * mc).collect();
+    out.coeffs = many.coeffs.iter().map(|c| coeff::mul(c, mc)).collect();
     let n = many.nvars();
     out.exps = if n == 0 {
         Vec::new()
@@ -117,7 +118,7 @@ fn mul_unpacked(a: &Poly, b: &Poly) -> Poly {
     for (ca, ea) in a.terms() {
         for (cb, eb) in b.terms() {
             let e: Vec<u16> = ea.iter().zip(eb).map(|(x, y)| x + y).collect();
-            terms.push((ca * cb, e));
+            terms.push((coeff::mul(ca, cb), e));
         }
     }
     Poly::from_terms(&a.vars, terms)
@@ -125,7 +126,11 @@ fn mul_unpacked(a: &Poly, b: &Poly) -> Poly {
 
 /// Writes `(key, coefficient)` pairs, sorted descending by key with like keys adjacent, into a
 /// polynomial, combining like terms.
-fn collect_sorted(like: &Poly, packing: &Packing, pairs: impl Iterator<Item = (u64, BigRational)>) -> Poly {
+fn collect_sorted(
+    like: &Poly,
+    packing: &Packing,
+    pairs: impl Iterator<Item = (u64, BigRational)>,
+) -> Poly {
     let n = like.nvars();
     let mut out = like.zero();
     let mut last: Option<u64> = None;
@@ -133,7 +138,7 @@ fn collect_sorted(like: &Poly, packing: &Packing, pairs: impl Iterator<Item = (u
     for (k, c) in pairs {
         if last == Some(k) {
             let l = out.coeffs.len() - 1;
-            out.coeffs[l] += c;
+            coeff::add_assign(&mut out.coeffs[l], &c);
             continue;
         }
         if let Some(l) = out.coeffs.len().checked_sub(1) {
@@ -157,7 +162,9 @@ fn collect_sorted(like: &Poly, packing: &Packing, pairs: impl Iterator<Item = (u
 }
 
 fn packed_keys(p: &Poly, packing: &Packing) -> Vec<u64> {
-    (0..p.nterms()).map(|i| packing.pack(p.exponents(i))).collect()
+    (0..p.nterms())
+        .map(|i| packing.pack(p.exponents(i)))
+        .collect()
 }
 
 fn mul_schoolbook(a: &Poly, b: &Poly, packing: &Packing) -> Poly {
@@ -166,10 +173,10 @@ fn mul_schoolbook(a: &Poly, b: &Poly, packing: &Packing) -> Poly {
     let mut pairs = Vec::with_capacity(ka.len() * kb.len());
     for (i, &x) in ka.iter().enumerate() {
         for (j, &y) in kb.iter().enumerate() {
-            pairs.push((x + y, &a.coeffs[i] * &b.coeffs[j]));
+            pairs.push((x + y, coeff::mul(&a.coeffs[i], &b.coeffs[j])));
         }
     }
-    pairs.sort_unstable_by(|p, q| q.0.cmp(&p.0));
+    pairs.sort_unstable_by_key(|p| std::cmp::Reverse(p.0));
     collect_sorted(a, packing, pairs.into_iter())
 }
 
@@ -177,14 +184,18 @@ fn mul_dense(a: &Poly, b: &Poly, bounds: &[u32]) -> Poly {
     let n = a.nvars();
     // Mixed radix with variable 0 most significant: index order is term order.
     let radix: Vec<usize> = bounds.iter().map(|&d| d as usize + 1).collect();
-    let index = |e: &[u16]| e.iter().zip(&radix).fold(0usize, |acc, (&x, &r)| acc * r + x as usize);
+    let index = |e: &[u16]| {
+        e.iter()
+            .zip(&radix)
+            .fold(0usize, |acc, (&x, &r)| acc * r + x as usize)
+    };
     let size: usize = radix.iter().product();
     let mut buf: Vec<BigRational> = vec![BigRational::zero(); size];
     let ia: Vec<usize> = (0..a.nterms()).map(|i| index(a.exponents(i))).collect();
     let ib: Vec<usize> = (0..b.nterms()).map(|j| index(b.exponents(j))).collect();
     for (i, &x) in ia.iter().enumerate() {
         for (j, &y) in ib.iter().enumerate() {
-            buf[x + y] += &a.coeffs[i] * &b.coeffs[j];
+            coeff::add_assign(&mut buf[x + y], &coeff::mul(&a.coeffs[i], &b.coeffs[j]));
         }
     }
     let mut out = a.zero();
@@ -216,7 +227,7 @@ fn mul_heap(a: &Poly, b: &Poly, packing: &Packing) -> Poly {
     let pairs = std::iter::from_fn(move || {
         let (key, i, j) = heap.pop()?;
         let (iu, ju) = (i as usize, j as usize);
-        let c = &a.coeffs[iu] * &b.coeffs[ju];
+        let c = coeff::mul(&a.coeffs[iu], &b.coeffs[ju]);
         if ju + 1 < kb.len() {
             heap.push((ka[iu] + kb[ju + 1], i, j + 1));
         }

@@ -184,7 +184,11 @@ impl<'a> Lexer<'a> {
             frac_part = self.take_digits();
         }
         if int_part.is_empty() && frac_part.is_empty() {
-            return Err(error_at(line, column, "a lone `.` is not a number; expected digits"));
+            return Err(error_at(
+                line,
+                column,
+                "a lone `.` is not a number; expected digits",
+            ));
         }
         let mut exponent: i64 = 0;
         if matches!(self.peek_char(), Some('e' | 'E')) {
@@ -238,6 +242,70 @@ impl<'a> Lexer<'a> {
     }
 }
 
+/// What the parser builds: polynomials, or rational functions. Each operation may refuse with a
+/// message (placed at the operator by the parser).
+pub(crate) trait Algebra: Sized {
+    /// A constant over `vars`.
+    fn constant(vars: &VarMap, c: BigRational) -> Self;
+    /// The variable `name`, over `vars` extended by it.
+    fn variable(vars: &VarMap, name: &str) -> Self;
+    /// The variable map of the value.
+    fn var_map(&self) -> &VarMap;
+    /// The value if it is a constant.
+    fn as_constant(&self) -> Option<BigRational>;
+    /// `self + rhs`.
+    fn plus(self, rhs: Self) -> Self;
+    /// `self - rhs`.
+    fn minus(self, rhs: Self) -> Self;
+    /// `-self`.
+    fn negated(self) -> Self;
+    /// `self * rhs`.
+    fn times(self, rhs: Self) -> Result<Self>;
+    /// `self / rhs`, or a message saying why not.
+    fn divided_by(self, rhs: Self) -> std::result::Result<Self, String>;
+    /// `self ^ e`.
+    fn power(self, e: u32) -> Result<Self>;
+}
+
+impl Algebra for Poly {
+    fn constant(vars: &VarMap, c: BigRational) -> Poly {
+        Poly::constant_in(vars, c)
+    }
+    fn variable(vars: &VarMap, name: &str) -> Poly {
+        Poly::zero_in(vars).var_named(name)
+    }
+    fn var_map(&self) -> &VarMap {
+        self.vars()
+    }
+    fn as_constant(&self) -> Option<BigRational> {
+        self.constant_value()
+    }
+    fn plus(self, rhs: Poly) -> Poly {
+        &self + &rhs
+    }
+    fn minus(self, rhs: Poly) -> Poly {
+        &self - &rhs
+    }
+    fn negated(self) -> Poly {
+        -self
+    }
+    fn times(self, rhs: Poly) -> Result<Poly> {
+        self.checked_mul(&rhs)
+    }
+    fn divided_by(self, rhs: Poly) -> std::result::Result<Poly, String> {
+        match rhs.constant_value() {
+            None => {
+                Err("division is allowed only by a constant (the divisor has variables)".into())
+            }
+            Some(c) if c.is_zero() => Err("division by zero".into()),
+            Some(c) => Ok(self.scale(&c.recip())),
+        }
+    }
+    fn power(self, e: u32) -> Result<Poly> {
+        self.pow(e)
+    }
+}
+
 /// Recursive-descent parser over the token list.
 struct Parser {
     tokens: Vec<Spanned>,
@@ -272,53 +340,49 @@ impl Parser {
         self.depth += 1;
         if self.depth > MAX_DEPTH {
             let t = self.peek();
-            return Err(error_at(t.line, t.column, format!("nesting deeper than {MAX_DEPTH} levels")));
+            return Err(error_at(
+                t.line,
+                t.column,
+                format!("nesting deeper than {MAX_DEPTH} levels"),
+            ));
         }
         Ok(())
     }
 
     /// expr = term (('+' | '-') term)*
-    fn expr(&mut self) -> Result<Poly> {
-        let mut acc = self.term()?;
+    fn expr<T: Algebra>(&mut self) -> Result<T> {
+        let mut acc: T = self.term()?;
         loop {
             match self.peek().token {
                 Token::Plus => {
                     self.advance();
-                    acc = &acc + &self.term()?;
+                    acc = acc.plus(self.term()?);
                 }
                 Token::Minus => {
                     self.advance();
-                    acc = &acc - &self.term()?;
+                    acc = acc.minus(self.term()?);
                 }
                 _ => return Ok(acc),
             }
         }
     }
 
-    /// term = unary (('*' | '/') unary)*; division only by a non-zero constant.
-    fn term(&mut self) -> Result<Poly> {
-        let mut acc = self.unary()?;
+    /// term = unary (('*' | '/') unary)*.
+    fn term<T: Algebra>(&mut self) -> Result<T> {
+        let mut acc: T = self.unary()?;
         loop {
             match self.peek().token {
                 Token::Star => {
                     self.advance();
                     let rhs = self.unary()?;
-                    acc = acc.checked_mul(&rhs).map_err(|e| self.locate(e))?;
+                    acc = acc.times(rhs).map_err(|e| self.locate(e))?;
                 }
                 Token::Slash => {
                     let at = self.advance();
                     let rhs = self.unary()?;
-                    let Some(c) = rhs.constant_value() else {
-                        return Err(error_at(
-                            at.line,
-                            at.column,
-                            "division is allowed only by a constant (the divisor has variables)",
-                        ));
-                    };
-                    if c.is_zero() {
-                        return Err(error_at(at.line, at.column, "division by zero"));
-                    }
-                    acc = acc.scale(&c.recip());
+                    acc = acc
+                        .divided_by(rhs)
+                        .map_err(|message| error_at(at.line, at.column, message))?;
                 }
                 _ => return Ok(acc),
             }
@@ -326,12 +390,12 @@ impl Parser {
     }
 
     /// unary = ('-' | '+') unary | power
-    fn unary(&mut self) -> Result<Poly> {
+    fn unary<T: Algebra>(&mut self) -> Result<T> {
         match self.peek().token {
             Token::Minus => {
                 self.advance();
                 self.enter()?;
-                let p = -self.unary()?;
+                let p = self.unary::<T>()?.negated();
                 self.depth -= 1;
                 Ok(p)
             }
@@ -347,20 +411,19 @@ impl Parser {
     }
 
     /// power = atom [('^' | '**') exponent], exponent a non-negative integer; right-associative.
-    fn power(&mut self) -> Result<Poly> {
-        let base = self.atom()?;
+    fn power<T: Algebra>(&mut self) -> Result<T> {
+        let base: T = self.atom()?;
         if self.peek().token != Token::Caret {
             return Ok(base);
         }
         let at = self.advance();
         let exponent_start = self.peek().clone();
         self.enter()?;
-        let exponent = self.unary()?;
+        let exponent: T = self.unary()?;
         self.depth -= 1;
-        let e = integer_exponent(&exponent).map_err(|message| {
-            error_at(exponent_start.line, exponent_start.column, message)
-        })?;
-        base.pow(e).map_err(|err| match err {
+        let e = integer_exponent(exponent.as_constant())
+            .map_err(|message| error_at(exponent_start.line, exponent_start.column, message))?;
+        base.power(e).map_err(|err| match err {
             Error::ExponentOverflow { .. } | Error::TooLarge(_) => {
                 error_at(at.line, at.column, err.to_string())
             }
@@ -369,17 +432,17 @@ impl Parser {
     }
 
     /// atom = number | identifier | '(' expr ')'
-    fn atom(&mut self) -> Result<Poly> {
+    fn atom<T: Algebra>(&mut self) -> Result<T> {
         let t = self.peek().clone();
         match t.token {
             Token::Number(c) => {
                 self.advance();
-                Ok(Poly::constant_in(&self.vars, c))
+                Ok(T::constant(&self.vars, c))
             }
             Token::Ident(name) => {
                 self.advance();
-                let p = Poly::zero_in(&self.vars).var_named(&name);
-                self.vars = p.vars().clone();
+                let p = T::variable(&self.vars, &name);
+                self.vars = p.var_map().clone();
                 Ok(p)
             }
             Token::LParen => {
@@ -388,10 +451,8 @@ impl Parser {
                 let inner = self.expr()?;
                 self.depth -= 1;
                 if self.peek().token != Token::RParen {
-                    return Err(self.unexpected(&format!(
-                        "`)` to close the `(` at {}:{}",
-                        t.line, t.column
-                    )));
+                    return Err(self
+                        .unexpected(&format!("`)` to close the `(` at {}:{}", t.line, t.column)));
                 }
                 self.advance();
                 Ok(inner)
@@ -414,15 +475,19 @@ impl Parser {
 }
 
 /// The exponent as a `u32` within the limit, or a message saying what is allowed.
-fn integer_exponent(p: &Poly) -> std::result::Result<u32, String> {
-    let c = p
-        .constant_value()
-        .ok_or("an exponent must be a constant non-negative integer, not an expression in variables")?;
+fn integer_exponent(c: Option<BigRational>) -> std::result::Result<u32, String> {
+    let c = c.ok_or(
+        "an exponent must be a constant non-negative integer, not an expression in variables",
+    )?;
     if !c.is_integer() {
-        return Err(format!("an exponent must be a non-negative integer, not {c}"));
+        return Err(format!(
+            "an exponent must be a non-negative integer, not {c}"
+        ));
     }
     if c.is_negative() {
-        return Err(format!("an exponent must be a non-negative integer, not {c}"));
+        return Err(format!(
+            "an exponent must be a non-negative integer, not {c}"
+        ));
     }
     c.to_integer()
         .to_u32()
@@ -444,6 +509,21 @@ impl Poly {
     /// Like `parse_in`, with positions in errors counted from `line`, `column` (for text cut out
     /// of a larger file).
     pub fn parse_at(text: &str, vars: &VarMap, line: usize, column: usize) -> Result<Poly> {
+        let (p, vars): (Poly, VarMap) = parse_algebra(text, vars, line, column)?;
+        Ok(p.with_vars(&vars)
+            .expect("the parser's map holds every name read"))
+    }
+}
+
+/// Parses `text` into any `Algebra`; returns the value and the map of every name read (which
+/// starts with `vars`).
+pub(crate) fn parse_algebra<T: Algebra>(
+    text: &str,
+    vars: &VarMap,
+    line: usize,
+    column: usize,
+) -> Result<(T, VarMap)> {
+    {
         let tokens = Lexer::new(text, line, column).tokens()?;
         let mut parser = Parser {
             tokens,
@@ -454,10 +534,10 @@ impl Poly {
         if parser.peek().token == Token::End {
             return Err(parser.unexpected("an expression"));
         }
-        let p = parser.expr()?;
+        let p: T = parser.expr()?;
         if parser.peek().token != Token::End {
             return Err(parser.unexpected("an operator (+ - * / ^) or the end of the expression"));
         }
-        Ok(p.with_vars(&parser.vars).expect("the parser's map holds every name read"))
+        Ok((p, parser.vars))
     }
 }

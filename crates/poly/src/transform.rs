@@ -17,7 +17,8 @@ impl Poly {
             if e[index] == 0 {
                 continue;
             }
-            out.coeffs.push(c * BigRational::from_integer(BigInt::from(e[index])));
+            out.coeffs
+                .push(c * BigRational::from_integer(BigInt::from(e[index])));
             out.exps.extend_from_slice(e);
             let last = out.exps.len() - n + index;
             out.exps[last] -= 1;

@@ -70,9 +70,26 @@ fn matrix_text_format() {
 fn matrix_text_errors() {
     let err = |t: &str| PolyMatrix::parse_text(t, &["lambda"]).unwrap_err();
     assert!(matches!(err("1, 2\n3"), Error::Parse { line: 2, .. }));
-    assert!(matches!(err("1, 2\n3, 4\n5, 6"), Error::NotSquare { rows: 3, cols: 2 }));
+    assert!(matches!(
+        err("1, 2\n3, 4\n5, 6"),
+        Error::NotSquare { rows: 3, cols: 2 }
+    ));
     assert_eq!(err("# nothing\n\n"), Error::EmptyMatrix);
-    assert!(matches!(err("1, 2*lambda\n3, 4"), Error::Parse { line: 1, column: 6, .. }));
-    assert!(matches!(err("1, \n3, 4"), Error::Parse { line: 1, column: 4, .. }));
+    assert!(matches!(
+        err("1, 2*lambda\n3, 4"),
+        Error::Parse {
+            line: 1,
+            column: 6,
+            ..
+        }
+    ));
+    assert!(matches!(
+        err("1, \n3, 4"),
+        Error::Parse {
+            line: 1,
+            column: 4,
+            ..
+        }
+    ));
     assert!(matches!(err("1, (2\n3, 4"), Error::Parse { line: 1, .. }));
 }

@@ -12,7 +12,11 @@ fn p(text: &str) -> Poly {
 
 fn error_of(text: &str) -> (usize, usize, String) {
     match Poly::parse(text) {
-        Err(Error::Parse { line, column, message }) => (line, column, message),
+        Err(Error::Parse {
+            line,
+            column,
+            message,
+        }) => (line, column, message),
         other => panic!("expected a parse error for {text:?}, got {other:?}"),
     }
 }
@@ -40,8 +44,14 @@ fn operators_and_precedence() {
 fn numbers_are_read_exactly() {
     assert_eq!(p("0.25").constant_value(), Some(ratio(1, 4)));
     assert_eq!(p("8/3").constant_value(), Some(ratio(8, 3)));
-    assert_eq!(p("78.55e9").constant_value(), Some(ratio(78_550_000_000, 1)));
-    assert_eq!(p("22.68e-6").constant_value(), Some(ratio(2268, 100_000_000)));
+    assert_eq!(
+        p("78.55e9").constant_value(),
+        Some(ratio(78_550_000_000, 1))
+    );
+    assert_eq!(
+        p("22.68e-6").constant_value(),
+        Some(ratio(2268, 100_000_000))
+    );
     assert_eq!(p(".5").constant_value(), Some(ratio(1, 2)));
     assert_eq!(p("1E+2").constant_value(), Some(ratio(100, 1)));
     let big = "123456789012345678901234567890123456789";

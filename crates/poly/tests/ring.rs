@@ -136,28 +136,43 @@ fn polynomials_over_different_variable_maps_meet() {
 #[test]
 fn exponent_overflow_is_an_error_not_a_panic() {
     let a = p("x^40000");
-    assert!(matches!(a.checked_mul(&a), Err(Error::ExponentOverflow { .. })));
+    assert!(matches!(
+        a.checked_mul(&a),
+        Err(Error::ExponentOverflow { .. })
+    ));
     assert!(matches!(a.pow(2), Err(Error::ExponentOverflow { .. })));
 }
 
 #[test]
 fn huge_powers_are_refused_up_front() {
-    assert!(matches!(p("a+b+c+d+e+f").pow(1000), Err(Error::TooLarge(_))));
+    assert!(matches!(
+        p("a+b+c+d+e+f").pow(1000),
+        Err(Error::TooLarge(_))
+    ));
     assert!(matches!(p("2^65535").pow(65535), Err(Error::TooLarge(_))));
 }
 
 #[test]
 fn division_by_zero_is_an_error() {
     assert_eq!(p("x").div_exact(&p("0")), Err(Error::DivisionByZero));
-    assert_eq!(p("x").div_scalar(&BigRational::from_integer(0.into())), Err(Error::DivisionByZero));
+    assert_eq!(
+        p("x").div_scalar(&BigRational::from_integer(0.into())),
+        Err(Error::DivisionByZero)
+    );
 }
 
 #[test]
 fn evaluation_by_name_needs_every_used_variable() {
     let a = p("x*y + 1");
     assert_eq!(a.eval_f64_named(&[("x", 2.0), ("y", 3.0)]).unwrap(), 7.0);
-    assert_eq!(a.eval_f64_named(&[("x", 2.0)]), Err(Error::MissingValue("y".into())));
-    assert!(matches!(a.eval_f64(&[1.0]), Err(Error::ArityMismatch { .. })));
+    assert_eq!(
+        a.eval_f64_named(&[("x", 2.0)]),
+        Err(Error::MissingValue("y".into()))
+    );
+    assert!(matches!(
+        a.eval_f64(&[1.0]),
+        Err(Error::ArityMismatch { .. })
+    ));
 }
 
 #[test]

@@ -53,10 +53,18 @@ pub fn check_ring_axioms(elements: &[Poly]) {
             ok(&(a * b));
             assert_eq!(a + b, b + a, "addition commutes");
             assert_eq!(a * b, b * a, "multiplication commutes");
-            assert_eq!(&(a - b), &(a + &(-b.clone())), "subtraction is adding the negative");
+            assert_eq!(
+                &(a - b),
+                &(a + &(-b.clone())),
+                "subtraction is adding the negative"
+            );
             for c in elements {
                 assert_eq!((a + b) + c.clone(), a + &(b + c), "addition associates");
-                assert_eq!((a * b) * c.clone(), a * &(b * c), "multiplication associates");
+                assert_eq!(
+                    (a * b) * c.clone(),
+                    a * &(b * c),
+                    "multiplication associates"
+                );
                 assert_eq!(a * &(b + c), (a * b) + (a * c), "distributivity");
             }
         }

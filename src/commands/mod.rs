@@ -1,0 +1,5 @@
+//! One module per subcommand; each returns the complete text to print or a `Failure`.
+
+pub mod derive;
+pub mod hurwitz;
+mod symbolic_report;
