@@ -11,7 +11,7 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
     name = "hopf",
     version,
     about,
-    after_help = "Examples:\n  hopf hurwitz examples/panel-2mode.txt\n  hopf derive --modes 3 --format json"
+    after_help = "Examples:\n  hopf paper\n  hopf hurwitz examples/panel-2mode.txt\n  hopf derive --modes 3 --format json"
 )]
 pub struct Cli {
     #[command(subcommand)]
@@ -20,6 +20,9 @@ pub struct Cli {
 
 #[derive(Subcommand, Debug)]
 pub enum Command {
+    /// The paper reproduced: every equation and number, the paper's value, ours, and the verdict.
+    #[command(after_help = "Example:\n  hopf paper --format json > paper.json")]
+    Paper(PaperArgs),
     /// Characteristic polynomial, Hurwitz minors and Hopf conditions of a matrix read from a file.
     #[command(
         after_help = "Example:\n  hopf hurwitz examples/panel-2mode.txt --format json\n\nFILE holds a square matrix, one row per line, entries separated by commas;\n`#` starts a comment. `lambda` is reserved for the characteristic polynomial."
@@ -39,6 +42,22 @@ pub enum SymbolicFormat {
     Latex,
     /// `{"variables", "charpoly", "hurwitz"}`, polynomials in SymPy syntax.
     Json,
+}
+
+/// Output formats of the paper report.
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ReportFormat {
+    /// One Markdown table per section.
+    Markdown,
+    /// `{"checks": [{"id", "paper", "ours", "rel_diff", "status", "note"}]}`.
+    Json,
+}
+
+#[derive(Args, Debug)]
+pub struct PaperArgs {
+    /// Output format.
+    #[arg(long, value_enum, default_value = "markdown")]
+    pub format: ReportFormat,
 }
 
 #[derive(Args, Debug)]

@@ -13,6 +13,7 @@ use crate::cli::{Cli, Command};
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let outcome = match cli.command {
+        Command::Paper(args) => commands::paper::run(&args),
         Command::Hurwitz(args) => commands::hurwitz::run(&args),
         Command::Derive(args) => commands::derive::run(&args),
     };

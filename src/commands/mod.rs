@@ -2,4 +2,5 @@
 
 pub mod derive;
 pub mod hurwitz;
+pub mod paper;
 mod symbolic_report;

@@ -5,16 +5,23 @@
 //! [`hopf_frequency_squared`], [`analyse`] for any matrix; [`PanelModel`] for the panel.
 
 mod charpoly;
+mod check;
+mod closed_form;
 mod error;
 mod hurwitz;
 mod panel;
+pub mod paper;
+mod reduce;
 mod trig;
 
 pub use charpoly::{characteristic_coefficients, characteristic_polynomial, LAMBDA};
+pub use check::{agrees_to_printed_digits, relative_difference, Check, Figure, Section, Status};
+pub use closed_form::{solve_for_square, TwoModeFlutter};
 pub use error::{Error, Result};
 pub use hurwitz::{
     analyse, hopf_conditions, hopf_frequency_squared, hurwitz_matrix, hurwitz_minors, Condition,
     HurwitzAnalysis, Relation,
 };
 pub use panel::{PanelModel, PANEL_PARAMETERS};
+pub use reduce::{real_and_imaginary, reduce, vanishes, SquareRule};
 pub use trig::{integral_of_product, ModeDerivative};

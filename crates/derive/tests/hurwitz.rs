@@ -38,8 +38,8 @@ fn companion_matrix_has_its_coefficients_and_textbook_minors() {
     for n in 2..=5 {
         let a = characteristic_coefficients(&companion(n)).unwrap();
         assert_eq!(a[0], p("1"));
-        for k in 1..=n {
-            assert_eq!(a[k], p(&format!("c{k}")), "n = {n}, a{k}");
+        for (k, ak) in a.iter().enumerate().skip(1) {
+            assert_eq!(ak, &p(&format!("c{k}")), "n = {n}, a{k}");
         }
     }
     let a = characteristic_coefficients(&companion(4)).unwrap();

@@ -1,1 +1,21 @@
-//! `hopf-eval`: compiled evaluators (to come).
+//! `hopf-eval`: the numeric layer — physical panels, nalgebra eigenvalue baselines, the paper's
+//! numerical example, the Lyapunov coefficient and time integration of the nonlinear panel.
+//!
+//! Principal items: [`Panel`], [`Flow`], [`PistonTheory`]; [`numeric_matrix`], [`eigenvalues`];
+//! [`paper_example::fit_example`]; [`HopfNormalForm`]; [`simulate::simulate`].
+
+pub mod cubic;
+pub mod eigen;
+mod error;
+pub mod fit;
+pub mod lyapunov;
+pub mod nonlinear;
+pub mod paper_example;
+pub mod paper_report;
+pub mod physical;
+pub mod simulate;
+
+pub use eigen::{eigenvalues, numeric_matrix, spectral_abscissa, PanelPoint};
+pub use error::{Error, Result};
+pub use lyapunov::HopfNormalForm;
+pub use physical::{Flow, Panel, PistonTheory};

@@ -45,7 +45,7 @@ pub fn check_ring_axioms(elements: &[Poly]) {
     for a in elements {
         assert_eq!(&(a + &zero), a, "additive identity");
         assert_eq!(&(a * &one), a, "multiplicative identity");
-        assert!((a - a).is_zero(), "additive inverse");
+        assert!((a + &(-a.clone())).is_zero(), "additive inverse");
         assert_eq!(-(-a.clone()), *a, "double negation");
         assert!((a * &zero).is_zero(), "zero annihilates");
         for b in elements {

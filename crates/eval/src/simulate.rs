@@ -1,0 +1,87 @@
+//! Time integration of the nonlinear panel (Eq. 10) with `ode_solvers`' Dopri5.
+
+use nalgebra::{DMatrix, DVector};
+use ode_solvers::{Dopri5, System};
+
+use crate::cubic::CubicForces;
+use crate::error::{Error, Result};
+
+/// `x' = A x - (0, F(q))` with `x = (q, q')`.
+struct PanelOde<'a> {
+    a: DMatrix<f64>,
+    cubic: &'a CubicForces,
+}
+
+impl System<f64, DVector<f64>> for PanelOde<'_> {
+    fn system(&self, _t: f64, x: &DVector<f64>, dx: &mut DVector<f64>) {
+        let n = self.cubic.modes();
+        self.a.mul_to(x, dx);
+        let mut f = vec![0.0; n];
+        self.cubic.evaluate(&x.as_slice()[..n], &mut f);
+        for (i, fi) in f.iter().enumerate() {
+            dx[n + i] -= fi;
+        }
+    }
+}
+
+/// A computed trajectory, sampled every `dt`.
+#[derive(Clone, Debug)]
+pub struct Trajectory {
+    /// Times (dimensionless tau).
+    pub times: Vec<f64>,
+    /// States `(q, q')`.
+    pub states: Vec<DVector<f64>>,
+}
+
+impl Trajectory {
+    /// The largest `|x_k|` over the times in `[from, to]`.
+    pub fn peak(&self, k: usize, from: f64, to: f64) -> f64 {
+        self.times
+            .iter()
+            .zip(&self.states)
+            .filter(|(t, _)| **t >= from && **t <= to)
+            .map(|(_, x)| x[k].abs())
+            .fold(0.0, f64::max)
+    }
+}
+
+/// Integrates from `x0` over `[0, t_end]` with relative/absolute tolerance 1e-10, sampling
+/// every `dt`.
+pub fn simulate(
+    a: &DMatrix<f64>,
+    cubic: &CubicForces,
+    x0: DVector<f64>,
+    t_end: f64,
+    dt: f64,
+) -> Result<Trajectory> {
+    let system = PanelOde {
+        a: a.clone(),
+        cubic,
+    };
+    let mut solver = Dopri5::from_param(
+        system,
+        0.0,
+        t_end,
+        dt,
+        x0,
+        1e-10,
+        1e-12,
+        0.9,
+        0.04,
+        0.2,
+        10.0,
+        t_end,
+        0.0,
+        10_000_000,
+        1000,
+        ode_solvers::dop_shared::OutputType::Dense,
+    );
+    solver
+        .integrate()
+        .map_err(|e| Error::Integration(format!("{e:?}")))?;
+    let (times, states) = solver.results().get();
+    Ok(Trajectory {
+        times: times.clone(),
+        states: states.clone(),
+    })
+}
