@@ -4,15 +4,19 @@
 //! Principal items: [`Panel`], [`Flow`], [`PistonTheory`]; [`numeric_matrix`], [`eigenvalues`];
 //! [`paper_example::fit_example`]; [`HopfNormalForm`]; [`simulate::simulate`].
 
+pub mod bialternate;
+pub mod compile;
 pub mod cubic;
 pub mod eigen;
 mod error;
 pub mod fit;
+pub mod flutter;
 pub mod lyapunov;
 pub mod nonlinear;
 pub mod paper_example;
 pub mod paper_report;
 pub mod physical;
+pub mod roots;
 pub mod simulate;
 
 pub use eigen::{eigenvalues, numeric_matrix, spectral_abscissa, PanelPoint};

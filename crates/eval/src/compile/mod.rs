@@ -1,0 +1,106 @@
+//! Compiling polynomials to fast f64 code, as a pipeline of types: `Poly` -> multivariate Horner
+//! scheme (variable order chosen by counting operations) -> `Tape` (instructions with
+//! common-subexpression elimination across all outputs, done on exact keys) -> `Evaluator`.
+//! Code generation (`codegen`) prints the same tape.
+
+pub mod codegen;
+mod evaluator;
+mod horner;
+mod tape;
+
+use hopf_poly::{BigRational, Poly, VarMap};
+use num_traits::Zero;
+
+pub use evaluator::Evaluator;
+pub use tape::{Constant, Instr, OpCount, Slot, Tape};
+
+use crate::error::{Error, Result};
+use horner::{emit, Binding};
+use tape::TapeBuilder;
+
+/// One output of a compiled set: a polynomial, or the square root of one.
+#[derive(Clone, Debug)]
+pub struct Output {
+    /// Function name in generated code.
+    pub name: String,
+    /// The polynomial.
+    pub poly: Poly,
+    /// Whether the output is `sqrt(poly)`.
+    pub sqrt: bool,
+}
+
+impl Output {
+    /// The polynomial itself.
+    pub fn poly(name: &str, poly: Poly) -> Output {
+        Output { name: name.to_string(), poly, sqrt: false }
+    }
+
+    /// Its square root.
+    pub fn sqrt_of(name: &str, poly: Poly) -> Output {
+        Output { name: name.to_string(), poly, sqrt: true }
+    }
+}
+
+/// Most variables for which every elimination order is tried.
+const MAX_ORDER_SEARCH: usize = 5;
+
+/// Compiles `outputs` over the inputs `inputs` (`pi` becomes a constant). Every variable used must
+/// be `pi` or an input. The Horner variable order is the one with the fewest operations over all
+/// orders (for up to 5 variables), else the map order.
+pub fn compile(outputs: &[Output], inputs: &[&str]) -> Result<Tape> {
+    let vars = outputs.iter().fold(VarMap::new(inputs), |m, o| m.union(o.poly.vars()));
+    let polys: Vec<Poly> = outputs.iter().map(|o| o.poly.with_vars(&vars)).collect::<std::result::Result<_, _>>()?;
+    let used: Vec<usize> = (0..vars.len()).filter(|&v| polys.iter().any(|p| p.degree(v) > 0)).collect();
+    let mut slots = Vec::with_capacity(vars.len());
+    for name in vars.names() {
+        slots.push(if name == "pi" {
+            // Every build registers pi as its first constant.
+            Slot::Constant(0)
+        } else if let Some(i) = inputs.iter().position(|n| n == name) {
+            Slot::Input(i)
+        } else {
+            return Err(Error::Poly(hopf_poly::Error::UnknownVariable(name.clone())));
+        });
+    }
+    let binding = Binding { slots };
+    let orders = if used.len() <= MAX_ORDER_SEARCH { permutations(&used) } else { vec![used.clone()] };
+    let build = |order: &[usize]| {
+        let mut b = TapeBuilder::default();
+        if vars.index_of("pi").is_some() {
+            b.constant(Constant::Pi);
+        }
+        let result: Vec<Slot> = polys
+            .iter()
+            .zip(outputs)
+            .map(|(p, o)| {
+                let s = emit(&mut b, p, order, &binding)
+                    .unwrap_or_else(|| b.constant(Constant::Rational(BigRational::zero())));
+                if o.sqrt { b.push(Instr::Sqrt(s)) } else { s }
+            })
+            .collect();
+        b.finish(inputs.iter().map(|s| s.to_string()).collect(), result)
+    };
+    let best = orders
+        .iter()
+        .map(|o| build(o))
+        .min_by_key(|t| t.count_ops().total())
+        .expect("at least one order");
+    Ok(best)
+}
+
+/// All orderings of `items`.
+fn permutations(items: &[usize]) -> Vec<Vec<usize>> {
+    if items.len() <= 1 {
+        return vec![items.to_vec()];
+    }
+    let mut out = Vec::new();
+    for (k, &first) in items.iter().enumerate() {
+        let mut rest = items.to_vec();
+        rest.remove(k);
+        for mut tail in permutations(&rest) {
+            tail.insert(0, first);
+            out.push(tail);
+        }
+    }
+    out
+}
