@@ -28,6 +28,14 @@ pub enum Command {
         after_help = "Example:\n  hopf hurwitz examples/panel-2mode.txt --format json\n\nFILE holds a square matrix, one row per line, entries separated by commas;\n`#` starts a comment. `lambda` is reserved for the characteristic polynomial."
     )]
     Hurwitz(HurwitzArgs),
+    /// The flutter point p1_cr and frequency omega at given p2, R_T (or a CSV sweep over ranges).
+    #[command(
+        after_help = "Examples:\n  hopf flutter --modes 2 --p2 1.25624 --rt 7.0761\n  hopf flutter --modes 4 --p2 0.1 --rt 0:30:301 --method eigen-brent > map.csv\n\nA value is a number or a range start:stop:count (count points, ends included);\nranges give CSV with one row per (p2, R_T)."
+    )]
+    Flutter(FlutterArgs),
+    /// Generated code (Rust, C, Python, Julia) or LaTeX for the panel's formulas.
+    #[command(after_help = "Example:\n  hopf codegen --lang c --modes 2 --what all > panel.c")]
+    Codegen(CodegenArgs),
     /// Characteristic polynomial and every Hurwitz minor of the N-mode panel Jacobian.
     #[command(after_help = "Example:\n  hopf derive --modes 3 --format json")]
     Derive(DeriveArgs),
@@ -77,4 +85,88 @@ pub struct DeriveArgs {
     /// Output format.
     #[arg(long, value_enum, default_value = "text")]
     pub format: SymbolicFormat,
+}
+
+/// Flutter-point methods.
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MethodArg {
+    /// The derived 2-mode formulas, compiled.
+    ClosedForm,
+    /// The algebraic criterion on compiled Hurwitz minors.
+    Hurwitz,
+    /// Eigenvalues on a step-1 scan of p1, then bisection.
+    Eigen,
+    /// Eigenvalues, doubling bracket, Brent's method.
+    EigenBrent,
+    /// det(2A (.) I), doubling bracket, Brent's method.
+    Bialternate,
+}
+
+/// Output of a single flutter point.
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PointFormat {
+    /// Readable lines.
+    Text,
+    /// `{"modes", "p2", "R_T", "p1_cr", "omega", "method"}`.
+    Json,
+}
+
+#[derive(Args, Debug)]
+pub struct FlutterArgs {
+    /// Number of Galerkin modes N.
+    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u32).range(1..=40))]
+    pub modes: u32,
+    /// Aerodynamic damping p2 > 0: a number or start:stop:count.
+    #[arg(long, allow_hyphen_values = true)]
+    pub p2: String,
+    /// Thermal load R_T < 17 pi^2/5: a number or start:stop:count.
+    #[arg(long, allow_hyphen_values = true)]
+    pub rt: String,
+    /// How to find the flutter point.
+    #[arg(long, value_enum, default_value = "hurwitz")]
+    pub method: MethodArg,
+    /// Output format for a single point (ranges always give CSV).
+    #[arg(long, value_enum, default_value = "text")]
+    pub format: PointFormat,
+}
+
+/// Target languages of code generation.
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LanguageArg {
+    /// One self-contained Rust file.
+    Rust,
+    /// C99 with math.h.
+    C,
+    /// Python 3, standard library only.
+    Python,
+    /// Julia.
+    Julia,
+    /// LaTeX align* environment.
+    Latex,
+}
+
+/// Which formulas to generate.
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum WhatArg {
+    /// Characteristic polynomial coefficients.
+    Charpoly,
+    /// Hurwitz minors.
+    Hurwitz,
+    /// Flutter pressure and frequency (2 modes).
+    Flutter,
+    /// Everything available.
+    All,
+}
+
+#[derive(Args, Debug)]
+pub struct CodegenArgs {
+    /// Target language.
+    #[arg(long, value_enum)]
+    pub lang: LanguageArg,
+    /// Number of Galerkin modes N.
+    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u32).range(1..=6))]
+    pub modes: u32,
+    /// Which formulas.
+    #[arg(long, value_enum, default_value = "all")]
+    pub what: WhatArg,
 }

@@ -3,6 +3,7 @@
 mod cli;
 mod commands;
 mod failure;
+mod range;
 
 use std::process::ExitCode;
 
@@ -16,6 +17,8 @@ fn main() -> ExitCode {
         Command::Paper(args) => commands::paper::run(&args),
         Command::Hurwitz(args) => commands::hurwitz::run(&args),
         Command::Derive(args) => commands::derive::run(&args),
+        Command::Flutter(args) => commands::flutter::run(&args),
+        Command::Codegen(args) => commands::codegen::run(&args),
     };
     match outcome {
         Ok(text) => {

@@ -1,6 +1,8 @@
 //! One module per subcommand; each returns the complete text to print or a `Failure`.
 
+pub mod codegen;
 pub mod derive;
+pub mod flutter;
 pub mod hurwitz;
 pub mod paper;
 mod symbolic_report;

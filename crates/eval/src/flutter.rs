@@ -1,15 +1,16 @@
 //! Flutter solvers for the N-mode panel at given `p2`, `R_T`: the closed form (N = 2), the
 //! algebraic criterion on compiled Hurwitz minors, and the eigenvalue and bialternate baselines.
 
-use hopf_derive::{characteristic_coefficients, hurwitz_minors, PanelModel, TwoModeFlutter};
+use hopf_derive::{characteristic_coefficients, hurwitz_minors, PanelModel};
 use hopf_poly::PolyMatrix;
-use nalgebra::DMatrix;
+use nalgebra::{Complex, DMatrix, Matrix4};
 
 use crate::bialternate::bialternate_determinant;
 use crate::compile::{compile, Evaluator, Output};
+use crate::generated::panel_2mode;
 use crate::eigen::{numeric_matrix, PanelPoint};
 use crate::error::{Error, Result};
-use crate::roots::{bisect, bracket_by_doubling, bracket_by_scan, brent};
+use crate::roots::{bisect, bracket_by_doubling, bracket_by_doubling_from, bracket_by_scan, brent};
 
 /// How the flutter point is found.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -52,11 +53,25 @@ pub struct FlutterPoint {
 /// Relative tolerance of every root search.
 pub const TOLERANCE: f64 = 1e-13;
 
-/// The Jacobian as `A0 + p1 B` in floating point (it is linear in p1).
+/// The Jacobian as `A0 + p1 B` in floating point (it is linear in p1). Four-by-four Jacobians
+/// (two modes) use nalgebra's fixed-size matrices, so the eigenvalue baselines are as fast as
+/// nalgebra makes them.
 #[derive(Clone, Debug)]
-pub struct LinearJacobian {
-    a0: DMatrix<f64>,
-    b: DMatrix<f64>,
+pub enum LinearJacobian {
+    /// Two modes.
+    Four {
+        /// `A(0)`.
+        a0: Matrix4<f64>,
+        /// `dA/dp1`.
+        b: Matrix4<f64>,
+    },
+    /// Any size.
+    Dynamic {
+        /// `A(0)`.
+        a0: DMatrix<f64>,
+        /// `dA/dp1`.
+        b: DMatrix<f64>,
+    },
 }
 
 impl LinearJacobian {
@@ -64,23 +79,41 @@ impl LinearJacobian {
     pub fn new(jacobian: &PolyMatrix, p2: f64, r_t: f64) -> Result<LinearJacobian> {
         let a0 = numeric_matrix(jacobian, PanelPoint { p1: 0.0, p2, r_t })?;
         let a1 = numeric_matrix(jacobian, PanelPoint { p1: 1.0, p2, r_t })?;
-        Ok(LinearJacobian { b: &a1 - &a0, a0 })
+        let b = &a1 - &a0;
+        Ok(if a0.nrows() == 4 {
+            LinearJacobian::Four {
+                a0: Matrix4::from_iterator(a0.iter().copied()),
+                b: Matrix4::from_iterator(b.iter().copied()),
+            }
+        } else {
+            LinearJacobian::Dynamic { a0, b }
+        })
     }
 
-    /// `A(p1)`.
+    /// `A(p1)` as a dynamic matrix.
     pub fn at(&self, p1: f64) -> DMatrix<f64> {
-        &self.a0 + &self.b * p1
+        match self {
+            LinearJacobian::Four { a0, b } => DMatrix::from_iterator(4, 4, (a0 + b * p1).iter().copied()),
+            LinearJacobian::Dynamic { a0, b } => a0 + b * p1,
+        }
+    }
+
+    /// The eigenvalues at `p1`.
+    pub fn eigenvalues(&self, p1: f64) -> Vec<Complex<f64>> {
+        match self {
+            LinearJacobian::Four { a0, b } => (a0 + b * p1).complex_eigenvalues().iter().copied().collect(),
+            LinearJacobian::Dynamic { a0, b } => (a0 + b * p1).complex_eigenvalues().iter().copied().collect(),
+        }
     }
 
     /// The largest real part of the eigenvalues at `p1`.
     pub fn abscissa(&self, p1: f64) -> f64 {
-        crate::eigen::spectral_abscissa(&self.at(p1))
+        self.eigenvalues(p1).iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max)
     }
 
     /// The imaginary part of the eigenvalue closest to the imaginary axis (upper half plane).
     pub fn crossing_frequency(&self, p1: f64) -> f64 {
-        self.at(p1)
-            .complex_eigenvalues()
+        self.eigenvalues(p1)
             .iter()
             .filter(|z| z.im >= 0.0)
             .min_by(|a, b| a.re.abs().total_cmp(&b.re.abs()))
@@ -93,14 +126,20 @@ pub fn eigen_scan(j: &LinearJacobian) -> Result<FlutterPoint> {
     let stable = |p1: f64| Ok(j.abscissa(p1) < 0.0);
     let bracket = bracket_by_scan(1.0, stable)?;
     let p1_cr = bisect(bracket, 1e-12, stable)?;
-    Ok(FlutterPoint { p1_cr, omega: j.crossing_frequency(p1_cr) })
+    Ok(FlutterPoint {
+        p1_cr,
+        omega: j.crossing_frequency(p1_cr),
+    })
 }
 
 /// The strongest eigenvalue baseline: bracket by doubling, Brent on the largest real part.
 pub fn eigen_brent(j: &LinearJacobian) -> Result<FlutterPoint> {
     let bracket = bracket_by_doubling(|p1| Ok(j.abscissa(p1) < 0.0))?;
     let p1_cr = brent(|p1| Ok(j.abscissa(p1)), bracket.lo, bracket.hi, TOLERANCE)?;
-    Ok(FlutterPoint { p1_cr, omega: j.crossing_frequency(p1_cr) })
+    Ok(FlutterPoint {
+        p1_cr,
+        omega: j.crossing_frequency(p1_cr),
+    })
 }
 
 /// The bialternate test function, bracketed by doubling and refined by Brent.
@@ -109,47 +148,40 @@ pub fn bialternate(j: &LinearJacobian) -> Result<FlutterPoint> {
     let start = f(0.0).signum();
     let bracket = bracket_by_doubling(|p1| Ok(f(p1).signum() == start))?;
     let p1_cr = brent(|p1| Ok(f(p1)), bracket.lo, bracket.hi, TOLERANCE)?;
-    Ok(FlutterPoint { p1_cr, omega: j.crossing_frequency(p1_cr) })
+    Ok(FlutterPoint {
+        p1_cr,
+        omega: j.crossing_frequency(p1_cr),
+    })
 }
 
-/// The 2-mode closed form, compiled: `p1_cr = sqrt(p1_cr^2(p2, R_T))`, `omega = sqrt(Q/2)`.
-#[derive(Clone, Debug)]
-pub struct ClosedFormSolver {
-    evaluator: Evaluator,
-}
+/// The 2-mode closed form, compiled natively: `hopf codegen --lang rust --modes 2` output checked
+/// in as `generated::panel_2mode` (`p1_cr = sqrt(p1_cr^2(p2, R_T))`, `omega = sqrt(Q/2)`).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct ClosedFormSolver;
 
 impl ClosedFormSolver {
-    /// Derives and compiles the closed forms.
-    pub fn new() -> Result<ClosedFormSolver> {
-        let f = TwoModeFlutter::derive()?;
-        let tape = compile(
-            &[
-                Output::sqrt_of("flutter_p1_cr", f.p1_cr_squared),
-                Output::sqrt_of("flutter_omega", f.omega_squared),
-            ],
-            &["p1", "p2", "R_T"],
-        )?;
-        Ok(ClosedFormSolver { evaluator: Evaluator::new(&tape) })
-    }
-
     /// The flutter point at `p2`, `R_T`.
-    pub fn solve(&mut self, p2: f64, r_t: f64) -> Result<FlutterPoint> {
-        let mut out = [0.0; 2];
-        self.evaluator.evaluate(&[0.0, p2, r_t], &mut out);
-        if !out[0].is_finite() || !out[1].is_finite() {
+    pub fn solve(&self, p2: f64, r_t: f64) -> Result<FlutterPoint> {
+        let p1_cr = panel_2mode::flutter_p1_cr(0.0, p2, r_t);
+        let omega = panel_2mode::flutter_omega(0.0, p2, r_t);
+        if !p1_cr.is_finite() || !omega.is_finite() {
             return Err(Error::NoFlutter(format!("the closed form has no real value at p2 = {p2}, R_T = {r_t}")));
         }
-        Ok(FlutterPoint { p1_cr: out[0], omega: out[1] })
+        Ok(FlutterPoint { p1_cr, omega })
     }
 }
 
-/// The algebraic criterion on compiled polynomials: outputs are `Delta_(n-1)`, then `a_1..a_n`,
-/// then `Delta_1..Delta_(n-2)`.
+/// The algebraic criterion on compiled polynomials. `conditions` outputs `Delta_(n-1)`, then
+/// `a_1..a_n`, then `Delta_1..Delta_(n-2)`; `coefficients` outputs the coefficients of
+/// `Delta_(n-1)` as a polynomial in `y = p1^2` (it is even in p1) or in `y = p1`.
 #[derive(Clone, Debug)]
 pub struct HurwitzSolver {
-    evaluator: Evaluator,
+    conditions: Evaluator,
+    coefficients: Evaluator,
+    even: bool,
     n: usize,
     values: Vec<f64>,
+    coefficient_values: Vec<f64>,
 }
 
 impl HurwitzSolver {
@@ -164,47 +196,57 @@ impl HurwitzSolver {
     /// Compiles given coefficients `a0..an` and minors `Delta_1..Delta_n` (in `p1, p2, R_T, pi`).
     pub fn from_polynomials(a: &[hopf_poly::Poly], d: &[hopf_poly::Poly]) -> Result<HurwitzSolver> {
         let n = a.len() - 1;
+        let inputs = ["p1", "p2", "R_T"];
         let mut outputs = vec![Output::poly("delta_n_minus_1", d[n - 2].clone())];
         outputs.extend((1..=n).map(|k| Output::poly(&format!("a{k}"), a[k].clone())));
         outputs.extend((1..n - 1).map(|k| Output::poly(&format!("delta{k}"), d[k - 1].clone())));
-        let tape = compile(&outputs, &["p1", "p2", "R_T"])?;
-        let count = outputs.len();
-        Ok(HurwitzSolver { evaluator: Evaluator::new(&tape), n, values: vec![0.0; count] })
+        let conditions = Evaluator::new(&compile(&outputs, &inputs)?);
+        let parts = d[n - 2].coefficients_in_var("p1");
+        let even = parts.iter().skip(1).step_by(2).all(hopf_poly::Poly::is_zero);
+        let by_power: Vec<Output> = parts
+            .iter()
+            .enumerate()
+            .filter(|(k, _)| !even || k % 2 == 0)
+            .map(|(k, c)| Output::poly(&format!("c{k}"), c.clone()))
+            .collect();
+        let coefficients = Evaluator::new(&compile(&by_power, &inputs)?);
+        Ok(HurwitzSolver {
+            values: vec![0.0; outputs.len()],
+            coefficient_values: vec![0.0; by_power.len()],
+            conditions,
+            coefficients,
+            even,
+            n,
+        })
     }
 
-    fn evaluate(&mut self, p1: f64, p2: f64, r_t: f64) -> &[f64] {
-        self.evaluator.evaluate(&[p1, p2, r_t], &mut self.values);
-        &self.values
-    }
-
-    /// Routh-Hurwitz stability: every `a_i > 0` and every `Delta_i > 0` (i < n).
-    fn stable(&mut self, p1: f64, p2: f64, r_t: f64) -> bool {
-        self.evaluate(p1, p2, r_t).iter().all(|&v| v > 0.0)
+    /// `Delta_(n-1)` at `p1` from the coefficients of the current `(p2, R_T)`.
+    fn delta(&self, p1: f64) -> f64 {
+        let y = if self.even { p1 * p1 } else { p1 };
+        self.coefficient_values.iter().rev().fold(0.0, |acc, c| acc * y + c)
     }
 
     /// The flutter point at `p2`, `R_T`: the smallest `p1 > 0` with `Delta_(n-1) = 0` where
-    /// Theorem 2 holds (a neutral saddle, with some `a_i <= 0`, is not taken).
+    /// Theorem 2's other conditions hold (a neutral saddle, with some `a_i <= 0`, is not taken).
+    /// Roots are bracketed by doubling p1 from 1, as `eigen_brent` does, and refined by Brent.
     pub fn solve(&mut self, p2: f64, r_t: f64) -> Result<FlutterPoint> {
-        let bracket = bracket_by_doubling(|p1| Ok(self.stable(p1, p2, r_t)))?;
-        let at_hi = self.evaluate(bracket.hi, p2, r_t).to_vec();
-        let n = self.n;
-        if at_hi[0] > 0.0 {
-            // Stability was lost through another condition (e.g. a_n = 0: divergence).
-            let failing = if at_hi[n] <= 0.0 { "a_n = 0 (a real eigenvalue crosses zero: divergence)" } else { "a condition other than Delta_(n-1)" };
-            return Err(Error::NoFlutter(format!(
-                "the flat panel loses stability between p1 = {} and {} through {failing}, not by a Hopf bifurcation",
-                bracket.lo, bracket.hi
-            )));
+        self.coefficients.evaluate(&[0.0, p2, r_t], &mut self.coefficient_values);
+        let mut from = 0.0;
+        loop {
+            let start = self.delta(from).signum();
+            let bracket = bracket_by_doubling_from(from, |p1| Ok(self.delta(p1).signum() == start))?;
+            let p1_cr = brent(|p1| Ok(self.delta(p1)), bracket.lo, bracket.hi, TOLERANCE)?;
+            self.conditions.evaluate(&[p1_cr, p2, r_t], &mut self.values);
+            let (n, v) = (self.n, &self.values);
+            if theorem2_holds(&v[1..=n], &v[n + 1..]) {
+                // Theorem 3: omega^2 = Delta_(n-3) / Delta_(n-2) * a_n, Delta_0 = Delta_(-1) = 1.
+                let minor = |k: isize| if k <= 0 { 1.0 } else { v[n + k as usize] };
+                let omega = (minor(n as isize - 3) / minor(n as isize - 2) * v[n]).sqrt();
+                return Ok(FlutterPoint { p1_cr, omega });
+            }
+            // Delta_(n-1) = 0 without Theorem 2 (e.g. a neutral saddle): look further.
+            from = bracket.hi;
         }
-        let p1_cr = brent(|p1| Ok(self.evaluate(p1, p2, r_t)[0]), bracket.lo, bracket.hi, TOLERANCE)?;
-        let v = self.evaluate(p1_cr, p2, r_t).to_vec();
-        if !theorem2_holds(&v[1..=n], &v[n + 1..]) {
-            return Err(Error::NoFlutter(format!("Delta_(n-1) vanishes at p1 = {p1_cr} but Theorem 2's other conditions fail there")));
-        }
-        // Theorem 3: omega^2 = Delta_(n-3) / Delta_(n-2) * a_n, with Delta_0 = Delta_(-1) = 1.
-        let minor = |k: isize| if k <= 0 { 1.0 } else { v[n + k as usize] };
-        let omega = (minor(n as isize - 3) / minor(n as isize - 2) * v[n]).sqrt();
-        Ok(FlutterPoint { p1_cr, omega })
     }
 }
 
@@ -213,6 +255,62 @@ impl HurwitzSolver {
 pub fn theorem2_holds(a: &[f64], deltas: &[f64]) -> bool {
     let n = a.len();
     let positive_coefficients = a.iter().all(|&x| x > 0.0);
-    let minors_ok = (1..=n.saturating_sub(3)).rev().step_by(2).all(|i| deltas[i - 1] > 0.0);
+    let minors_ok = (1..=n.saturating_sub(3))
+        .rev()
+        .step_by(2)
+        .all(|i| deltas[i - 1] > 0.0);
     positive_coefficients && minors_ok
+}
+
+/// Any of the methods, ready to solve at many `(p2, R_T)` points.
+#[derive(Clone, Debug)]
+pub enum FlutterSolver {
+    /// The compiled closed form (N = 2).
+    ClosedForm(ClosedFormSolver),
+    /// The compiled Hurwitz minors.
+    Hurwitz(HurwitzSolver),
+    /// An eigenvalue or bialternate baseline on the numeric Jacobian.
+    Numeric {
+        /// The exact Jacobian, evaluated at each point.
+        jacobian: PolyMatrix,
+        /// Which baseline.
+        method: Method,
+    },
+}
+
+impl FlutterSolver {
+    /// Prepares `method` for the `modes`-mode panel (derivation and compilation happen here).
+    pub fn new(method: Method, modes: usize) -> Result<FlutterSolver> {
+        Ok(match method {
+            Method::ClosedForm if modes != 2 => {
+                return Err(Error::OutOfRange {
+                    name: "modes".into(),
+                    value: modes as f64,
+                    allowed: "the closed form exists for 2 modes only".into(),
+                })
+            }
+            Method::ClosedForm => FlutterSolver::ClosedForm(ClosedFormSolver),
+            Method::Hurwitz => FlutterSolver::Hurwitz(HurwitzSolver::new(modes)?),
+            _ => FlutterSolver::Numeric {
+                jacobian: PanelModel::new(modes)?.jacobian(),
+                method,
+            },
+        })
+    }
+
+    /// The flutter point at `p2`, `R_T`.
+    pub fn solve(&mut self, p2: f64, r_t: f64) -> Result<FlutterPoint> {
+        match self {
+            FlutterSolver::ClosedForm(s) => s.solve(p2, r_t),
+            FlutterSolver::Hurwitz(s) => s.solve(p2, r_t),
+            FlutterSolver::Numeric { jacobian, method } => {
+                let j = LinearJacobian::new(jacobian, p2, r_t)?;
+                match method {
+                    Method::Eigen => eigen_scan(&j),
+                    Method::Bialternate => bialternate(&j),
+                    _ => eigen_brent(&j),
+                }
+            }
+        }
+    }
 }

@@ -11,13 +11,16 @@ pub mod eigen;
 mod error;
 pub mod fit;
 pub mod flutter;
+pub mod generated;
 pub mod lyapunov;
 pub mod nonlinear;
+pub mod panel_formulas;
 pub mod paper_example;
 pub mod paper_report;
 pub mod physical;
 pub mod roots;
 pub mod simulate;
+pub mod sweep;
 
 pub use eigen::{eigenvalues, numeric_matrix, spectral_abscissa, PanelPoint};
 pub use error::{Error, Result};

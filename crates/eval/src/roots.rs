@@ -17,9 +17,14 @@ pub struct Bracket {
 
 /// Doubles `x` from 1 until the region `inside` has been entered and left again; `0` counts as
 /// the first point (so a region that starts at `p1 = 0` is found).
-pub fn bracket_by_doubling(mut inside: impl FnMut(f64) -> Result<bool>) -> Result<Bracket> {
-    let mut last_inside = if inside(0.0)? { Some(0.0) } else { None };
-    let mut x = 1.0;
+pub fn bracket_by_doubling(inside: impl FnMut(f64) -> Result<bool>) -> Result<Bracket> {
+    bracket_by_doubling_from(0.0, inside)
+}
+
+/// Like `bracket_by_doubling`, starting at `from` (`from` first, then `max(1, 2 from)`, doubling).
+pub fn bracket_by_doubling_from(from: f64, mut inside: impl FnMut(f64) -> Result<bool>) -> Result<Bracket> {
+    let mut last_inside = if inside(from)? { Some(from) } else { None };
+    let mut x = (2.0 * from).max(1.0);
     while x <= MAX_P1 {
         match (inside(x)?, last_inside) {
             (true, _) => last_inside = Some(x),
@@ -28,7 +33,9 @@ pub fn bracket_by_doubling(mut inside: impl FnMut(f64) -> Result<bool>) -> Resul
         }
         x *= 2.0;
     }
-    Err(Error::NoFlutter(format!("no stability boundary found for p1 up to {MAX_P1:e}")))
+    Err(Error::NoFlutter(format!(
+        "no stability boundary found for p1 up to {MAX_P1:e}"
+    )))
 }
 
 /// Steps `x = 0, step, 2 step, ...` until the region has been entered and left.
@@ -38,7 +45,9 @@ pub fn bracket_by_scan(step: f64, mut inside: impl FnMut(f64) -> Result<bool>) -
     loop {
         let x = k as f64 * step;
         if x > MAX_P1 {
-            return Err(Error::NoFlutter(format!("no stability boundary found for p1 up to {MAX_P1:e}")));
+            return Err(Error::NoFlutter(format!(
+                "no stability boundary found for p1 up to {MAX_P1:e}"
+            )));
         }
         match (inside(x)?, last_inside) {
             (true, _) => last_inside = Some(x),
@@ -50,7 +59,11 @@ pub fn bracket_by_scan(step: f64, mut inside: impl FnMut(f64) -> Result<bool>) -
 }
 
 /// Bisection on the bracket until its width is below `rel_tol * hi`.
-pub fn bisect(b: Bracket, rel_tol: f64, mut inside: impl FnMut(f64) -> Result<bool>) -> Result<f64> {
+pub fn bisect(
+    b: Bracket,
+    rel_tol: f64,
+    mut inside: impl FnMut(f64) -> Result<bool>,
+) -> Result<f64> {
     let (mut lo, mut hi) = (b.lo, b.hi);
     while hi - lo > rel_tol * hi.abs() {
         let mid = 0.5 * (lo + hi);
@@ -75,7 +88,9 @@ pub fn brent(mut f: impl FnMut(f64) -> Result<f64>, a: f64, b: f64, rel_tol: f64
         return Ok(b);
     }
     if fa.signum() == fb.signum() {
-        return Err(Error::NoConvergence("Brent's method without a sign change".into()));
+        return Err(Error::NoConvergence(
+            "Brent's method without a sign change".into(),
+        ));
     }
     let (mut c, mut fc) = (a, fa);
     let mut d = b - a;
@@ -107,7 +122,10 @@ pub fn brent(mut f: impl FnMut(f64) -> Result<f64>, a: f64, b: f64, rel_tol: f64
             } else {
                 let q = fa / fc;
                 let r = fb / fc;
-                (s * (2.0 * m * q * (q - r) - (b - a) * (r - 1.0)), (q - 1.0) * (r - 1.0) * (s - 1.0))
+                (
+                    s * (2.0 * m * q * (q - r) - (b - a) * (r - 1.0)),
+                    (q - 1.0) * (r - 1.0) * (s - 1.0),
+                )
             };
             if p > 0.0 {
                 q = -q;

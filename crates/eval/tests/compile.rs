@@ -14,7 +14,11 @@ fn panel_outputs(modes: usize) -> Vec<Output> {
     a.iter()
         .enumerate()
         .map(|(k, p)| Output::poly(&format!("charpoly_a{k}"), p.clone()))
-        .chain(d.iter().enumerate().map(|(k, p)| Output::poly(&format!("hurwitz_delta{}", k + 1), p.clone())))
+        .chain(
+            d.iter()
+                .enumerate()
+                .map(|(k, p)| Output::poly(&format!("hurwitz_delta{}", k + 1), p.clone())),
+        )
         .collect()
 }
 
@@ -37,7 +41,13 @@ fn exact(p: &Poly, point: &[f64; 3]) -> (f64, f64) {
     let magnitude: f64 = p
         .terms()
         .map(|(c, e)| {
-            let m: f64 = p.vars().names().iter().zip(e).map(|(n, &k)| value_of(n).abs().powi(i32::from(k))).product();
+            let m: f64 = p
+                .vars()
+                .names()
+                .iter()
+                .zip(e)
+                .map(|(n, &k)| value_of(n).abs().powi(i32::from(k)))
+                .product();
             hopf_poly::rational_to_f64(c).abs() * m
         })
         .sum();
@@ -101,13 +111,24 @@ fn shared_subexpressions_make_the_set_cheaper_than_its_parts() {
     let together = compile(&outputs, &INPUTS).unwrap().count_ops().total();
     let apart: usize = outputs
         .iter()
-        .map(|o| compile(std::slice::from_ref(o), &INPUTS).unwrap().count_ops().total())
+        .map(|o| {
+            compile(std::slice::from_ref(o), &INPUTS)
+                .unwrap()
+                .count_ops()
+                .total()
+        })
         .sum();
     assert!(together < apart, "together {together}, apart {apart}");
     // Horner beats the expanded form (one multiply per factor per term).
     let delta = &outputs.last().unwrap().poly;
-    let naive: usize = delta.terms().map(|(_, e)| e.iter().map(|&k| k as usize).sum::<usize>() + 1).sum();
-    let horner = compile(std::slice::from_ref(outputs.last().unwrap()), &INPUTS).unwrap().count_ops().total();
+    let naive: usize = delta
+        .terms()
+        .map(|(_, e)| e.iter().map(|&k| k as usize).sum::<usize>() + 1)
+        .sum();
+    let horner = compile(std::slice::from_ref(outputs.last().unwrap()), &INPUTS)
+        .unwrap()
+        .count_ops()
+        .total();
     assert!(horner < naive, "horner {horner}, naive {naive}");
 }
 

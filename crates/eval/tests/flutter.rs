@@ -3,7 +3,10 @@
 
 use hopf_derive::{characteristic_coefficients, hurwitz_minors, PanelModel};
 use hopf_eval::bialternate::bialternate_determinant;
-use hopf_eval::flutter::{bialternate, eigen_brent, eigen_scan, theorem2_holds, ClosedFormSolver, HurwitzSolver, LinearJacobian};
+use hopf_eval::flutter::{
+    bialternate, eigen_brent, eigen_scan, theorem2_holds, ClosedFormSolver, HurwitzSolver,
+    LinearJacobian,
+};
 use hopf_poly::PolyMatrix;
 use nalgebra::DMatrix;
 
@@ -14,8 +17,7 @@ fn rel(a: f64, b: f64) -> f64 {
 #[test]
 fn all_methods_agree_for_two_to_five_modes() {
     for (p2, r_t) in [(1.25624, 7.0761), (0.1, 0.0), (3.0, -5.0)] {
-        let mut closed = ClosedFormSolver::new().unwrap();
-        let reference = closed.solve(p2, r_t).unwrap();
+        let reference = ClosedFormSolver.solve(p2, r_t).unwrap();
         for modes in 2..=5 {
             let model = PanelModel::new(modes).unwrap();
             let j = LinearJacobian::new(&model.jacobian(), p2, r_t).unwrap();
@@ -24,8 +26,18 @@ fn all_methods_agree_for_two_to_five_modes() {
             let bi = bialternate(&j).unwrap();
             let hurwitz = HurwitzSolver::new(modes).unwrap().solve(p2, r_t).unwrap();
             for (name, point) in [("scan", scan), ("bialternate", bi), ("hurwitz", hurwitz)] {
-                assert!(rel(point.p1_cr, brent.p1_cr) < 1e-9, "N={modes} {name}: {} vs {}", point.p1_cr, brent.p1_cr);
-                assert!(rel(point.omega, brent.omega) < 1e-9, "N={modes} {name} omega: {} vs {}", point.omega, brent.omega);
+                assert!(
+                    rel(point.p1_cr, brent.p1_cr) < 1e-9,
+                    "N={modes} {name}: {} vs {}",
+                    point.p1_cr,
+                    brent.p1_cr
+                );
+                assert!(
+                    rel(point.omega, brent.omega) < 1e-9,
+                    "N={modes} {name} omega: {} vs {}",
+                    point.omega,
+                    brent.omega
+                );
             }
             if modes == 2 {
                 assert!(rel(reference.p1_cr, brent.p1_cr) < 1e-9);
@@ -43,20 +55,38 @@ fn all_methods_agree_for_six_modes() {
     let j = LinearJacobian::new(&model.jacobian(), p2, r_t).unwrap();
     let brent = eigen_brent(&j).unwrap();
     let hurwitz = HurwitzSolver::new(6).unwrap().solve(p2, r_t).unwrap();
-    for (name, point) in [("scan", eigen_scan(&j).unwrap()), ("bialternate", bialternate(&j).unwrap()), ("hurwitz", hurwitz)] {
-        assert!(rel(point.p1_cr, brent.p1_cr) < 1e-9, "{name}: {} vs {}", point.p1_cr, brent.p1_cr);
-        assert!(rel(point.omega, brent.omega) < 1e-9, "{name} omega: {} vs {}", point.omega, brent.omega);
+    for (name, point) in [
+        ("scan", eigen_scan(&j).unwrap()),
+        ("bialternate", bialternate(&j).unwrap()),
+        ("hurwitz", hurwitz),
+    ] {
+        assert!(
+            rel(point.p1_cr, brent.p1_cr) < 1e-9,
+            "{name}: {} vs {}",
+            point.p1_cr,
+            brent.p1_cr
+        );
+        assert!(
+            rel(point.omega, brent.omega) < 1e-9,
+            "{name} omega: {} vs {}",
+            point.omega,
+            brent.omega
+        );
     }
 }
 
 #[test]
 fn bialternate_determinant_is_the_product_of_pairwise_sums() {
-    let a = DMatrix::from_row_slice(4, 4, &[
-        -1.0, 2.0, 0.5, 0.0, //
-        -3.0, -0.5, 1.0, 2.0, //
-        0.0, 1.5, -2.0, 1.0, //
-        1.0, 0.0, -1.0, -0.3,
-    ]);
+    let a = DMatrix::from_row_slice(
+        4,
+        4,
+        &[
+            -1.0, 2.0, 0.5, 0.0, //
+            -3.0, -0.5, 1.0, 2.0, //
+            0.0, 1.5, -2.0, 1.0, //
+            1.0, 0.0, -1.0, -0.3,
+        ],
+    );
     let ev = a.complex_eigenvalues();
     let mut product = nalgebra::Complex::new(1.0, 0.0);
     for i in 0..4 {
@@ -65,14 +95,18 @@ fn bialternate_determinant_is_the_product_of_pairwise_sums() {
         }
     }
     let det = bialternate_determinant(&a);
-    assert!((det - product.re).abs() < 1e-9 * product.re.abs(), "{det} vs {product}");
+    assert!(
+        (det - product.re).abs() < 1e-9 * product.re.abs(),
+        "{det} vs {product}"
+    );
     assert!(product.im.abs() < 1e-9);
 }
 
 /// Eigenvalues +-2 (a neutral saddle), -1, -3: Delta_3 = prod (l_i + l_j) = 0, but a4 < 0.
 #[test]
 fn a_neutral_saddle_is_not_a_hopf_point() {
-    let m = PolyMatrix::parse_text("2, 1, 0, 0\n0, -2, 1, 0\n0, 0, -1, 1\n0, 0, 0, -3", &[]).unwrap();
+    let m =
+        PolyMatrix::parse_text("2, 1, 0, 0\n0, -2, 1, 0\n0, 0, -1, 1\n0, 0, 0, -3", &[]).unwrap();
     let a = characteristic_coefficients(&m).unwrap();
     let d = hurwitz_minors(&a).unwrap();
     assert!(d[2].is_zero(), "Delta_3 vanishes: {}", d[2]);
@@ -81,7 +115,8 @@ fn a_neutral_saddle_is_not_a_hopf_point() {
     let d_values: Vec<f64> = d[..2].iter().map(value).collect();
     assert!(!theorem2_holds(&a_values, &d_values));
     // A true Hopf point passes: eigenvalues +-i, -1, -3.
-    let m = PolyMatrix::parse_text("0, 1, 0, 0\n-1, 0, 1, 0\n0, 0, -1, 1\n0, 0, 0, -3", &[]).unwrap();
+    let m =
+        PolyMatrix::parse_text("0, 1, 0, 0\n-1, 0, 1, 0\n0, 0, -1, 1\n0, 0, 0, -3", &[]).unwrap();
     let a = characteristic_coefficients(&m).unwrap();
     let d = hurwitz_minors(&a).unwrap();
     assert!(d[2].is_zero());

@@ -29,12 +29,48 @@ struct Syntax {
 impl Language {
     fn syntax(self) -> Syntax {
         match self {
-            Language::Rust => Syntax { comment: "//", pi: "std::f64::consts::PI", sqrt: ".sqrt()" },
-            Language::C => Syntax { comment: "//", pi: "M_PI", sqrt: "sqrt" },
-            Language::Python => Syntax { comment: "#", pi: "math.pi", sqrt: "math.sqrt" },
-            Language::Julia => Syntax { comment: "#", pi: "pi", sqrt: "sqrt" },
-            Language::Latex => Syntax { comment: "%", pi: "\\pi", sqrt: "\\sqrt" },
+            Language::Rust => Syntax {
+                comment: "//",
+                pi: "std::f64::consts::PI",
+                sqrt: ".sqrt()",
+            },
+            Language::C => Syntax {
+                comment: "//",
+                pi: "M_PI",
+                sqrt: "sqrt",
+            },
+            Language::Python => Syntax {
+                comment: "#",
+                pi: "math.pi",
+                sqrt: "_sqrt",
+            },
+            Language::Julia => Syntax {
+                comment: "#",
+                pi: "pi",
+                sqrt: "sqrt",
+            },
+            Language::Latex => Syntax {
+                comment: "%",
+                pi: "\\pi",
+                sqrt: "\\sqrt",
+            },
         }
+    }
+}
+
+/// The mathematical symbol of an output name: `charpoly_a3` is `a_{3}`, `hurwitz_delta3` is
+/// `\Delta_{3}`, `flutter_p1_cr` is `p_{1,\mathrm{cr}}`, `flutter_omega` is `\omega_{\mathrm{cr}}`.
+fn latex_symbol(name: &str) -> String {
+    if let Some(k) = name.strip_prefix("charpoly_a") {
+        format!("a_{{{k}}}")
+    } else if let Some(k) = name.strip_prefix("hurwitz_delta") {
+        format!("\\Delta_{{{k}}}")
+    } else if name == "flutter_p1_cr" {
+        "p_{1,\\mathrm{cr}}".to_string()
+    } else if name == "flutter_omega" {
+        "\\omega_{\\mathrm{cr}}".to_string()
+    } else {
+        format!("\\mathrm{{{}}}", name.replace('_', "\\_"))
     }
 }
 
@@ -86,16 +122,34 @@ fn function(tape: &Tape, k: usize, name: &str, language: Language) -> String {
     let result = operand(tape, tape.outputs[k], language);
     match language {
         Language::Rust => {
-            let sig = params.iter().map(|p| format!("{p}: f64")).collect::<Vec<_>>().join(", ");
-            let silence = params.iter().map(|p| p.as_str()).collect::<Vec<_>>().join(", ");
+            let sig = params
+                .iter()
+                .map(|p| format!("{p}: f64"))
+                .collect::<Vec<_>>()
+                .join(", ");
+            let silence = params
+                .iter()
+                .map(|p| p.as_str())
+                .collect::<Vec<_>>()
+                .join(", ");
             format!("pub fn {name}({sig}) -> f64 {{\n    let _ = ({silence});\n{body}    {result}\n}}\n")
         }
         Language::C => {
-            let sig = params.iter().map(|p| format!("double {p}")).collect::<Vec<_>>().join(", ");
+            let sig = params
+                .iter()
+                .map(|p| format!("double {p}"))
+                .collect::<Vec<_>>()
+                .join(", ");
             format!("double {name}({sig}) {{\n{body}    return {result};\n}}\n")
         }
-        Language::Python => format!("def {name}({}):\n{body}    return {result}\n", params.join(", ")),
-        Language::Julia => format!("function {name}({})\n{body}    return {result}\nend\n", params.join(", ")),
+        Language::Python => format!(
+            "def {name}({}):\n{body}    return {result}\n",
+            params.join(", ")
+        ),
+        Language::Julia => format!(
+            "function {name}({})\n{body}    return {result}\nend\n",
+            params.join(", ")
+        ),
         Language::Latex => String::new(),
     }
 }
@@ -115,16 +169,24 @@ pub fn generate(tape: &Tape, outputs: &[Output], language: Language, about: &str
     match language {
         Language::Rust => out += "#![allow(clippy::all, dead_code, unused_parens)]\n",
         Language::C => out += "#define _USE_MATH_DEFINES\n#include <math.h>\n#ifndef M_PI\n#define M_PI 3.14159265358979323846\n#endif\n",
-        Language::Python => out += "import math\n",
+        Language::Python => {
+            out += "import math\n\n\n";
+            out += "def _sqrt(x):\n    \"\"\"math.sqrt for numbers; elementwise for numpy arrays (every function here is numpy-friendly).\"\"\"\n";
+            out += "    return math.sqrt(x) if isinstance(x, (int, float)) else x ** 0.5\n";
+        }
         Language::Julia | Language::Latex => {}
     }
     if language == Language::Latex {
         out += "\\begin{align*}\n";
         for (k, o) in outputs.iter().enumerate() {
             let body = o.poly.to_latex();
-            let body = if o.sqrt { format!("\\sqrt{{{body}}}") } else { body };
+            let body = if o.sqrt {
+                format!("\\sqrt{{{body}}}")
+            } else {
+                body
+            };
             let end = if k + 1 == outputs.len() { "" } else { " \\\\" };
-            out += &format!("\\mathrm{{{}}} &= {body}{end}\n", o.name.replace('_', "\\_"));
+            out += &format!("{} &= {body}{end}\n", latex_symbol(&o.name));
         }
         out += "\\end{align*}\n";
         return out;

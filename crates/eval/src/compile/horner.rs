@@ -101,7 +101,12 @@ impl Signed1 {
 }
 
 /// The coefficient polynomial as a slot, pulling a negative constant's sign out.
-fn nonzero_term(b: &mut TapeBuilder, p: &Poly, rest: &[usize], binding: &Binding) -> Option<Signed1> {
+fn nonzero_term(
+    b: &mut TapeBuilder,
+    p: &Poly,
+    rest: &[usize],
+    binding: &Binding,
+) -> Option<Signed1> {
     if let Some(c) = p.constant_value() {
         if c.is_zero() {
             return None;

@@ -32,12 +32,20 @@ pub struct Output {
 impl Output {
     /// The polynomial itself.
     pub fn poly(name: &str, poly: Poly) -> Output {
-        Output { name: name.to_string(), poly, sqrt: false }
+        Output {
+            name: name.to_string(),
+            poly,
+            sqrt: false,
+        }
     }
 
     /// Its square root.
     pub fn sqrt_of(name: &str, poly: Poly) -> Output {
-        Output { name: name.to_string(), poly, sqrt: true }
+        Output {
+            name: name.to_string(),
+            poly,
+            sqrt: true,
+        }
     }
 }
 
@@ -48,9 +56,16 @@ const MAX_ORDER_SEARCH: usize = 5;
 /// be `pi` or an input. The Horner variable order is the one with the fewest operations over all
 /// orders (for up to 5 variables), else the map order.
 pub fn compile(outputs: &[Output], inputs: &[&str]) -> Result<Tape> {
-    let vars = outputs.iter().fold(VarMap::new(inputs), |m, o| m.union(o.poly.vars()));
-    let polys: Vec<Poly> = outputs.iter().map(|o| o.poly.with_vars(&vars)).collect::<std::result::Result<_, _>>()?;
-    let used: Vec<usize> = (0..vars.len()).filter(|&v| polys.iter().any(|p| p.degree(v) > 0)).collect();
+    let vars = outputs
+        .iter()
+        .fold(VarMap::new(inputs), |m, o| m.union(o.poly.vars()));
+    let polys: Vec<Poly> = outputs
+        .iter()
+        .map(|o| o.poly.with_vars(&vars))
+        .collect::<std::result::Result<_, _>>()?;
+    let used: Vec<usize> = (0..vars.len())
+        .filter(|&v| polys.iter().any(|p| p.degree(v) > 0))
+        .collect();
     let mut slots = Vec::with_capacity(vars.len());
     for name in vars.names() {
         slots.push(if name == "pi" {
@@ -63,7 +78,11 @@ pub fn compile(outputs: &[Output], inputs: &[&str]) -> Result<Tape> {
         });
     }
     let binding = Binding { slots };
-    let orders = if used.len() <= MAX_ORDER_SEARCH { permutations(&used) } else { vec![used.clone()] };
+    let orders = if used.len() <= MAX_ORDER_SEARCH {
+        permutations(&used)
+    } else {
+        vec![used.clone()]
+    };
     let build = |order: &[usize]| {
         let mut b = TapeBuilder::default();
         if vars.index_of("pi").is_some() {
@@ -75,7 +94,11 @@ pub fn compile(outputs: &[Output], inputs: &[&str]) -> Result<Tape> {
             .map(|(p, o)| {
                 let s = emit(&mut b, p, order, &binding)
                     .unwrap_or_else(|| b.constant(Constant::Rational(BigRational::zero())));
-                if o.sqrt { b.push(Instr::Sqrt(s)) } else { s }
+                if o.sqrt {
+                    b.push(Instr::Sqrt(s))
+                } else {
+                    s
+                }
             })
             .collect();
         b.finish(inputs.iter().map(|s| s.to_string()).collect(), result)

@@ -84,10 +84,31 @@ impl OpCount {
 }
 
 impl Tape {
-    /// Operation counts.
+    /// For each instruction, whether it depends on constants only (e.g. powers of pi); those are
+    /// folded once when an evaluator is built.
+    pub fn constant_instructions(&self) -> Vec<bool> {
+        let mut constant = vec![false; self.instrs.len()];
+        let is_constant = |s: Slot, constant: &[bool]| match s {
+            Slot::Input(_) => false,
+            Slot::Constant(_) => true,
+            Slot::Temp(t) => constant[t],
+        };
+        for (k, i) in self.instrs.iter().enumerate() {
+            constant[k] = match *i {
+                Instr::Add(a, b) | Instr::Sub(a, b) | Instr::Mul(a, b) => {
+                    is_constant(a, &constant) && is_constant(b, &constant)
+                }
+                Instr::Sqrt(a) => is_constant(a, &constant),
+            };
+        }
+        constant
+    }
+
+    /// Operation counts per evaluation (constant subexpressions are folded, so not counted).
     pub fn count_ops(&self) -> OpCount {
         let mut c = OpCount::default();
-        for i in &self.instrs {
+        let constant = self.constant_instructions();
+        for i in self.instrs.iter().zip(&constant).filter(|(_, &k)| !k).map(|(i, _)| i) {
             match i {
                 Instr::Add(..) | Instr::Sub(..) => c.adds += 1,
                 Instr::Mul(..) => c.muls += 1,
@@ -106,7 +127,9 @@ impl Tape {
                 if !needed[t] {
                     needed[t] = true;
                     match self.instrs[t] {
-                        Instr::Add(a, b) | Instr::Sub(a, b) | Instr::Mul(a, b) => stack.extend([a, b]),
+                        Instr::Add(a, b) | Instr::Sub(a, b) | Instr::Mul(a, b) => {
+                            stack.extend([a, b])
+                        }
                         Instr::Sqrt(a) => stack.push(a),
                     }
                 }
@@ -166,7 +189,11 @@ impl TapeBuilder {
         }
         let half = self.power(base, k / 2);
         let square = self.push(Instr::Mul(half, half));
-        let result = if k % 2 == 1 { self.push(Instr::Mul(square, base)) } else { square };
+        let result = if k % 2 == 1 {
+            self.push(Instr::Mul(square, base))
+        } else {
+            square
+        };
         self.powers.insert((base, k), result);
         result
     }
