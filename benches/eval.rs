@@ -25,7 +25,11 @@ fn delta3_by_hand(p1: f64, p2: f64, r_t: f64) -> f64 {
 
 fn eval_delta3(c: &mut Criterion) {
     let delta3 = TwoModeFlutter::derive().expect("derivation").minors[2].clone();
-    let tape = compile(&[Output::poly("hurwitz_delta3", delta3.clone())], &["p1", "p2", "R_T"]).expect("compile");
+    let tape = compile(
+        &[Output::poly("hurwitz_delta3", delta3.clone())],
+        &["p1", "p2", "R_T"],
+    )
+    .expect("compile");
     let mut group = c.benchmark_group("eval_delta3");
     let point = [234.99, 1.25624, 7.0761];
     let mut single = Evaluator::new(&tape);
@@ -51,10 +55,22 @@ fn eval_delta3(c: &mut Criterion) {
         })
     });
     group.bench_function("generated_rust", |b| {
-        b.iter(|| panel_2mode::hurwitz_delta3(black_box(point[0]), black_box(point[1]), black_box(point[2])))
+        b.iter(|| {
+            panel_2mode::hurwitz_delta3(
+                black_box(point[0]),
+                black_box(point[1]),
+                black_box(point[2]),
+            )
+        })
     });
     group.bench_function("hand_written", |b| {
-        b.iter(|| delta3_by_hand(black_box(point[0]), black_box(point[1]), black_box(point[2])))
+        b.iter(|| {
+            delta3_by_hand(
+                black_box(point[0]),
+                black_box(point[1]),
+                black_box(point[2]),
+            )
+        })
     });
     let exact_point: Vec<BigRational> = delta3
         .vars()
@@ -70,7 +86,9 @@ fn eval_delta3(c: &mut Criterion) {
             BigRational::from_float(x).expect("finite")
         })
         .collect();
-    group.bench_function("exact_rational", |b| b.iter(|| delta3.eval_exact(black_box(&exact_point)).expect("value")));
+    group.bench_function("exact_rational", |b| {
+        b.iter(|| delta3.eval_exact(black_box(&exact_point)).expect("value"))
+    });
     group.finish();
 }
 

@@ -7,9 +7,9 @@ use nalgebra::{Complex, DMatrix, Matrix4};
 
 use crate::bialternate::bialternate_determinant;
 use crate::compile::{compile, Evaluator, Output};
-use crate::generated::panel_2mode;
 use crate::eigen::{numeric_matrix, PanelPoint};
 use crate::error::{Error, Result};
+use crate::generated::panel_2mode;
 use crate::roots::{bisect, bracket_by_doubling, bracket_by_doubling_from, bracket_by_scan, brent};
 
 /// How the flutter point is found.
@@ -93,7 +93,9 @@ impl LinearJacobian {
     /// `A(p1)` as a dynamic matrix.
     pub fn at(&self, p1: f64) -> DMatrix<f64> {
         match self {
-            LinearJacobian::Four { a0, b } => DMatrix::from_iterator(4, 4, (a0 + b * p1).iter().copied()),
+            LinearJacobian::Four { a0, b } => {
+                DMatrix::from_iterator(4, 4, (a0 + b * p1).iter().copied())
+            }
             LinearJacobian::Dynamic { a0, b } => a0 + b * p1,
         }
     }
@@ -101,14 +103,25 @@ impl LinearJacobian {
     /// The eigenvalues at `p1`.
     pub fn eigenvalues(&self, p1: f64) -> Vec<Complex<f64>> {
         match self {
-            LinearJacobian::Four { a0, b } => (a0 + b * p1).complex_eigenvalues().iter().copied().collect(),
-            LinearJacobian::Dynamic { a0, b } => (a0 + b * p1).complex_eigenvalues().iter().copied().collect(),
+            LinearJacobian::Four { a0, b } => (a0 + b * p1)
+                .complex_eigenvalues()
+                .iter()
+                .copied()
+                .collect(),
+            LinearJacobian::Dynamic { a0, b } => (a0 + b * p1)
+                .complex_eigenvalues()
+                .iter()
+                .copied()
+                .collect(),
         }
     }
 
     /// The largest real part of the eigenvalues at `p1`.
     pub fn abscissa(&self, p1: f64) -> f64 {
-        self.eigenvalues(p1).iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max)
+        self.eigenvalues(p1)
+            .iter()
+            .map(|z| z.re)
+            .fold(f64::NEG_INFINITY, f64::max)
     }
 
     /// The imaginary part of the eigenvalue closest to the imaginary axis (upper half plane).
@@ -165,7 +178,9 @@ impl ClosedFormSolver {
         let p1_cr = panel_2mode::flutter_p1_cr(0.0, p2, r_t);
         let omega = panel_2mode::flutter_omega(0.0, p2, r_t);
         if !p1_cr.is_finite() || !omega.is_finite() {
-            return Err(Error::NoFlutter(format!("the closed form has no real value at p2 = {p2}, R_T = {r_t}")));
+            return Err(Error::NoFlutter(format!(
+                "the closed form has no real value at p2 = {p2}, R_T = {r_t}"
+            )));
         }
         Ok(FlutterPoint { p1_cr, omega })
     }
@@ -202,7 +217,11 @@ impl HurwitzSolver {
         outputs.extend((1..n - 1).map(|k| Output::poly(&format!("delta{k}"), d[k - 1].clone())));
         let conditions = Evaluator::new(&compile(&outputs, &inputs)?);
         let parts = d[n - 2].coefficients_in_var("p1");
-        let even = parts.iter().skip(1).step_by(2).all(hopf_poly::Poly::is_zero);
+        let even = parts
+            .iter()
+            .skip(1)
+            .step_by(2)
+            .all(hopf_poly::Poly::is_zero);
         let by_power: Vec<Output> = parts
             .iter()
             .enumerate()
@@ -223,20 +242,26 @@ impl HurwitzSolver {
     /// `Delta_(n-1)` at `p1` from the coefficients of the current `(p2, R_T)`.
     fn delta(&self, p1: f64) -> f64 {
         let y = if self.even { p1 * p1 } else { p1 };
-        self.coefficient_values.iter().rev().fold(0.0, |acc, c| acc * y + c)
+        self.coefficient_values
+            .iter()
+            .rev()
+            .fold(0.0, |acc, c| acc * y + c)
     }
 
     /// The flutter point at `p2`, `R_T`: the smallest `p1 > 0` with `Delta_(n-1) = 0` where
     /// Theorem 2's other conditions hold (a neutral saddle, with some `a_i <= 0`, is not taken).
     /// Roots are bracketed by doubling p1 from 1, as `eigen_brent` does, and refined by Brent.
     pub fn solve(&mut self, p2: f64, r_t: f64) -> Result<FlutterPoint> {
-        self.coefficients.evaluate(&[0.0, p2, r_t], &mut self.coefficient_values);
+        self.coefficients
+            .evaluate(&[0.0, p2, r_t], &mut self.coefficient_values);
         let mut from = 0.0;
         loop {
             let start = self.delta(from).signum();
-            let bracket = bracket_by_doubling_from(from, |p1| Ok(self.delta(p1).signum() == start))?;
+            let bracket =
+                bracket_by_doubling_from(from, |p1| Ok(self.delta(p1).signum() == start))?;
             let p1_cr = brent(|p1| Ok(self.delta(p1)), bracket.lo, bracket.hi, TOLERANCE)?;
-            self.conditions.evaluate(&[p1_cr, p2, r_t], &mut self.values);
+            self.conditions
+                .evaluate(&[p1_cr, p2, r_t], &mut self.values);
             let (n, v) = (self.n, &self.values);
             if theorem2_holds(&v[1..=n], &v[n + 1..]) {
                 // Theorem 3: omega^2 = Delta_(n-3) / Delta_(n-2) * a_n, Delta_0 = Delta_(-1) = 1.
@@ -268,7 +293,7 @@ pub enum FlutterSolver {
     /// The compiled closed form (N = 2).
     ClosedForm(ClosedFormSolver),
     /// The compiled Hurwitz minors.
-    Hurwitz(HurwitzSolver),
+    Hurwitz(Box<HurwitzSolver>),
     /// An eigenvalue or bialternate baseline on the numeric Jacobian.
     Numeric {
         /// The exact Jacobian, evaluated at each point.
@@ -290,7 +315,7 @@ impl FlutterSolver {
                 })
             }
             Method::ClosedForm => FlutterSolver::ClosedForm(ClosedFormSolver),
-            Method::Hurwitz => FlutterSolver::Hurwitz(HurwitzSolver::new(modes)?),
+            Method::Hurwitz => FlutterSolver::Hurwitz(Box::new(HurwitzSolver::new(modes)?)),
             _ => FlutterSolver::Numeric {
                 jacobian: PanelModel::new(modes)?.jacobian(),
                 method,

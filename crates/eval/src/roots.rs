@@ -22,7 +22,10 @@ pub fn bracket_by_doubling(inside: impl FnMut(f64) -> Result<bool>) -> Result<Br
 }
 
 /// Like `bracket_by_doubling`, starting at `from` (`from` first, then `max(1, 2 from)`, doubling).
-pub fn bracket_by_doubling_from(from: f64, mut inside: impl FnMut(f64) -> Result<bool>) -> Result<Bracket> {
+pub fn bracket_by_doubling_from(
+    from: f64,
+    mut inside: impl FnMut(f64) -> Result<bool>,
+) -> Result<Bracket> {
     let mut last_inside = if inside(from)? { Some(from) } else { None };
     let mut x = (2.0 * from).max(1.0);
     while x <= MAX_P1 {

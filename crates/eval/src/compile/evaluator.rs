@@ -243,17 +243,30 @@ impl Evaluator {
         while start < m {
             let width = LANES.min(m - start);
             for i in 0..self.n_inputs {
-                self.lanes[i * LANES..i * LANES + width].copy_from_slice(&inputs[i * m + start..i * m + start + width]);
+                self.lanes[i * LANES..i * LANES + width]
+                    .copy_from_slice(&inputs[i * m + start..i * m + start + width]);
             }
             for s in &self.steps {
                 let dst = s.dst as usize * LANES;
                 // Operands always precede the destination, so split there.
                 let (lo, hi) = self.lanes.split_at_mut(dst);
                 let d: &mut [f64; LANES] = (&mut hi[..LANES]).try_into().expect("lane block");
-                let lane = |k: u32| -> &[f64; LANES] { (&lo[k as usize * LANES..][..LANES]).try_into().expect("lane block") };
+                let lane = |k: u32| -> &[f64; LANES] {
+                    (&lo[k as usize * LANES..][..LANES])
+                        .try_into()
+                        .expect("lane block")
+                };
                 let scalar = |k: u32| lo[k as usize * LANES];
-                let x = if s.a_constant { Operand::Scalar(scalar(s.a)) } else { Operand::Lane(lane(s.a)) };
-                let y = if s.b_constant { Operand::Scalar(scalar(s.b)) } else { Operand::Lane(lane(s.b)) };
+                let x = if s.a_constant {
+                    Operand::Scalar(scalar(s.a))
+                } else {
+                    Operand::Lane(lane(s.a))
+                };
+                let y = if s.b_constant {
+                    Operand::Scalar(scalar(s.b))
+                } else {
+                    Operand::Lane(lane(s.b))
+                };
                 match s.op {
                     Op::Add => lanes_apply(d, x, y, |a, b| a + b),
                     Op::Sub => lanes_apply(d, x, y, |a, b| a - b),
@@ -263,7 +276,8 @@ impl Evaluator {
             }
             for (k, &s) in self.outputs.iter().enumerate() {
                 let s = s as usize * LANES;
-                out[k * m + start..k * m + start + width].copy_from_slice(&self.lanes[s..s + width]);
+                out[k * m + start..k * m + start + width]
+                    .copy_from_slice(&self.lanes[s..s + width]);
             }
             start += width;
         }

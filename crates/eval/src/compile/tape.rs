@@ -108,7 +108,13 @@ impl Tape {
     pub fn count_ops(&self) -> OpCount {
         let mut c = OpCount::default();
         let constant = self.constant_instructions();
-        for i in self.instrs.iter().zip(&constant).filter(|(_, &k)| !k).map(|(i, _)| i) {
+        for i in self
+            .instrs
+            .iter()
+            .zip(&constant)
+            .filter(|(_, &k)| !k)
+            .map(|(i, _)| i)
+        {
             match i {
                 Instr::Add(..) | Instr::Sub(..) => c.adds += 1,
                 Instr::Mul(..) => c.muls += 1,
