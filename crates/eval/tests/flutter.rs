@@ -14,35 +14,41 @@ fn rel(a: f64, b: f64) -> f64 {
     ((a - b) / b).abs()
 }
 
+/// Every method against eigen-Brent at one point, to 1e-9 relative in p1_cr and omega.
+fn assert_methods_agree(modes: usize, p2: f64, r_t: f64) {
+    let model = PanelModel::new(modes).unwrap();
+    let j = LinearJacobian::new(&model.jacobian(), p2, r_t).unwrap();
+    let brent = eigen_brent(&j).unwrap();
+    let hurwitz = HurwitzSolver::new(modes).unwrap().solve(p2, r_t).unwrap();
+    let mut others = vec![
+        ("scan", eigen_scan(&j).unwrap()),
+        ("bialternate", bialternate(&j).unwrap()),
+        ("hurwitz", hurwitz),
+    ];
+    if modes == 2 {
+        others.push(("closed form", ClosedFormSolver.solve(p2, r_t).unwrap()));
+    }
+    for (name, point) in others {
+        assert!(
+            rel(point.p1_cr, brent.p1_cr) < 1e-9,
+            "N={modes} {name}: {} vs {}",
+            point.p1_cr,
+            brent.p1_cr
+        );
+        assert!(
+            rel(point.omega, brent.omega) < 1e-9,
+            "N={modes} {name} omega: {} vs {}",
+            point.omega,
+            brent.omega
+        );
+    }
+}
+
 #[test]
 fn all_methods_agree_for_two_to_five_modes() {
     for (p2, r_t) in [(1.25624, 7.0761), (0.1, 0.0), (3.0, -5.0)] {
-        let reference = ClosedFormSolver.solve(p2, r_t).unwrap();
         for modes in 2..=5 {
-            let model = PanelModel::new(modes).unwrap();
-            let j = LinearJacobian::new(&model.jacobian(), p2, r_t).unwrap();
-            let brent = eigen_brent(&j).unwrap();
-            let scan = eigen_scan(&j).unwrap();
-            let bi = bialternate(&j).unwrap();
-            let hurwitz = HurwitzSolver::new(modes).unwrap().solve(p2, r_t).unwrap();
-            for (name, point) in [("scan", scan), ("bialternate", bi), ("hurwitz", hurwitz)] {
-                assert!(
-                    rel(point.p1_cr, brent.p1_cr) < 1e-9,
-                    "N={modes} {name}: {} vs {}",
-                    point.p1_cr,
-                    brent.p1_cr
-                );
-                assert!(
-                    rel(point.omega, brent.omega) < 1e-9,
-                    "N={modes} {name} omega: {} vs {}",
-                    point.omega,
-                    brent.omega
-                );
-            }
-            if modes == 2 {
-                assert!(rel(reference.p1_cr, brent.p1_cr) < 1e-9);
-                assert!(rel(reference.omega, brent.omega) < 1e-9);
-            }
+            assert_methods_agree(modes, p2, r_t);
         }
     }
 }
@@ -50,29 +56,7 @@ fn all_methods_agree_for_two_to_five_modes() {
 /// Six modes: the 12x12 derivation is the expensive part, so one parameter point.
 #[test]
 fn all_methods_agree_for_six_modes() {
-    let (p2, r_t) = (1.25624, 7.0761);
-    let model = PanelModel::new(6).unwrap();
-    let j = LinearJacobian::new(&model.jacobian(), p2, r_t).unwrap();
-    let brent = eigen_brent(&j).unwrap();
-    let hurwitz = HurwitzSolver::new(6).unwrap().solve(p2, r_t).unwrap();
-    for (name, point) in [
-        ("scan", eigen_scan(&j).unwrap()),
-        ("bialternate", bialternate(&j).unwrap()),
-        ("hurwitz", hurwitz),
-    ] {
-        assert!(
-            rel(point.p1_cr, brent.p1_cr) < 1e-9,
-            "{name}: {} vs {}",
-            point.p1_cr,
-            brent.p1_cr
-        );
-        assert!(
-            rel(point.omega, brent.omega) < 1e-9,
-            "{name} omega: {} vs {}",
-            point.omega,
-            brent.omega
-        );
-    }
+    assert_methods_agree(6, 1.25624, 7.0761);
 }
 
 #[test]
