@@ -1,26 +1,28 @@
 //! Criterion bench `derive_hurwitz`: the exact characteristic polynomial plus every Hurwitz minor
-//! of the N-mode panel Jacobian, N = 2..5.
+//! of the N-mode panel Jacobian, by the fast multi-modular route (N = 2..6) and by the simple
+//! Bareiss route it is checked against (N = 2..5).
 
 use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
-use hopf_derive::{characteristic_coefficients, hurwitz_minors, PanelModel};
+use hopf_derive::{derive_panel, Algorithm};
 
 fn derive_hurwitz(c: &mut Criterion) {
     let mut group = c.benchmark_group("derive_hurwitz");
-    for modes in 2..=5usize {
-        let jacobian = PanelModel::new(modes).expect("model").jacobian();
-        if modes >= 4 {
-            group.sample_size(10);
-            group.measurement_time(Duration::from_secs(if modes == 5 { 12 } else { 4 }));
+    for (name, algorithm, largest) in [
+        ("modular", Algorithm::Modular, 6),
+        ("bareiss", Algorithm::Bareiss, 5),
+    ] {
+        for modes in 2..=largest {
+            if modes >= 4 {
+                group.sample_size(10);
+                group.measurement_time(Duration::from_secs(if modes >= 5 { 15 } else { 4 }));
+            }
+            group.bench_with_input(BenchmarkId::new(name, modes), &modes, |b, &n| {
+                b.iter(|| derive_panel(black_box(n), algorithm).expect("derivation"))
+            });
         }
-        group.bench_with_input(BenchmarkId::from_parameter(modes), &jacobian, |b, a| {
-            b.iter(|| {
-                let coefficients = characteristic_coefficients(black_box(a)).expect("charpoly");
-                hurwitz_minors(&coefficients).expect("minors")
-            })
-        });
     }
     group.finish();
 }

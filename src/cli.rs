@@ -77,6 +77,15 @@ pub struct HurwitzArgs {
     pub format: SymbolicFormat,
 }
 
+/// How `derive` computes the minors.
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum AlgorithmArg {
+    /// pi removed by weighted homogeneity, multi-modular evaluation-interpolation (fast).
+    Modular,
+    /// One fraction-free Bareiss pass over Q[pi, p1, p2, R_T] (the simple oracle).
+    Bareiss,
+}
+
 #[derive(Args, Debug)]
 pub struct DeriveArgs {
     /// Number of Galerkin modes N (the Jacobian is 2N x 2N).
@@ -85,6 +94,12 @@ pub struct DeriveArgs {
     /// Output format.
     #[arg(long, value_enum, default_value = "text")]
     pub format: SymbolicFormat,
+    /// Algorithm for the Hurwitz minors.
+    #[arg(long, value_enum, default_value = "modular")]
+    pub algorithm: AlgorithmArg,
+    /// Print a per-stage timing table on stderr.
+    #[arg(long)]
+    pub time: bool,
 }
 
 /// Flutter-point methods.

@@ -97,7 +97,7 @@ fn bad_values_are_refused() {
     let run = hopf(&[
         "flutter", "--modes", "9", "--p2", "1", "--rt", "0", "--method", "hurwitz",
     ]);
-    assert_input_error(&run, "supported up to 6 modes");
+    assert_input_error(&run, "supported up to 8 modes");
 }
 
 #[test]

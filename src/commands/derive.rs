@@ -1,25 +1,52 @@
 //! `hopf derive --modes N`: the exact characteristic polynomial and Hurwitz minors of the N-mode panel.
 
-use hopf_derive::{analyse, PanelModel};
+use std::time::Instant;
+
+use hopf_derive::{
+    derive_panel, hopf_conditions, hopf_frequency_squared, Algorithm, HurwitzAnalysis,
+    PANEL_PARAMETERS,
+};
 
 use super::symbolic_report::render;
-use crate::cli::DeriveArgs;
+use crate::cli::{AlgorithmArg, DeriveArgs};
 use crate::failure::{Failure, Outcome};
 
-/// Builds the N-mode model and reports its Hurwitz analysis.
+/// Derives, reports, and (with `--time`) prints the stage timings on stderr.
 pub fn run(args: &DeriveArgs) -> Outcome {
-    let model = PanelModel::new(args.modes as usize).map_err(Failure::input)?;
-    let jacobian = model.jacobian();
-    let analysis = analyse(&jacobian).map_err(Failure::input)?;
+    let algorithm = match args.algorithm {
+        AlgorithmArg::Modular => Algorithm::Modular,
+        AlgorithmArg::Bareiss => Algorithm::Bareiss,
+    };
+    let derivation = derive_panel(args.modes as usize, algorithm).map_err(Failure::input)?;
+    let conditions = hopf_conditions(&derivation.coefficients, &derivation.minors);
+    let omega_squared = hopf_frequency_squared(&derivation.coefficients, &derivation.minors).ok();
+    let analysis = HurwitzAnalysis {
+        coefficients: derivation.coefficients,
+        minors: derivation.minors,
+        conditions,
+        omega_squared,
+    };
     let title = format!(
         "Hurwitz analysis of the {0}-mode panel Jacobian ({1}x{1}, Galerkin modes sin(i*pi*x))",
         args.modes,
         2 * args.modes
     );
-    Ok(render(
-        &analysis,
-        jacobian.vars().names(),
-        &title,
-        args.format,
-    ))
+    let variables: Vec<String> = PANEL_PARAMETERS.iter().map(|s| s.to_string()).collect();
+    let started = Instant::now();
+    let text = render(&analysis, &variables, &title, args.format);
+    if args.time {
+        let mut table = String::from(
+            "stage                                                              seconds\n",
+        );
+        for (stage, took) in &derivation.stages {
+            table += &format!("{stage:<66} {:>9.4}\n", took.as_secs_f64());
+        }
+        table += &format!(
+            "{:<66} {:>9.4}\n",
+            "printing the report",
+            started.elapsed().as_secs_f64()
+        );
+        eprint!("{table}");
+    }
+    Ok(text)
 }

@@ -11,8 +11,8 @@ use crate::cli::{FlutterArgs, MethodArg, PointFormat};
 use crate::failure::{Failure, Outcome};
 use crate::range::parse_values;
 
-/// Most modes the Hurwitz method derives symbolically (N = 6 takes about 20 s).
-const MAX_HURWITZ_MODES: u32 = 6;
+/// Most modes the Hurwitz method derives symbolically (N = 7 takes about 9 s, N = 8 about a minute).
+const MAX_HURWITZ_MODES: u32 = 8;
 
 fn method(m: MethodArg) -> Method {
     match m {
@@ -50,7 +50,7 @@ pub fn run(args: &FlutterArgs) -> Outcome {
     if m == Method::Hurwitz && args.modes > MAX_HURWITZ_MODES {
         return Err(Failure::input(format!(
             "--modes {} with --method hurwitz: the symbolic derivation is supported up to {MAX_HURWITZ_MODES} modes \
-             here (6 modes take about 20 s); use --method eigen-brent for more",
+             here; use --method eigen-brent for more",
             args.modes
         )));
     }

@@ -9,7 +9,9 @@ mod check;
 mod closed_form;
 mod error;
 mod hurwitz;
+mod modular_minors;
 mod panel;
+mod panel_derivation;
 pub mod paper;
 mod reduce;
 mod trig;
@@ -22,6 +24,8 @@ pub use hurwitz::{
     analyse, hopf_conditions, hopf_frequency_squared, hurwitz_matrix, hurwitz_minors, Condition,
     HurwitzAnalysis, Relation,
 };
+pub use modular_minors::{hurwitz_minors_modular, MAX_GRID_POINTS};
 pub use panel::{PanelModel, PANEL_PARAMETERS};
+pub use panel_derivation::{derive_panel, Algorithm, PanelDerivation};
 pub use reduce::{real_and_imaginary, reduce, vanishes, SquareRule};
 pub use trig::{integral_of_product, ModeDerivative};

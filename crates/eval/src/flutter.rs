@@ -1,7 +1,7 @@
 //! Flutter solvers for the N-mode panel at given `p2`, `R_T`: the closed form (N = 2), the
 //! algebraic criterion on compiled Hurwitz minors, and the eigenvalue and bialternate baselines.
 
-use hopf_derive::{characteristic_coefficients, hurwitz_minors, PanelModel};
+use hopf_derive::{derive_panel, Algorithm, PanelModel};
 use hopf_poly::PolyMatrix;
 use nalgebra::{Complex, DMatrix, Matrix4};
 
@@ -200,12 +200,11 @@ pub struct HurwitzSolver {
 }
 
 impl HurwitzSolver {
-    /// Derives the characteristic polynomial and minors of the N-mode Jacobian and compiles them.
+    /// Derives the characteristic polynomial and minors of the N-mode Jacobian (the fast
+    /// multi-modular route) and compiles them.
     pub fn new(modes: usize) -> Result<HurwitzSolver> {
-        let jacobian = PanelModel::new(modes)?.jacobian();
-        let a = characteristic_coefficients(&jacobian)?;
-        let d = hurwitz_minors(&a)?;
-        HurwitzSolver::from_polynomials(&a, &d)
+        let d = derive_panel(modes, Algorithm::Modular)?;
+        HurwitzSolver::from_polynomials(&d.coefficients, &d.minors)
     }
 
     /// Compiles given coefficients `a0..an` and minors `Delta_1..Delta_n` (in `p1, p2, R_T, pi`).

@@ -1,7 +1,7 @@
 //! The panel's formulas as compiled outputs, named as generated code names them:
 //! `charpoly_a{k}`, `hurwitz_delta{k}`, and for two modes `flutter_p1_cr`, `flutter_omega`.
 
-use hopf_derive::{characteristic_coefficients, hurwitz_minors, PanelModel, TwoModeFlutter};
+use hopf_derive::{derive_panel, Algorithm, TwoModeFlutter};
 
 use crate::compile::codegen::{generate, Language};
 use crate::compile::{compile, Output, Tape};
@@ -39,18 +39,21 @@ pub fn panel_formulas(modes: usize, which: Formulas) -> Result<Vec<Output>> {
         which,
         Formulas::Charpoly | Formulas::Hurwitz | Formulas::All
     ) {
-        let a = characteristic_coefficients(&PanelModel::new(modes)?.jacobian())?;
+        let derived = derive_panel(modes, Algorithm::Modular)?;
         if which != Formulas::Hurwitz {
             out.extend(
-                a.iter()
+                derived
+                    .coefficients
+                    .iter()
                     .enumerate()
                     .map(|(k, p)| Output::poly(&format!("charpoly_a{k}"), p.clone())),
             );
         }
         if which != Formulas::Charpoly {
-            let d = hurwitz_minors(&a)?;
             out.extend(
-                d.iter()
+                derived
+                    .minors
+                    .iter()
                     .enumerate()
                     .map(|(k, p)| Output::poly(&format!("hurwitz_delta{}", k + 1), p.clone())),
             );

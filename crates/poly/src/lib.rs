@@ -20,6 +20,7 @@ mod error;
 mod laplace;
 mod matrix;
 mod matrix_text;
+pub mod modular;
 mod mul;
 mod pack;
 mod parse;

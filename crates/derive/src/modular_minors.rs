@@ -1,0 +1,622 @@
+//! Hurwitz minors by multi-modular evaluation and interpolation: for each word-sized prime, the
+//! Hurwitz matrix is evaluated on a grid of integer points, its leading principal minors come
+//! from Gaussian elimination modulo the prime, and each minor is interpolated densely; the
+//! primes are combined by the Chinese remainder theorem until every coefficient is settled.
+//! Variables that occur only with even exponents are replaced by their squares first.
+//! The Bareiss pass (`hurwitz_minors`) is the oracle this is tested against.
+
+use hopf_poly::modular::{interpolate_grid, primes, Crt, CrtBasis, Prime};
+use hopf_poly::{BigInt, BigRational, Poly, VarMap};
+use num_traits::{One, Zero};
+
+use crate::error::{Error, Result};
+
+/// Largest evaluation grid (points) before the method declines.
+pub const MAX_GRID_POINTS: usize = 4_000_000;
+
+/// The characteristic coefficients prepared for modular evaluation: integer coefficients (scaled
+/// by `scale`), the variables that occur, and which of them were halved (even exponents).
+struct Prepared {
+    vars: VarMap,
+    /// For each `a_k`: terms `(integer coefficient, exponents over `used`)`.
+    terms: Vec<Vec<(BigInt, Vec<u32>)>>,
+    /// Indices (into `vars`) of the variables that occur.
+    used: Vec<usize>,
+    /// Whether each used variable occurs only with even exponents (then halved).
+    halved: Vec<bool>,
+    /// `L`: the lcm of the denominators; the Hurwitz matrix is scaled by it.
+    scale: BigInt,
+}
+
+fn prepare(coefficients: &[Poly]) -> Prepared {
+    let vars = coefficients
+        .iter()
+        .fold(VarMap::empty(), |m, a| m.union(a.vars()));
+    let aligned: Vec<Poly> = coefficients
+        .iter()
+        .map(|a| a.with_vars(&vars).expect("union"))
+        .collect();
+    let used: Vec<usize> = (0..vars.len())
+        .filter(|&v| aligned.iter().any(|a| a.degree(v) > 0))
+        .collect();
+    let halved: Vec<bool> = used
+        .iter()
+        .map(|&v| {
+            aligned
+                .iter()
+                .all(|a| a.terms().all(|(_, e)| e[v] % 2 == 0))
+        })
+        .collect();
+    let scale = aligned
+        .iter()
+        .flat_map(|a| a.coefficients().iter())
+        .fold(BigInt::one(), |l, c| {
+            num_integer::Integer::lcm(&l, c.denom())
+        });
+    let terms = aligned
+        .iter()
+        .map(|a| {
+            a.terms()
+                .map(|(c, e)| {
+                    let n = (c * BigRational::from_integer(scale.clone())).to_integer();
+                    let ex = used
+                        .iter()
+                        .zip(&halved)
+                        .map(|(&v, &h)| {
+                            if h {
+                                u32::from(e[v]) / 2
+                            } else {
+                                u32::from(e[v])
+                            }
+                        })
+                        .collect();
+                    (n, ex)
+                })
+                .collect()
+        })
+        .collect();
+    Prepared {
+        vars,
+        terms,
+        used,
+        halved,
+        scale,
+    }
+}
+
+/// `a_k` reduced modulo one prime.
+struct Reduced {
+    terms: Vec<Vec<(u64, Vec<u32>)>>,
+    p: Prime,
+}
+
+impl Reduced {
+    fn new(prep: &Prepared, p: Prime) -> Reduced {
+        let terms = prep
+            .terms
+            .iter()
+            .map(|a| a.iter().map(|(c, e)| (p.reduce(c), e.clone())).collect())
+            .collect();
+        Reduced { terms, p }
+    }
+
+    /// `L a_k` at a point, given tables `powers[v][e] = x_v^e`.
+    fn coefficients_at(&self, powers: &[Vec<u64>], out: &mut [u64]) {
+        let p = self.p;
+        for (o, a) in out.iter_mut().zip(&self.terms) {
+            let mut sum = 0u64;
+            for (c, e) in a {
+                let mut t = *c;
+                for (v, &k) in e.iter().enumerate() {
+                    if k > 0 {
+                        t = p.mul(t, powers[v][k as usize]);
+                    }
+                }
+                sum = p.add(sum, t);
+            }
+            *o = sum;
+        }
+    }
+
+    /// The leading principal minors `D_1 .. D_(n-1)` of the Hurwitz matrix of `coefficients`.
+    ///
+    /// Division-free elimination: row `i` becomes `pivot_k row_i - m_ik row_k`, which multiplies
+    /// every leading minor containing row `i` by `pivot_k`; so `D_m = (u_1 .. u_m) / (s_1 .. s_m)`
+    /// with `u` the diagonal and `s_i` the product of the factors row `i` received. All the
+    /// denominators are inverted at once (one modular inverse per point).
+    fn minors(&self, coefficients: &[u64], scratch: &mut Vec<u64>, out: &mut [u64]) {
+        let n = coefficients.len() - 1;
+        let p = self.p;
+        fill_hurwitz(coefficients, n, scratch);
+        // Work in Montgomery form: one reduction per product.
+        for x in scratch.iter_mut() {
+            *x = p.to_montgomery(*x);
+        }
+        let one = p.to_montgomery(1);
+        let mut factor = vec![one; n];
+        for k in 0..n - 1 {
+            let pivot = scratch[k * n + k];
+            if pivot == 0 {
+                leading_minors_by_pivoting(coefficients, n, p, 0, out);
+                return;
+            }
+            for i in k + 1..n {
+                let m = scratch[i * n + k];
+                if m == 0 {
+                    continue;
+                }
+                factor[i] = p.mul_montgomery(factor[i], pivot);
+                let (top, bottom) = scratch.split_at_mut(i * n);
+                let row_k = &top[k * n + k + 1..k * n + n];
+                for (x, &y) in bottom[k + 1..n].iter_mut().zip(row_k) {
+                    *x = p.sub(p.mul_montgomery(pivot, *x), p.mul_montgomery(m, y));
+                }
+                scratch[i * n + k] = 0;
+            }
+        }
+        // Numerators and denominators of D_1 .. D_(n-1), then one inversion for all (prefix
+        // products of the denominators: D_m's denominator is their m-th prefix product).
+        for f in factor.iter_mut() {
+            *f = p.from_montgomery(*f);
+        }
+        let (mut numerator, mut denominator) = (1u64, 1u64);
+        for m in 0..n - 1 {
+            numerator = p.mul(numerator, p.from_montgomery(scratch[m * n + m]));
+            denominator = p.mul(denominator, factor[m]);
+            out[m] = numerator;
+            scratch[m] = denominator; // the first row is no longer needed
+        }
+        // `inverse` runs through (s_1 .. s_m)^-1 for m = n-1 down to 1.
+        let mut inverse = p
+            .inverse(scratch[n - 2])
+            .expect("non-zero pivots give non-zero factors");
+        for m in (0..n - 1).rev() {
+            out[m] = p.mul(out[m], inverse);
+            inverse = p.mul(inverse, factor[m]);
+        }
+    }
+}
+
+/// `H[r][c] = a_{2(r+1)-(c+1)}` (0-based), row-major into `m`.
+fn fill_hurwitz(a: &[u64], n: usize, m: &mut Vec<u64>) {
+    m.clear();
+    m.resize(n * n, 0);
+    for r in 0..n {
+        for c in 0..n {
+            let k = 2 * (r as isize + 1) - (c as isize + 1);
+            if (0..=n as isize).contains(&k) {
+                m[r * n + c] = a[k as usize];
+            }
+        }
+    }
+}
+
+/// Leading minors from `first` on, each by its own elimination with row exchanges.
+fn leading_minors_by_pivoting(a: &[u64], n: usize, p: Prime, first: usize, out: &mut [u64]) {
+    let mut h = Vec::new();
+    fill_hurwitz(a, n, &mut h);
+    for size in first + 1..n {
+        let mut m: Vec<u64> = (0..size * size)
+            .map(|k| h[(k / size) * n + k % size])
+            .collect();
+        out[size - 1] = determinant(&mut m, size, p);
+    }
+}
+
+/// Determinant modulo p by elimination with row exchanges.
+fn determinant(m: &mut [u64], n: usize, p: Prime) -> u64 {
+    let mut det = 1u64;
+    for k in 0..n {
+        let Some(r) = (k..n).find(|&r| m[r * n + k] != 0) else {
+            return 0;
+        };
+        if r != k {
+            for j in 0..n {
+                m.swap(r * n + j, k * n + j);
+            }
+            det = p.sub(0, det);
+        }
+        let pivot = m[k * n + k];
+        det = p.mul(det, pivot);
+        let inverse = p.inverse(pivot).expect("non-zero");
+        for i in k + 1..n {
+            let f = p.mul(m[i * n + k], inverse);
+            for j in k..n {
+                m[i * n + j] = p.sub(m[i * n + j], p.mul(f, m[k * n + j]));
+            }
+        }
+    }
+    det
+}
+
+/// Power tables `x^0 .. x^max` for one value.
+fn powers_of(x: u64, max: u32, p: Prime) -> Vec<u64> {
+    let mut t = Vec::with_capacity(max as usize + 1);
+    let mut v = 1 % p.value();
+    for _ in 0..=max {
+        t.push(v);
+        v = p.mul(v, x);
+    }
+    t
+}
+
+/// The degree of every minor in variable `axis` (of the used ones): interpolate along that axis
+/// with the other variables at pseudo-random values, twice, and keep the larger degree.
+fn probe_degrees(
+    prep: &Prepared,
+    red: &Reduced,
+    bound: usize,
+    axis: usize,
+    seed: u64,
+) -> Vec<usize> {
+    let n = prep.terms.len() - 1;
+    let k = prep.used.len();
+    let max_exp: Vec<u32> = (0..k).map(|v| max_exponent(prep, v)).collect();
+    let p = red.p;
+    let mut degrees = vec![0usize; n - 1];
+    let mut state = seed;
+    for _ in 0..2 {
+        let point: Vec<u64> = (0..k)
+            .map(|_| {
+                state = state
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
+                (state >> 1) % p.value()
+            })
+            .collect();
+        let mut values = vec![vec![0u64; bound + 1]; n - 1];
+        let (mut a, mut scratch, mut minors) = (vec![0u64; n + 1], Vec::new(), vec![0u64; n - 1]);
+        for x in 0..=bound {
+            let powers: Vec<Vec<u64>> = (0..k)
+                .map(|v| powers_of(if v == axis { x as u64 } else { point[v] }, max_exp[v], p))
+                .collect();
+            red.coefficients_at(&powers, &mut a);
+            red.minors(&a, &mut scratch, &mut minors);
+            for (line, &value) in values.iter_mut().zip(&minors) {
+                line[x] = value;
+            }
+        }
+        for m in 0..n - 1 {
+            interpolate_grid(&mut values[m], &[bound], p);
+            let d = values[m].iter().rposition(|&c| c != 0).unwrap_or(0);
+            degrees[m] = degrees[m].max(d);
+        }
+    }
+    degrees
+}
+
+fn max_exponent(prep: &Prepared, v: usize) -> u32 {
+    prep.terms
+        .iter()
+        .flatten()
+        .map(|(_, e)| e[v])
+        .max()
+        .unwrap_or(0)
+}
+
+/// An upper bound of the degree of `D_m` in variable `v`: the sum over its rows of the largest
+/// degree in the row.
+fn degree_bound(prep: &Prepared, v: usize, m: usize) -> usize {
+    let n = prep.terms.len() - 1;
+    let deg: Vec<u32> = prep
+        .terms
+        .iter()
+        .map(|a| a.iter().map(|(_, e)| e[v]).max().unwrap_or(0))
+        .collect();
+    (1..=m)
+        .map(|r| {
+            (1..=m)
+                .filter_map(|c| {
+                    let k = 2 * r as isize - c as isize;
+                    (0..=n as isize).contains(&k).then(|| deg[k as usize])
+                })
+                .max()
+                .unwrap_or(0) as usize
+        })
+        .sum()
+}
+
+/// `D_1 .. D_n` of the Hurwitz matrix of `a0 .. an` by multi-modular evaluation-interpolation;
+/// `Ok(None)` when the grid would be too large (the caller falls back to Bareiss).
+pub fn hurwitz_minors_modular(coefficients: &[Poly]) -> Result<Option<Vec<Poly>>> {
+    let n = coefficients.len() - 1;
+    if n < 2 {
+        return Ok(None);
+    }
+    let prep = prepare(coefficients);
+    let k = prep.used.len();
+    let mut prime_source = primes();
+    let first = prime_source.next().expect("primes below 2^62");
+    let red = Reduced::new(&prep, first);
+    // Exact degrees of every minor in every variable.
+    let mut degrees = vec![vec![0usize; k]; n - 1];
+    for v in 0..k {
+        let bound = degree_bound(&prep, v, n - 1);
+        let d = probe_degrees(&prep, &red, bound, v, 0x9E37_79B9_7F4A_7C15 ^ v as u64);
+        for (minor, &degree) in degrees.iter_mut().zip(&d) {
+            minor[v] = degree;
+        }
+    }
+    let grid: Vec<usize> = (0..k)
+        .map(|v| degrees.iter().map(|d| d[v]).max().unwrap_or(0))
+        .collect();
+    let points: usize = grid.iter().map(|d| d + 1).product();
+    if points > MAX_GRID_POINTS {
+        return Ok(None);
+    }
+    // One CRT accumulator per coefficient of each minor's degree box (zeros included).
+    let mut crts: Vec<Vec<Crt>> = degrees
+        .iter()
+        .map(|d| vec![Crt::default(); d.iter().map(|x| x + 1).product()])
+        .collect();
+    let mut p = first;
+    let mut basis = CrtBasis::default();
+    for round in 0.. {
+        basis.push(p);
+        let red = Reduced::new(&prep, p);
+        let values = grid_minors(&prep, &red, &grid);
+        for m in 0..n - 1 {
+            let coefficients = interpolate_minor(&values, m, n - 1, &grid, &degrees[m], p);
+            for (crt, c) in crts[m].iter_mut().zip(coefficients) {
+                crt.push(c, &basis);
+            }
+        }
+        if crts.iter().flatten().all(|c| c.settled(&basis)) {
+            break;
+        }
+        if round > 200 {
+            return Err(Error::Unsolvable(
+                "multi-modular reconstruction did not settle".into(),
+            ));
+        }
+        p = prime_source
+            .next()
+            .ok_or_else(|| Error::Unsolvable("ran out of primes".into()))?;
+    }
+    let scaled: Vec<Poly> = crts
+        .iter()
+        .zip(&degrees)
+        .map(|(crt, d)| scaled_minor(&prep, crt, &basis, d))
+        .collect::<Result<_>>()?;
+    let (factors, cofactor) = small_prime_factors(&prep.scale);
+    let unscale = |p: &Poly, m: usize| -> Poly {
+        let cofactor_power = num_traits::pow::pow(cofactor.clone(), m);
+        let terms = p
+            .terms()
+            .map(|(c, e)| {
+                (
+                    divide_by_scale(c.numer().clone(), &factors, m, &cofactor_power),
+                    e.to_vec(),
+                )
+            })
+            .collect();
+        Poly::from_terms(p.vars(), terms)
+    };
+    let mut minors: Vec<Poly> = scaled
+        .iter()
+        .enumerate()
+        .map(|(m, p)| unscale(p, m + 1))
+        .collect();
+    let check = prime_source
+        .next()
+        .ok_or_else(|| Error::Unsolvable("ran out of primes".into()))?;
+    if !agrees_at_random_point(&prep, &minors, check)? {
+        return Err(Error::Unsolvable(
+            "the multi-modular minors failed their check at a random point".into(),
+        ));
+    }
+    // Delta_n = a_n Delta_(n-1), multiplied in integers (L a_n times L^(n-1) Delta_(n-1)).
+    let scaled_a_n = coefficients[n]
+        .with_vars(&prep.vars)?
+        .scale(&BigRational::from_integer(prep.scale.clone()));
+    minors.push(unscale(&scaled_a_n.checked_mul(&scaled[n - 2])?, n));
+    Ok(Some(minors))
+}
+
+/// Compares the reconstructed minors with a fresh elimination at a pseudo-random point modulo
+/// another prime (a wrong degree or an unsettled coefficient shows up here).
+fn agrees_at_random_point(prep: &Prepared, minors: &[Poly], p: Prime) -> Result<bool> {
+    let n = prep.terms.len() - 1;
+    let red = Reduced::new(prep, p);
+    let vars = &prep.vars;
+    // Values of the original variables; a halved variable's square is what the grid used.
+    let mut state = 0xD1B5_4A32_D192_ED03u64;
+    let values: Vec<u64> = (0..vars.len())
+        .map(|_| {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (state >> 1) % p.value()
+        })
+        .collect();
+    let eval = |poly: &Poly| -> Option<u64> {
+        let mut sum = 0u64;
+        for (c, e) in poly.with_vars(vars).ok()?.terms() {
+            let mut t = p.reduce_ratio(c.numer(), c.denom())?;
+            for (v, &k) in e.iter().enumerate() {
+                t = p.mul(t, p.pow(values[v], u64::from(k)));
+            }
+            sum = p.add(sum, t);
+        }
+        Some(sum)
+    };
+    let k = prep.used.len();
+    let max_exp: Vec<u32> = (0..k).map(|v| max_exponent(prep, v)).collect();
+    let powers: Vec<Vec<u64>> = prep
+        .used
+        .iter()
+        .zip(&prep.halved)
+        .enumerate()
+        .map(|(i, (&v, &h))| {
+            powers_of(
+                if h {
+                    p.mul(values[v], values[v])
+                } else {
+                    values[v]
+                },
+                max_exp[i],
+                p,
+            )
+        })
+        .collect();
+    let (mut a, mut scratch, mut direct) = (vec![0u64; n + 1], Vec::new(), vec![0u64; n - 1]);
+    red.coefficients_at(&powers, &mut a);
+    red.minors(&a, &mut scratch, &mut direct);
+    let scale = p.reduce(&prep.scale);
+    let mut scale_power = 1u64;
+    for (m, minor) in minors.iter().enumerate() {
+        scale_power = p.mul(scale_power, scale);
+        let Some(value) = eval(minor) else {
+            return Ok(false);
+        };
+        if p.mul(value, scale_power) != direct[m] {
+            return Ok(false);
+        }
+    }
+    Ok(true)
+}
+
+/// Every minor at every grid point, laid out `[point][minor]`.
+fn grid_minors(prep: &Prepared, red: &Reduced, grid: &[usize]) -> Vec<u64> {
+    let n = prep.terms.len() - 1;
+    let k = grid.len();
+    let p = red.p;
+    let max_exp: Vec<u32> = (0..k).map(|v| max_exponent(prep, v)).collect();
+    let tables: Vec<Vec<Vec<u64>>> = (0..k)
+        .map(|v| {
+            (0..=grid[v])
+                .map(|x| powers_of(x as u64, max_exp[v], p))
+                .collect()
+        })
+        .collect();
+    let points: usize = grid.iter().map(|d| d + 1).product();
+    let mut out = vec![0u64; points * (n - 1)];
+    let (mut a, mut scratch, mut minors) = (vec![0u64; n + 1], Vec::new(), vec![0u64; n - 1]);
+    let mut index = vec![0usize; k];
+    for point in 0..points {
+        let powers: Vec<Vec<u64>> = (0..k).map(|v| tables[v][index[v]].clone()).collect();
+        red.coefficients_at(&powers, &mut a);
+        red.minors(&a, &mut scratch, &mut minors);
+        out[point * (n - 1)..(point + 1) * (n - 1)].copy_from_slice(&minors);
+        // Next grid point, last variable fastest.
+        for v in (0..k).rev() {
+            index[v] += 1;
+            if index[v] <= grid[v] {
+                break;
+            }
+            index[v] = 0;
+        }
+    }
+    out
+}
+
+/// Interpolates minor `m` on its own degree box (a corner of the grid); returns its dense
+/// coefficients modulo p in box order (last variable fastest).
+fn interpolate_minor(
+    values: &[u64],
+    m: usize,
+    count: usize,
+    grid: &[usize],
+    degrees: &[usize],
+    p: Prime,
+) -> Vec<u64> {
+    let k = grid.len();
+    let dims: Vec<usize> = degrees.iter().map(|d| d + 1).collect();
+    let size: usize = dims.iter().product();
+    let mut sub = vec![0u64; size];
+    let mut index = vec![0usize; k];
+    for slot in sub.iter_mut() {
+        let mut flat = 0usize;
+        for v in 0..k {
+            flat = flat * (grid[v] + 1) + index[v];
+        }
+        *slot = values[flat * count + m];
+        for v in (0..k).rev() {
+            index[v] += 1;
+            if index[v] < dims[v] {
+                break;
+            }
+            index[v] = 0;
+        }
+    }
+    interpolate_grid(&mut sub, degrees, p);
+    sub
+}
+
+/// `L^m D_m` (integer coefficients) from the CRT values, halved variables restored.
+fn scaled_minor(
+    prep: &Prepared,
+    crts: &[Crt],
+    basis: &CrtBasis,
+    degrees: &[usize],
+) -> Result<Poly> {
+    let nv = prep.vars.len();
+    let k = degrees.len();
+    let mut terms = Vec::new();
+    let mut index = vec![0u32; k];
+    for crt in crts {
+        let c = crt.value(basis);
+        if !c.is_zero() {
+            let mut e = vec![0u16; nv];
+            for ((&v, &h), &x) in prep.used.iter().zip(&prep.halved).zip(&index) {
+                let x = if h { 2 * x } else { x };
+                e[v] = u16::try_from(x).map_err(|_| hopf_poly::Error::ExponentOverflow {
+                    variable: prep.vars.names()[v].clone(),
+                    exponent: u64::from(x),
+                })?;
+            }
+            terms.push((BigRational::from_integer(c), e));
+        }
+        for v in (0..k).rev() {
+            index[v] += 1;
+            if (index[v] as usize) <= degrees[v] {
+                break;
+            }
+            index[v] = 0;
+        }
+    }
+    Ok(Poly::from_terms(&prep.vars, terms))
+}
+
+/// `n`'s prime factors below 2^16 with exponents, and the rest.
+fn small_prime_factors(n: &BigInt) -> (Vec<(u32, usize)>, BigInt) {
+    let mut rest = n.clone();
+    let mut factors = Vec::new();
+    let mut q = 2u32;
+    while q < 1 << 16 && rest > BigInt::one() {
+        let mut e = 0;
+        while (&rest % q).is_zero() {
+            rest /= q;
+            e += 1;
+        }
+        if e > 0 {
+            factors.push((q, e));
+        }
+        q += if q == 2 { 1 } else { 2 };
+    }
+    (factors, rest)
+}
+
+/// `c / L^m` in lowest terms, cancelling L's small primes by exact small divisions (no big gcd);
+/// a large cofactor of L, if any, is cancelled by `BigRational`'s gcd.
+fn divide_by_scale(
+    mut c: BigInt,
+    factors: &[(u32, usize)],
+    m: usize,
+    cofactor_power: &BigInt,
+) -> BigRational {
+    let mut denominator = BigInt::one();
+    for &(q, e) in factors {
+        let mut remaining = e * m;
+        while remaining > 0 && (&c % q).is_zero() {
+            c /= q;
+            remaining -= 1;
+        }
+        denominator *= num_traits::pow::pow(BigInt::from(q), remaining);
+    }
+    if cofactor_power.is_one() {
+        BigRational::new_raw(c, denominator)
+    } else {
+        BigRational::new(c, denominator * cofactor_power)
+    }
+}

@@ -1,0 +1,350 @@
+//! Arithmetic modulo word-sized primes, the Chinese remainder theorem, and dense multivariate
+//! interpolation modulo a prime: the pieces of multi-modular evaluation-interpolation algorithms.
+
+use num_bigint::BigInt;
+use num_traits::{One, Signed, ToPrimitive, Zero};
+
+/// A prime modulus below 2^63, with Montgomery constants for fast multiplication.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Prime {
+    p: u64,
+    /// `-p^-1 mod 2^64`.
+    p_neg_inv: u64,
+    /// `2^128 mod p`, to leave Montgomery form after a product.
+    r2: u64,
+}
+
+impl Prime {
+    /// The prime `p` (odd, below 2^63; not checked for primality).
+    pub fn new(p: u64) -> Prime {
+        debug_assert!(!p.is_multiple_of(2) && p < 1 << 63);
+        // Newton iteration for p^-1 mod 2^64.
+        let mut inv: u64 = 1;
+        for _ in 0..6 {
+            inv = inv.wrapping_mul(2u64.wrapping_sub(p.wrapping_mul(inv)));
+        }
+        let r = (u128::MAX % u128::from(p) + 1) % u128::from(p); // 2^128 mod p
+        Prime {
+            p,
+            p_neg_inv: inv.wrapping_neg(),
+            r2: r as u64,
+        }
+    }
+
+    /// The modulus.
+    pub fn value(self) -> u64 {
+        self.p
+    }
+
+    /// Montgomery reduction: `t 2^-64 mod p` for `t < p 2^64`.
+    #[inline(always)]
+    fn redc(self, t: u128) -> u64 {
+        let m = (t as u64).wrapping_mul(self.p_neg_inv);
+        let u = ((t + u128::from(m) * u128::from(self.p)) >> 64) as u64;
+        if u >= self.p {
+            u - self.p
+        } else {
+            u
+        }
+    }
+
+    /// `a + b mod p` for reduced operands.
+    #[inline]
+    pub fn add(self, a: u64, b: u64) -> u64 {
+        let s = a + b;
+        if s >= self.p {
+            s - self.p
+        } else {
+            s
+        }
+    }
+
+    /// `a - b mod p` for reduced operands.
+    #[inline]
+    pub fn sub(self, a: u64, b: u64) -> u64 {
+        if a >= b {
+            a - b
+        } else {
+            a + self.p - b
+        }
+    }
+
+    /// `a * b mod p` for reduced operands (two Montgomery reductions, no division).
+    #[inline(always)]
+    pub fn mul(self, a: u64, b: u64) -> u64 {
+        let t = self.redc(u128::from(a) * u128::from(b));
+        self.redc(u128::from(t) * u128::from(self.r2))
+    }
+
+    /// `a` in Montgomery form (`a 2^64 mod p`), for chains of `mul_montgomery`.
+    #[inline(always)]
+    pub fn to_montgomery(self, a: u64) -> u64 {
+        self.redc(u128::from(a) * u128::from(self.r2))
+    }
+
+    /// Back from Montgomery form.
+    #[inline(always)]
+    pub fn from_montgomery(self, a: u64) -> u64 {
+        self.redc(u128::from(a))
+    }
+
+    /// The product of two numbers in Montgomery form, in Montgomery form (one reduction).
+    #[inline(always)]
+    pub fn mul_montgomery(self, a: u64, b: u64) -> u64 {
+        self.redc(u128::from(a) * u128::from(b))
+    }
+
+    /// `a^e mod p`.
+    pub fn pow(self, mut a: u64, mut e: u64) -> u64 {
+        let mut r = 1 % self.p;
+        while e > 0 {
+            if e & 1 == 1 {
+                r = self.mul(r, a);
+            }
+            a = self.mul(a, a);
+            e >>= 1;
+        }
+        r
+    }
+
+    /// `a^-1 mod p` (`None` for `a = 0`).
+    pub fn inverse(self, a: u64) -> Option<u64> {
+        if a == 0 {
+            return None;
+        }
+        // Extended Euclid on signed 128-bit integers.
+        let (mut r0, mut r1) = (i128::from(self.p), i128::from(a));
+        let (mut t0, mut t1) = (0i128, 1i128);
+        while r1 != 0 {
+            let q = r0 / r1;
+            (r0, r1) = (r1, r0 - q * r1);
+            (t0, t1) = (t1, t0 - q * t1);
+        }
+        Some(t0.rem_euclid(i128::from(self.p)) as u64)
+    }
+
+    /// A big integer reduced modulo p.
+    pub fn reduce(self, n: &BigInt) -> u64 {
+        let r = (n.magnitude() % self.p)
+            .to_u64()
+            .expect("reduced below the modulus");
+        if n.is_negative() && r != 0 {
+            self.p - r
+        } else {
+            r
+        }
+    }
+
+    /// `n / d mod p` for a rational with `d` not divisible by p.
+    pub fn reduce_ratio(self, n: &BigInt, d: &BigInt) -> Option<u64> {
+        Some(self.mul(self.reduce(n), self.inverse(self.reduce(d))?))
+    }
+}
+
+/// Deterministic Miller-Rabin for 64-bit integers.
+fn is_prime(n: u64) -> bool {
+    if n < 2 {
+        return false;
+    }
+    for p in [2u64, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37] {
+        if n.is_multiple_of(p) {
+            return n == p;
+        }
+    }
+    let (mut d, mut s) = (n - 1, 0);
+    while d.is_multiple_of(2) {
+        d /= 2;
+        s += 1;
+    }
+    let field = Prime::new(n);
+    'witness: for a in [2u64, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37] {
+        let mut x = field.pow(a, d);
+        if x == 1 || x == n - 1 {
+            continue;
+        }
+        for _ in 1..s {
+            x = field.mul(x, x);
+            if x == n - 1 {
+                continue 'witness;
+            }
+        }
+        return false;
+    }
+    true
+}
+
+/// The primes below 2^62, in decreasing order.
+pub fn primes() -> impl Iterator<Item = Prime> {
+    let mut candidate = (1u64 << 62) - 1;
+    std::iter::from_fn(move || {
+        while candidate > 3 {
+            let c = candidate;
+            candidate -= 2;
+            if is_prime(c) {
+                return Some(Prime::new(c));
+            }
+        }
+        None
+    })
+}
+
+/// The primes of a multi-modular computation, with what Garner's algorithm needs:
+/// `(p_0 .. p_(k-1))^-1 mod p_k` and `p_j mod p_k`.
+#[derive(Clone, Debug, Default)]
+pub struct CrtBasis {
+    primes: Vec<Prime>,
+    /// `inverse_of_product[k] = (p_0 .. p_(k-1))^-1 mod p_k`.
+    inverse_of_product: Vec<u64>,
+}
+
+impl CrtBasis {
+    /// Adds the next prime (distinct from the others).
+    pub fn push(&mut self, p: Prime) {
+        let product = self
+            .primes
+            .iter()
+            .fold(1 % p.value(), |acc, q| p.mul(acc, q.value() % p.value()));
+        self.inverse_of_product
+            .push(p.inverse(product).expect("distinct primes"));
+        self.primes.push(p);
+    }
+
+    /// Number of primes.
+    pub fn len(&self) -> usize {
+        self.primes.len()
+    }
+
+    /// True before the first prime.
+    pub fn is_empty(&self) -> bool {
+        self.primes.is_empty()
+    }
+}
+
+/// One integer in mixed radix over a `CrtBasis`: `x = d_0 + d_1 p_0 + d_2 p_0 p_1 + ...`, built
+/// from its residues one prime at a time (Garner), with no big integers until `value`.
+#[derive(Clone, Debug, Default)]
+pub struct Crt {
+    digits: Vec<u64>,
+}
+
+impl Crt {
+    /// Adds the residue `r` modulo the basis's newest prime (the basis must already hold it).
+    pub fn push(&mut self, r: u64, basis: &CrtBasis) {
+        let k = self.digits.len();
+        let p = basis.primes[k];
+        // The mixed-radix number so far, modulo p (Horner from the top digit).
+        let mut acc = 0u64;
+        for j in (0..k).rev() {
+            acc = p.add(
+                p.mul(acc, basis.primes[j].value() % p.value()),
+                self.digits[j] % p.value(),
+            );
+        }
+        self.digits
+            .push(p.mul(p.sub(r, acc), basis.inverse_of_product[k]));
+    }
+
+    /// True when the newest digit says the symmetric value no longer changes: 0 (a non-negative
+    /// value already complete) or `p - 1` (a negative one), after at least two primes; or the
+    /// value is zero after one prime. A wrong answer has probability about 2 / p per coefficient.
+    pub fn settled(&self, basis: &CrtBasis) -> bool {
+        match self.digits.len() {
+            0 => false,
+            1 => self.digits[0] == 0,
+            k => {
+                let last = self.digits[k - 1];
+                last == 0 || last == basis.primes[k - 1].value() - 1
+            }
+        }
+    }
+
+    /// The value of least absolute value with these residues.
+    pub fn value(&self, basis: &CrtBasis) -> BigInt {
+        let mut value = BigInt::zero();
+        let mut modulus = BigInt::one();
+        for (d, p) in self.digits.iter().zip(&basis.primes) {
+            value += &modulus * BigInt::from(*d);
+            modulus *= BigInt::from(p.value());
+        }
+        let half: BigInt = &modulus >> 1u32;
+        if value > half {
+            value - modulus
+        } else {
+            value
+        }
+    }
+}
+
+/// Dense interpolation modulo `p` on the grid `x_v = 0, 1, .., d_v` of each variable.
+///
+/// `values` holds the function on the grid in row-major order (variable 0 slowest); on return it
+/// holds the coefficients of the unique polynomial of degree at most `d_v` in each variable,
+/// same layout (entry `(e_0, .., e_k)` is the coefficient of `x_0^e_0 .. x_k^e_k`).
+pub fn interpolate_grid(values: &mut [u64], degrees: &[usize], p: Prime) {
+    let dims: Vec<usize> = degrees.iter().map(|d| d + 1).collect();
+    debug_assert_eq!(values.len(), dims.iter().product::<usize>());
+    let mut line = Vec::new();
+    for axis in 0..dims.len() {
+        let len = dims[axis];
+        let stride: usize = dims[axis + 1..].iter().product();
+        let outer: usize = dims[..axis].iter().product();
+        let weights = NewtonWeights::new(len, p);
+        let mut scratch = Vec::with_capacity(len);
+        for o in 0..outer {
+            for inner in 0..stride {
+                let base = o * len * stride + inner;
+                line.clear();
+                line.extend((0..len).map(|k| values[base + k * stride]));
+                weights.interpolate(&mut line, &mut scratch, p);
+                for (k, &c) in line.iter().enumerate() {
+                    values[base + k * stride] = c;
+                }
+            }
+        }
+    }
+}
+
+/// Precomputed inverses for Newton interpolation on `0, 1, .., n-1`.
+struct NewtonWeights {
+    /// `inverse[k] = k^-1 mod p` for `k = 1..n`.
+    inverse: Vec<u64>,
+}
+
+impl NewtonWeights {
+    fn new(n: usize, p: Prime) -> NewtonWeights {
+        let inverse = (0..n as u64)
+            .map(|k| {
+                if k == 0 {
+                    0
+                } else {
+                    p.inverse(k).expect("small integers are invertible")
+                }
+            })
+            .collect();
+        NewtonWeights { inverse }
+    }
+
+    /// Values at `0..n` in, monomial coefficients out: divided differences (the nodes are
+    /// integers, so `x_i - x_(i-j) = j`), then Newton form to monomials. `c` is scratch space.
+    fn interpolate(&self, f: &mut [u64], c: &mut Vec<u64>, p: Prime) {
+        let n = f.len();
+        for j in 1..n {
+            let inv = self.inverse[j];
+            for i in (j..n).rev() {
+                f[i] = p.mul(p.sub(f[i], f[i - 1]), inv);
+            }
+        }
+        // Horner on the Newton form: c(x) = f0 + (x - 0)(f1 + (x - 1)(f2 + ...)).
+        c.clear();
+        c.resize(n, 0);
+        for k in (0..n).rev() {
+            // c <- c * (x - k) + f[k]; the degree of c is n - 1 - k before the step.
+            let node = k as u64;
+            for i in (1..n - k).rev() {
+                c[i] = p.sub(c[i - 1], p.mul(c[i], node));
+            }
+            c[0] = p.add(p.sub(0, p.mul(c[0], node)), f[k]);
+        }
+        f.copy_from_slice(c);
+    }
+}

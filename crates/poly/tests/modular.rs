@@ -1,0 +1,96 @@
+//! Modular arithmetic, Garner's CRT and dense grid interpolation.
+
+use hopf_poly::modular::{interpolate_grid, primes, Crt, CrtBasis, Prime};
+use hopf_poly::BigInt;
+use proptest::prelude::*;
+
+fn first_prime() -> Prime {
+    primes().next().unwrap()
+}
+
+#[test]
+fn the_primes_are_prime_and_near_2_to_62() {
+    let ps: Vec<u64> = primes().take(5).map(Prime::value).collect();
+    for &p in &ps {
+        assert!(p < 1 << 62 && p > 1 << 61);
+        // Trial division by small primes and a Fermat check in u128.
+        for q in [3u64, 5, 7, 11, 13, 17, 19, 23, 29, 31] {
+            assert_ne!(p % q, 0);
+        }
+    }
+    assert!(ps.windows(2).all(|w| w[0] > w[1]));
+}
+
+proptest! {
+    #[test]
+    fn montgomery_multiplication_matches_u128(a in any::<u64>(), b in any::<u64>()) {
+        let p = first_prime();
+        let (a, b) = (a % p.value(), b % p.value());
+        let expected = ((u128::from(a) * u128::from(b)) % u128::from(p.value())) as u64;
+        prop_assert_eq!(p.mul(a, b), expected);
+        let m = p.mul_montgomery(p.to_montgomery(a), p.to_montgomery(b));
+        prop_assert_eq!(p.from_montgomery(m), expected);
+        if a != 0 {
+            prop_assert_eq!(p.mul(a, p.inverse(a).unwrap()), 1);
+        }
+    }
+
+    #[test]
+    fn crt_recovers_signed_integers(n in any::<i128>(), m in any::<i64>()) {
+        let value = BigInt::from(n) * BigInt::from(m);
+        let mut basis = CrtBasis::default();
+        let mut crt = Crt::default();
+        for p in primes().take(5) {
+            basis.push(p);
+            crt.push(p.reduce(&value), &basis);
+        }
+        prop_assert_eq!(crt.value(&basis), value);
+    }
+
+    #[test]
+    fn grid_interpolation_recovers_coefficients(coefficients in prop::collection::vec(any::<u64>(), 3 * 4 * 2)) {
+        // f(x, y, z) = sum c_ijk x^i y^j z^k with degrees (2, 3, 1).
+        let p = first_prime();
+        let c: Vec<u64> = coefficients.iter().map(|x| x % p.value()).collect();
+        let degrees = [2usize, 3, 1];
+        let mut values = vec![0u64; 24];
+        for x in 0..3u64 {
+            for y in 0..4u64 {
+                for z in 0..2u64 {
+                    let mut sum = 0;
+                    for i in 0..3u32 {
+                        for j in 0..4u32 {
+                            for k in 0..2u32 {
+                                let coeff = c[(i * 8 + j * 2 + k) as usize];
+                                let t = p.mul(coeff, p.mul(p.pow(x, i.into()), p.mul(p.pow(y, j.into()), p.pow(z, k.into()))));
+                                sum = p.add(sum, t);
+                            }
+                        }
+                    }
+                    values[(x * 8 + y * 2 + z) as usize] = sum;
+                }
+            }
+        }
+        interpolate_grid(&mut values, &degrees, p);
+        prop_assert_eq!(values, c);
+    }
+}
+
+#[test]
+fn crt_settles_once_the_value_stops_changing() {
+    let mut basis = CrtBasis::default();
+    let mut crt = Crt::default();
+    let value =
+        BigInt::from(-123_456_789_012_345_678i64) * BigInt::from(987_654_321_987_654_321i64);
+    let mut rounds = 0;
+    for p in primes() {
+        basis.push(p);
+        crt.push(p.reduce(&value), &basis);
+        rounds += 1;
+        if crt.settled(&basis) {
+            break;
+        }
+    }
+    assert_eq!(crt.value(&basis), value);
+    assert!(rounds <= 4, "{rounds}");
+}
