@@ -36,6 +36,11 @@ pub enum Command {
     /// Generated code (Rust, C, Python, Julia) or LaTeX for the panel's formulas.
     #[command(after_help = "Example:\n  hopf codegen --lang c --modes 2 --what all > panel.c")]
     Codegen(CodegenArgs),
+    /// Flutter point against the number of modes N = 1..M, with CSV and SVG plots.
+    #[command(
+        after_help = "Example:\n  hopf converge --max-modes 6 --p2 0.01 --rt 0 --out out/converge"
+    )]
+    Converge(ConvergeArgs),
     /// Characteristic polynomial and every Hurwitz minor of the N-mode panel Jacobian.
     #[command(after_help = "Example:\n  hopf derive --modes 3 --format json")]
     Derive(DeriveArgs),
@@ -184,4 +189,20 @@ pub struct CodegenArgs {
     /// Which formulas.
     #[arg(long, value_enum, default_value = "all")]
     pub what: WhatArg,
+}
+
+#[derive(Args, Debug)]
+pub struct ConvergeArgs {
+    /// Largest number of Galerkin modes M (the study runs N = 1..M).
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=8))]
+    pub max_modes: u32,
+    /// Aerodynamic damping p2 > 0.
+    #[arg(long, default_value_t = 0.01, allow_hyphen_values = true)]
+    pub p2: f64,
+    /// Thermal load R_T < 17 pi^2/5.
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    pub rt: f64,
+    /// Directory for converge.csv, converge.svg and stability_map.svg.
+    #[arg(long, default_value_os_t = crate::commands::converge::default_out())]
+    pub out: std::path::PathBuf,
 }

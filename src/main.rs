@@ -3,6 +3,7 @@
 mod cli;
 mod commands;
 mod failure;
+mod plot;
 mod range;
 
 use std::process::ExitCode;
@@ -19,6 +20,7 @@ fn main() -> ExitCode {
         Command::Derive(args) => commands::derive::run(&args),
         Command::Flutter(args) => commands::flutter::run(&args),
         Command::Codegen(args) => commands::codegen::run(&args),
+        Command::Converge(args) => commands::converge::run(&args),
     };
     match outcome {
         Ok(text) => {

@@ -1,6 +1,7 @@
 //! One module per subcommand; each returns the complete text to print or a `Failure`.
 
 pub mod codegen;
+pub mod converge;
 pub mod derive;
 pub mod flutter;
 pub mod hurwitz;

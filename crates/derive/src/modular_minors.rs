@@ -95,13 +95,18 @@ impl Reduced {
         let terms = prep
             .terms
             .iter()
-            .map(|a| a.iter().map(|(c, e)| (p.reduce(c), e.clone())).collect())
+            .map(|a| {
+                a.iter()
+                    .map(|(c, e)| (p.to_montgomery(p.reduce(c)), e.clone()))
+                    .collect()
+            })
             .collect();
         Reduced { terms, p }
     }
 
-    /// `L a_k` at a point, given tables `powers[v][e] = x_v^e`.
-    fn coefficients_at(&self, powers: &[Vec<u64>], out: &mut [u64]) {
+    /// `L a_k` at a point, given tables `powers[v][e] = x_v^e`; tables, coefficients and the
+    /// result are in Montgomery form (one reduction per product).
+    fn coefficients_at(&self, powers: &[&[u64]], out: &mut [u64]) {
         let p = self.p;
         for (o, a) in out.iter_mut().zip(&self.terms) {
             let mut sum = 0u64;
@@ -109,7 +114,7 @@ impl Reduced {
                 let mut t = *c;
                 for (v, &k) in e.iter().enumerate() {
                     if k > 0 {
-                        t = p.mul(t, powers[v][k as usize]);
+                        t = p.mul_montgomery(t, powers[v][k as usize]);
                     }
                 }
                 sum = p.add(sum, t);
@@ -124,20 +129,24 @@ impl Reduced {
     /// every leading minor containing row `i` by `pivot_k`; so `D_m = (u_1 .. u_m) / (s_1 .. s_m)`
     /// with `u` the diagonal and `s_i` the product of the factors row `i` received. All the
     /// denominators are inverted at once (one modular inverse per point).
-    fn minors(&self, coefficients: &[u64], scratch: &mut Vec<u64>, out: &mut [u64]) {
+    /// `coefficients` are in Montgomery form; `factor` is scratch space.
+    fn minors(
+        &self,
+        coefficients: &[u64],
+        scratch: &mut Vec<u64>,
+        factor: &mut Vec<u64>,
+        out: &mut [u64],
+    ) {
         let n = coefficients.len() - 1;
         let p = self.p;
         fill_hurwitz(coefficients, n, scratch);
-        // Work in Montgomery form: one reduction per product.
-        for x in scratch.iter_mut() {
-            *x = p.to_montgomery(*x);
-        }
-        let one = p.to_montgomery(1);
-        let mut factor = vec![one; n];
+        factor.clear();
+        factor.resize(n, p.to_montgomery(1));
         for k in 0..n - 1 {
             let pivot = scratch[k * n + k];
             if pivot == 0 {
-                leading_minors_by_pivoting(coefficients, n, p, 0, out);
+                let plain: Vec<u64> = coefficients.iter().map(|&c| p.from_montgomery(c)).collect();
+                leading_minors_by_pivoting(&plain, n, p, 0, out);
                 return;
             }
             for i in k + 1..n {
@@ -147,9 +156,17 @@ impl Reduced {
                 }
                 factor[i] = p.mul_montgomery(factor[i], pivot);
                 let (top, bottom) = scratch.split_at_mut(i * n);
-                let row_k = &top[k * n + k + 1..k * n + n];
-                for (x, &y) in bottom[k + 1..n].iter_mut().zip(row_k) {
+                // Row k of a Hurwitz matrix has no entries past column 2k+1 (0-based), and
+                // elimination keeps it so: past there row i is only scaled by the pivot.
+                let end = (2 * k + 2).min(n);
+                let row_k = &top[k * n + k + 1..k * n + end];
+                let row_i = &mut bottom[k + 1..n];
+                let (band, tail) = row_i.split_at_mut(end - k - 1);
+                for (x, &y) in band.iter_mut().zip(row_k) {
                     *x = p.sub(p.mul_montgomery(pivot, *x), p.mul_montgomery(m, y));
+                }
+                for x in tail.iter_mut().filter(|x| **x != 0) {
+                    *x = p.mul_montgomery(pivot, *x);
                 }
                 scratch[i * n + k] = 0;
             }
@@ -229,13 +246,14 @@ fn determinant(m: &mut [u64], n: usize, p: Prime) -> u64 {
     det
 }
 
-/// Power tables `x^0 .. x^max` for one value.
+/// Power tables `x^0 .. x^max` for one value, in Montgomery form.
 fn powers_of(x: u64, max: u32, p: Prime) -> Vec<u64> {
     let mut t = Vec::with_capacity(max as usize + 1);
-    let mut v = 1 % p.value();
+    let x = p.to_montgomery(x % p.value());
+    let mut v = p.to_montgomery(1);
     for _ in 0..=max {
         t.push(v);
-        v = p.mul(v, x);
+        v = p.mul_montgomery(v, x);
     }
     t
 }
@@ -265,13 +283,15 @@ fn probe_degrees(
             })
             .collect();
         let mut values = vec![vec![0u64; bound + 1]; n - 1];
-        let (mut a, mut scratch, mut minors) = (vec![0u64; n + 1], Vec::new(), vec![0u64; n - 1]);
+        let (mut a, mut scratch, mut factor, mut minors) =
+            (vec![0u64; n + 1], Vec::new(), Vec::new(), vec![0u64; n - 1]);
         for x in 0..=bound {
             let powers: Vec<Vec<u64>> = (0..k)
                 .map(|v| powers_of(if v == axis { x as u64 } else { point[v] }, max_exp[v], p))
                 .collect();
-            red.coefficients_at(&powers, &mut a);
-            red.minors(&a, &mut scratch, &mut minors);
+            let views: Vec<&[u64]> = powers.iter().map(Vec::as_slice).collect();
+            red.coefficients_at(&views, &mut a);
+            red.minors(&a, &mut scratch, &mut factor, &mut minors);
             for (line, &value) in values.iter_mut().zip(&minors) {
                 line[x] = value;
             }
@@ -317,7 +337,8 @@ fn degree_bound(prep: &Prepared, v: usize, m: usize) -> usize {
 }
 
 /// `D_1 .. D_n` of the Hurwitz matrix of `a0 .. an` by multi-modular evaluation-interpolation;
-/// `Ok(None)` when the grid would be too large (the caller falls back to Bareiss).
+/// `Ok(None)` when the method does not apply (no variables, degree below 2, or a grid over
+/// `MAX_GRID_POINTS`): the caller then uses Bareiss.
 pub fn hurwitz_minors_modular(coefficients: &[Poly]) -> Result<Option<Vec<Poly>>> {
     let n = coefficients.len() - 1;
     if n < 2 {
@@ -325,6 +346,9 @@ pub fn hurwitz_minors_modular(coefficients: &[Poly]) -> Result<Option<Vec<Poly>>
     }
     let prep = prepare(coefficients);
     let k = prep.used.len();
+    if k == 0 {
+        return Ok(None);
+    }
     let mut prime_source = primes();
     let first = prime_source.next().expect("primes below 2^62");
     let red = Reduced::new(&prep, first);
@@ -351,17 +375,23 @@ pub fn hurwitz_minors_modular(coefficients: &[Poly]) -> Result<Option<Vec<Poly>>
         .collect();
     let mut p = first;
     let mut basis = CrtBasis::default();
+    // A minor whose coefficients have all settled takes no further primes.
+    let mut open = vec![true; n - 1];
     for round in 0.. {
         basis.push(p);
         let red = Reduced::new(&prep, p);
         let values = grid_minors(&prep, &red, &grid);
         for m in 0..n - 1 {
+            if !open[m] {
+                continue;
+            }
             let coefficients = interpolate_minor(&values, m, n - 1, &grid, &degrees[m], p);
             for (crt, c) in crts[m].iter_mut().zip(coefficients) {
                 crt.push(c, &basis);
             }
+            open[m] = !crts[m].iter().all(|c| c.settled(&basis));
         }
-        if crts.iter().flatten().all(|c| c.settled(&basis)) {
+        if open.iter().all(|o| !o) {
             break;
         }
         if round > 200 {
@@ -459,9 +489,11 @@ fn agrees_at_random_point(prep: &Prepared, minors: &[Poly], p: Prime) -> Result<
             )
         })
         .collect();
-    let (mut a, mut scratch, mut direct) = (vec![0u64; n + 1], Vec::new(), vec![0u64; n - 1]);
-    red.coefficients_at(&powers, &mut a);
-    red.minors(&a, &mut scratch, &mut direct);
+    let (mut a, mut scratch, mut factor, mut direct) =
+        (vec![0u64; n + 1], Vec::new(), Vec::new(), vec![0u64; n - 1]);
+    let views: Vec<&[u64]> = powers.iter().map(Vec::as_slice).collect();
+    red.coefficients_at(&views, &mut a);
+    red.minors(&a, &mut scratch, &mut factor, &mut direct);
     let scale = p.reduce(&prep.scale);
     let mut scale_power = 1u64;
     for (m, minor) in minors.iter().enumerate() {
@@ -477,9 +509,13 @@ fn agrees_at_random_point(prep: &Prepared, minors: &[Poly], p: Prime) -> Result<
 }
 
 /// Every minor at every grid point, laid out `[point][minor]`.
+///
+/// The last variable is the fastest: for each line of the grid the coefficients of every `a_k`
+/// in that variable are formed once, then each point costs one Horner-like sum per `a_k`.
 fn grid_minors(prep: &Prepared, red: &Reduced, grid: &[usize]) -> Vec<u64> {
     let n = prep.terms.len() - 1;
     let k = grid.len();
+    let last = k - 1;
     let p = red.p;
     let max_exp: Vec<u32> = (0..k).map(|v| max_exponent(prep, v)).collect();
     let tables: Vec<Vec<Vec<u64>>> = (0..k)
@@ -490,16 +526,43 @@ fn grid_minors(prep: &Prepared, red: &Reduced, grid: &[usize]) -> Vec<u64> {
         })
         .collect();
     let points: usize = grid.iter().map(|d| d + 1).product();
+    let line_len = grid[last] + 1;
     let mut out = vec![0u64; points * (n - 1)];
-    let (mut a, mut scratch, mut minors) = (vec![0u64; n + 1], Vec::new(), vec![0u64; n - 1]);
-    let mut index = vec![0usize; k];
-    for point in 0..points {
-        let powers: Vec<Vec<u64>> = (0..k).map(|v| tables[v][index[v]].clone()).collect();
-        red.coefficients_at(&powers, &mut a);
-        red.minors(&a, &mut scratch, &mut minors);
-        out[point * (n - 1)..(point + 1) * (n - 1)].copy_from_slice(&minors);
-        // Next grid point, last variable fastest.
-        for v in (0..k).rev() {
+    let (mut a, mut scratch, mut factor, mut minors) =
+        (vec![0u64; n + 1], Vec::new(), Vec::new(), vec![0u64; n - 1]);
+    // line[j][e]: coefficient of x_last^e in a_j on the current line.
+    let mut line = vec![vec![0u64; max_exp[last] as usize + 1]; n + 1];
+    let mut index = vec![0usize; last];
+    for line_start in (0..points).step_by(line_len) {
+        for (coefficients, terms) in line.iter_mut().zip(&red.terms) {
+            coefficients.fill(0);
+            for (c, e) in terms {
+                let mut t = *c;
+                for v in 0..last {
+                    if e[v] > 0 {
+                        t = p.mul_montgomery(t, tables[v][index[v]][e[v] as usize]);
+                    }
+                }
+                let slot = &mut coefficients[e[last] as usize];
+                *slot = p.add(*slot, t);
+            }
+        }
+        for (x, powers) in tables[last].iter().enumerate() {
+            for (value, coefficients) in a.iter_mut().zip(&line) {
+                *value = coefficients.iter().zip(powers).fold(0u64, |acc, (&c, &w)| {
+                    if c == 0 {
+                        acc
+                    } else {
+                        p.add(acc, p.mul_montgomery(c, w))
+                    }
+                });
+            }
+            red.minors(&a, &mut scratch, &mut factor, &mut minors);
+            let point = line_start + x;
+            out[point * (n - 1)..(point + 1) * (n - 1)].copy_from_slice(&minors);
+        }
+        // Next line, the last of the other variables fastest.
+        for v in (0..last).rev() {
             index[v] += 1;
             if index[v] <= grid[v] {
                 break;
@@ -608,6 +671,13 @@ fn divide_by_scale(
     let mut denominator = BigInt::one();
     for &(q, e) in factors {
         let mut remaining = e * m;
+        // Divide by q^t for the largest t with q^t < 2^32 while it divides, then one q at a time.
+        let chunk = (32.0 / f64::from(q).log2()).floor().max(1.0) as usize;
+        let q_chunk = u64::from(q).pow(chunk as u32);
+        while remaining >= chunk && (&c % q_chunk).is_zero() {
+            c /= q_chunk;
+            remaining -= chunk;
+        }
         while remaining > 0 && (&c % q).is_zero() {
             c /= q;
             remaining -= 1;

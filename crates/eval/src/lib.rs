@@ -6,6 +6,7 @@
 
 pub mod bialternate;
 pub mod compile;
+pub mod convergence;
 pub mod cubic;
 pub mod eigen;
 mod error;

@@ -228,7 +228,7 @@ pub struct Crt {
 }
 
 impl Crt {
-    /// Adds the residue `r` modulo the basis's newest prime (the basis must already hold it).
+    /// Adds the residue `r` modulo the next prime of the basis (the basis must already hold it).
     pub fn push(&mut self, r: u64, basis: &CrtBasis) {
         let k = self.digits.len();
         let p = basis.primes[k];
