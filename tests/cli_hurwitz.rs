@@ -146,3 +146,46 @@ fn usage_errors_exit_2() {
     let run = hopf(&["no-such-command"]);
     assert_eq!(run.code, 2);
 }
+
+#[test]
+fn derive_fast_route_equals_the_bareiss_oracle_up_to_five_modes() {
+    for modes in 1..=5 {
+        let n = modes.to_string();
+        let fast = hopf(&["derive", "--modes", &n, "--format", "json"]);
+        let oracle = hopf(&[
+            "derive",
+            "--modes",
+            &n,
+            "--format",
+            "json",
+            "--algorithm",
+            "bareiss",
+        ]);
+        assert_eq!(fast.code, 0, "{}", fast.stderr);
+        assert_eq!(oracle.code, 0, "{}", oracle.stderr);
+        assert_eq!(fast.stdout, oracle.stdout, "N = {modes}");
+    }
+    // The last minor's term counts of the issue: 6, 43, 217, 820 for N = 2..5.
+    for (modes, terms) in [(2, 6), (3, 43), (4, 217), (5, 820)] {
+        let run = hopf(&["derive", "--modes", &modes.to_string(), "--format", "json"]);
+        let doc: serde_json::Value = serde_json::from_str(&run.stdout).unwrap();
+        let hurwitz = doc["hurwitz"].as_array().unwrap();
+        let vars = VarMap::new(&["pi", "p1", "p2", "R_T"]);
+        let last = poly_from_json(&hurwitz[hurwitz.len() - 2], &vars);
+        assert_eq!(last.nterms(), terms, "N = {modes}");
+    }
+}
+
+#[test]
+fn derive_time_prints_a_stage_table_on_stderr() {
+    let run = hopf(&["derive", "--modes", "3", "--format", "json", "--time"]);
+    assert_eq!(run.code, 0);
+    assert!(
+        run.stderr
+            .contains("Hurwitz minors (multi-modular evaluation-interpolation"),
+        "{}",
+        run.stderr
+    );
+    assert!(run.stderr.lines().count() >= 5);
+    serde_json::from_str::<serde_json::Value>(&run.stdout).expect("stdout stays pure JSON");
+}

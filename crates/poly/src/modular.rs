@@ -107,20 +107,23 @@ impl Prime {
         r
     }
 
-    /// `a^-1 mod p` (`None` for `a = 0`).
+    /// `a^-1 mod p` (`None` for `a = 0`), as `a^(p-2)` in Montgomery form (no division).
     pub fn inverse(self, a: u64) -> Option<u64> {
+        let a = a % self.p;
         if a == 0 {
             return None;
         }
-        // Extended Euclid on signed 128-bit integers.
-        let (mut r0, mut r1) = (i128::from(self.p), i128::from(a));
-        let (mut t0, mut t1) = (0i128, 1i128);
-        while r1 != 0 {
-            let q = r0 / r1;
-            (r0, r1) = (r1, r0 - q * r1);
-            (t0, t1) = (t1, t0 - q * t1);
+        let mut base = self.to_montgomery(a);
+        let mut result = self.to_montgomery(1);
+        let mut e = self.p - 2;
+        while e > 0 {
+            if e & 1 == 1 {
+                result = self.mul_montgomery(result, base);
+            }
+            base = self.mul_montgomery(base, base);
+            e >>= 1;
         }
-        Some(t0.rem_euclid(i128::from(self.p)) as u64)
+        Some(self.from_montgomery(result))
     }
 
     /// A big integer reduced modulo p.
@@ -195,17 +198,18 @@ pub struct CrtBasis {
     primes: Vec<Prime>,
     /// `inverse_of_product[k] = (p_0 .. p_(k-1))^-1 mod p_k`.
     inverse_of_product: Vec<u64>,
+    /// `radix[k][j] = p_j mod p_k` for `j < k`.
+    radix: Vec<Vec<u64>>,
 }
 
 impl CrtBasis {
     /// Adds the next prime (distinct from the others).
     pub fn push(&mut self, p: Prime) {
-        let product = self
-            .primes
-            .iter()
-            .fold(1 % p.value(), |acc, q| p.mul(acc, q.value() % p.value()));
+        let radix: Vec<u64> = self.primes.iter().map(|q| q.value() % p.value()).collect();
+        let product = radix.iter().fold(1 % p.value(), |acc, &q| p.mul(acc, q));
         self.inverse_of_product
             .push(p.inverse(product).expect("distinct primes"));
+        self.radix.push(radix);
         self.primes.push(p);
     }
 
@@ -233,12 +237,10 @@ impl Crt {
         let k = self.digits.len();
         let p = basis.primes[k];
         // The mixed-radix number so far, modulo p (Horner from the top digit).
+        let radix = &basis.radix[k];
         let mut acc = 0u64;
         for j in (0..k).rev() {
-            acc = p.add(
-                p.mul(acc, basis.primes[j].value() % p.value()),
-                self.digits[j] % p.value(),
-            );
+            acc = p.add(p.mul(acc, radix[j]), self.digits[j] % p.value());
         }
         self.digits
             .push(p.mul(p.sub(r, acc), basis.inverse_of_product[k]));
