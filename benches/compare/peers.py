@@ -107,6 +107,20 @@ def sympy_time(n, limit):
     return queue.get()[0] if not queue.empty() else None
 
 
+def best_of(run, budget=1.0, most=20):
+    """Runs `run()` (which returns (seconds, ...)) repeatedly within about `budget` seconds and
+    keeps the fastest result."""
+    best = run()
+    spent, count = best[0], 1
+    while spent < budget and count < most:
+        r = run()
+        spent += r[0]
+        count += 1
+        if r[0] < best[0]:
+            best = r
+    return best
+
+
 def hopf_time(binary, n):
     """(derivation seconds from `--time`, excluding printing; wall seconds of the process; JSON)."""
     start = time.perf_counter()
@@ -119,9 +133,18 @@ def hopf_time(binary, n):
 
 
 def exact_value(sympy_text, point):
-    """Evaluates hopf's SymPy-syntax polynomial exactly with Fractions."""
-    text = re.sub(r"(\d+)/(\d+)", r"Fraction(\1, \2)", sympy_text)
-    return eval(text, {"Fraction": Fraction, "__builtins__": {}}, dict(point))
+    """Evaluates hopf's SymPy-syntax polynomial exactly with Fractions, term by term (the
+    printer writes a flat sum of monomials)."""
+    total = Fraction(0)
+    for sign, term in re.findall(r"(^-?|\s[+-]\s)([^+-]+?)(?=\s[+-]\s|$)", sympy_text.strip()):
+        value = Fraction(1)
+        factors = re.split(r"\*(?!\*)", term.strip().replace("**", "^"))
+        for factor in factors:
+            base, _, exponent = factor.partition("^")
+            x = point[base] if base in point else Fraction(base)
+            value *= x ** int(exponent or 1)
+        total += -value if "-" in sign else value
+    return total
 
 
 def main():
@@ -132,13 +155,13 @@ def main():
     parser.add_argument("--hopf", default="target/release/hopf")
     args = parser.parse_args()
     import flint
-    print(f"python-flint {flint.__version__}; times in seconds, wall clock, one run each")
+    print(f"python-flint {flint.__version__}; seconds, wall clock; fastest of repeated runs within ~1 s (one run beyond)")
     print("hopf = derivation time reported by `hopf derive --time` (hopf wall = whole process, with JSON output)")
     print(f"{'N':>2} {'terms':>6} {'sympy':>10} {'flint':>9} {'hopf':>9} {'hopf wall':>9} {'flint/hopf':>10} {'sympy/hopf':>10}")
     point = {"pi": Fraction(3), "p1": Fraction(5, 2), "p2": Fraction(-7, 3), "R_T": Fraction(11, 5)}
     for n in range(args.min_modes, args.max_modes + 1):
-        t_flint, flint_minor, ctx = flint_derivation(n)
-        t_hopf, t_wall, doc = hopf_time(args.hopf, n)
+        t_flint, flint_minor, ctx = best_of(lambda: flint_derivation(n))
+        t_hopf, t_wall, doc = best_of(lambda: hopf_time(args.hopf, n))
         ours = doc["hurwitz"][-2]
         terms = 1 + len(re.findall(r" [+-] ", ours))
         theirs = flint_minor(*[flint.fmpq(0)] + [flint.fmpq(point[v].numerator, point[v].denominator) for v in VARS])

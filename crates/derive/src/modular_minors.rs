@@ -127,16 +127,19 @@ impl Reduced {
     ///
     /// Division-free elimination: row `i` becomes `pivot_k row_i - m_ik row_k`, which multiplies
     /// every leading minor containing row `i` by `pivot_k`; so `D_m = (u_1 .. u_m) / (s_1 .. s_m)`
-    /// with `u` the diagonal and `s_i` the product of the factors row `i` received. All the
-    /// denominators are inverted at once (one modular inverse per point).
-    /// `coefficients` are in Montgomery form; `factor` is scratch space.
+    /// with `u` the diagonal and `s_i` the product of the factors row `i` received; `normalise`
+    /// divides (the caller batches the inversions).
+    ///
+    /// `coefficients` are in Montgomery form. Returns true when the minors in `out` are final (a
+    /// zero pivot sent the point to elimination with exchanges); otherwise `out` holds the
+    /// numerators and `factor` the row factors.
     fn minors(
         &self,
         coefficients: &[u64],
         scratch: &mut Vec<u64>,
         factor: &mut Vec<u64>,
         out: &mut [u64],
-    ) {
+    ) -> bool {
         let n = coefficients.len() - 1;
         let p = self.p;
         fill_hurwitz(coefficients, n, scratch);
@@ -147,7 +150,7 @@ impl Reduced {
             if pivot == 0 {
                 let plain: Vec<u64> = coefficients.iter().map(|&c| p.from_montgomery(c)).collect();
                 leading_minors_by_pivoting(&plain, n, p, 0, out);
-                return;
+                return true;
             }
             for i in k + 1..n {
                 let m = scratch[i * n + k];
@@ -171,25 +174,49 @@ impl Reduced {
                 scratch[i * n + k] = 0;
             }
         }
-        // Numerators and denominators of D_1 .. D_(n-1), then one inversion for all (prefix
-        // products of the denominators: D_m's denominator is their m-th prefix product).
+        // D_m = (u_1 .. u_m) / (s_1 .. s_m): numerators into `out`, the factors s_i (plain
+        // form) stay in `factor` for `normalise`.
         for f in factor.iter_mut() {
             *f = p.from_montgomery(*f);
         }
-        let (mut numerator, mut denominator) = (1u64, 1u64);
-        for m in 0..n - 1 {
+        let mut numerator = 1u64;
+        for (m, o) in out.iter_mut().enumerate() {
             numerator = p.mul(numerator, p.from_montgomery(scratch[m * n + m]));
-            denominator = p.mul(denominator, factor[m]);
-            out[m] = numerator;
-            scratch[m] = denominator; // the first row is no longer needed
+            *o = numerator;
         }
-        // `inverse` runs through (s_1 .. s_m)^-1 for m = n-1 down to 1.
-        let mut inverse = p
-            .inverse(scratch[n - 2])
-            .expect("non-zero pivots give non-zero factors");
-        for m in (0..n - 1).rev() {
-            out[m] = p.mul(out[m], inverse);
-            inverse = p.mul(inverse, factor[m]);
+        false
+    }
+
+    /// `(s_1 .. s_(n-1))`, the denominator of `D_(n-1)` left by `minors`.
+    fn denominator(&self, factor: &[u64]) -> u64 {
+        factor[..factor.len() - 1]
+            .iter()
+            .fold(1u64, |acc, &f| self.p.mul(acc, f))
+    }
+
+    /// Divides the numerators by their denominators, given `(s_1 .. s_(n-1))^-1`: `inverse`
+    /// runs through `(s_1 .. s_m)^-1` for m = n-1 down to 1.
+    fn normalise(&self, mut inverse: u64, factor: &[u64], out: &mut [u64]) {
+        for m in (0..out.len()).rev() {
+            out[m] = self.p.mul(out[m], inverse);
+            inverse = self.p.mul(inverse, factor[m]);
+        }
+    }
+
+    /// The leading minors at one point, normalised (one modular inverse).
+    fn minors_at_point(
+        &self,
+        coefficients: &[u64],
+        scratch: &mut Vec<u64>,
+        factor: &mut Vec<u64>,
+        out: &mut [u64],
+    ) {
+        if !self.minors(coefficients, scratch, factor, out) {
+            let inverse = self
+                .p
+                .inverse(self.denominator(factor))
+                .expect("non-zero factors");
+            self.normalise(inverse, factor, out);
         }
     }
 }
@@ -291,7 +318,7 @@ fn probe_degrees(
                 .collect();
             let views: Vec<&[u64]> = powers.iter().map(Vec::as_slice).collect();
             red.coefficients_at(&views, &mut a);
-            red.minors(&a, &mut scratch, &mut factor, &mut minors);
+            red.minors_at_point(&a, &mut scratch, &mut factor, &mut minors);
             for (line, &value) in values.iter_mut().zip(&minors) {
                 line[x] = value;
             }
@@ -493,7 +520,7 @@ fn agrees_at_random_point(prep: &Prepared, minors: &[Poly], p: Prime) -> Result<
         (vec![0u64; n + 1], Vec::new(), Vec::new(), vec![0u64; n - 1]);
     let views: Vec<&[u64]> = powers.iter().map(Vec::as_slice).collect();
     red.coefficients_at(&views, &mut a);
-    red.minors(&a, &mut scratch, &mut factor, &mut direct);
+    red.minors_at_point(&a, &mut scratch, &mut factor, &mut direct);
     let scale = p.reduce(&prep.scale);
     let mut scale_power = 1u64;
     for (m, minor) in minors.iter().enumerate() {
@@ -528,8 +555,9 @@ fn grid_minors(prep: &Prepared, red: &Reduced, grid: &[usize]) -> Vec<u64> {
     let points: usize = grid.iter().map(|d| d + 1).product();
     let line_len = grid[last] + 1;
     let mut out = vec![0u64; points * (n - 1)];
-    let (mut a, mut scratch, mut factor, mut minors) =
-        (vec![0u64; n + 1], Vec::new(), Vec::new(), vec![0u64; n - 1]);
+    let (mut a, mut scratch, mut factor) = (vec![0u64; n + 1], Vec::new(), Vec::new());
+    let (mut factors, mut denominators) = (vec![0u64; line_len * n], vec![0u64; line_len]);
+    let (mut prefixes, mut finished) = (vec![0u64; line_len], vec![false; line_len]);
     // line[j][e]: coefficient of x_last^e in a_j on the current line.
     let mut line = vec![vec![0u64; max_exp[last] as usize + 1]; n + 1];
     let mut index = vec![0usize; last];
@@ -547,6 +575,8 @@ fn grid_minors(prep: &Prepared, red: &Reduced, grid: &[usize]) -> Vec<u64> {
                 *slot = p.add(*slot, t);
             }
         }
+        // Unnormalised minors along the line, then one inversion for the whole line
+        // (Montgomery's trick on the denominators).
         for (x, powers) in tables[last].iter().enumerate() {
             for (value, coefficients) in a.iter_mut().zip(&line) {
                 *value = coefficients.iter().zip(powers).fold(0u64, |acc, (&c, &w)| {
@@ -557,9 +587,31 @@ fn grid_minors(prep: &Prepared, red: &Reduced, grid: &[usize]) -> Vec<u64> {
                     }
                 });
             }
-            red.minors(&a, &mut scratch, &mut factor, &mut minors);
             let point = line_start + x;
-            out[point * (n - 1)..(point + 1) * (n - 1)].copy_from_slice(&minors);
+            let slot = &mut out[point * (n - 1)..(point + 1) * (n - 1)];
+            let done = red.minors(&a, &mut scratch, &mut factor, slot);
+            factors[x * n..(x + 1) * n].copy_from_slice(&factor);
+            denominators[x] = if done { 1 } else { red.denominator(&factor) };
+            finished[x] = done;
+        }
+        let mut running = 1u64;
+        for (prefix, &d) in prefixes.iter_mut().zip(&denominators) {
+            running = p.mul(running, d);
+            *prefix = running;
+        }
+        let mut inverse = p.inverse(running).expect("non-zero denominators");
+        for x in (0..line_len).rev() {
+            let before = if x == 0 { 1 } else { prefixes[x - 1] };
+            let own = p.mul(inverse, before);
+            inverse = p.mul(inverse, denominators[x]);
+            if !finished[x] {
+                let point = line_start + x;
+                red.normalise(
+                    own,
+                    &factors[x * n..(x + 1) * n],
+                    &mut out[point * (n - 1)..(point + 1) * (n - 1)],
+                );
+            }
         }
         // Next line, the last of the other variables fastest.
         for v in (0..last).rev() {
