@@ -273,6 +273,18 @@ fn determinant(m: &mut [u64], n: usize, p: Prime) -> u64 {
     det
 }
 
+/// `count` residues modulo p from a linear congruential generator (deterministic, so runs repeat).
+fn pseudo_random_point(state: &mut u64, count: usize, p: Prime) -> Vec<u64> {
+    (0..count)
+        .map(|_| {
+            *state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (*state >> 1) % p.value()
+        })
+        .collect()
+}
+
 /// Power tables `x^0 .. x^max` for one value, in Montgomery form.
 fn powers_of(x: u64, max: u32, p: Prime) -> Vec<u64> {
     let mut t = Vec::with_capacity(max as usize + 1);
@@ -301,14 +313,7 @@ fn probe_degrees(
     let mut degrees = vec![0usize; n - 1];
     let mut state = seed;
     for _ in 0..2 {
-        let point: Vec<u64> = (0..k)
-            .map(|_| {
-                state = state
-                    .wrapping_mul(6364136223846793005)
-                    .wrapping_add(1442695040888963407);
-                (state >> 1) % p.value()
-            })
-            .collect();
+        let point = pseudo_random_point(&mut state, k, p);
         let mut values = vec![vec![0u64; bound + 1]; n - 1];
         let (mut a, mut scratch, mut factor, mut minors) =
             (vec![0u64; n + 1], Vec::new(), Vec::new(), vec![0u64; n - 1]);
@@ -477,15 +482,7 @@ fn agrees_at_random_point(prep: &Prepared, minors: &[Poly], p: Prime) -> Result<
     let red = Reduced::new(prep, p);
     let vars = &prep.vars;
     // Values of the original variables; a halved variable's square is what the grid used.
-    let mut state = 0xD1B5_4A32_D192_ED03u64;
-    let values: Vec<u64> = (0..vars.len())
-        .map(|_| {
-            state = state
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (state >> 1) % p.value()
-        })
-        .collect();
+    let values = pseudo_random_point(&mut 0xD1B5_4A32_D192_ED03u64, vars.len(), p);
     let eval = |poly: &Poly| -> Option<u64> {
         let mut sum = 0u64;
         for (c, e) in poly.with_vars(vars).ok()?.terms() {
