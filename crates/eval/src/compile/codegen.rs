@@ -30,7 +30,8 @@ impl Language {
     fn syntax(self) -> Syntax {
         match self {
             Language::Rust => Syntax {
-                comment: "//",
+                // The header is the file's inner doc comment.
+                comment: "//!",
                 pi: "std::f64::consts::PI",
                 sqrt: ".sqrt()",
             },
