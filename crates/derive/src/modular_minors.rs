@@ -298,7 +298,8 @@ fn powers_of(x: u64, max: u32, p: Prime) -> Vec<u64> {
 }
 
 /// The degree of every minor in variable `axis` (of the used ones): interpolate along that axis
-/// with the other variables at pseudo-random values, twice, and keep the larger degree.
+/// with the other variables at pseudo-random values. A wrong degree (probability about
+/// degree / 2^62) makes the final check at a random point fail, so it is never silent.
 fn probe_degrees(
     prep: &Prepared,
     red: &Reduced,
@@ -312,7 +313,7 @@ fn probe_degrees(
     let p = red.p;
     let mut degrees = vec![0usize; n - 1];
     let mut state = seed;
-    for _ in 0..2 {
+    {
         let point = pseudo_random_point(&mut state, k, p);
         let mut values = vec![vec![0u64; bound + 1]; n - 1];
         let (mut a, mut scratch, mut factor, mut minors) =
@@ -667,8 +668,8 @@ fn scaled_minor(
     let mut terms = Vec::new();
     let mut index = vec![0u32; k];
     for crt in crts {
-        let c = crt.value(basis);
-        if !c.is_zero() {
+        if !crt.is_zero() {
+            let c = crt.value(basis);
             let mut e = vec![0u16; nv];
             for ((&v, &h), &x) in prep.used.iter().zip(&prep.halved).zip(&index) {
                 let x = if h { 2 * x } else { x };

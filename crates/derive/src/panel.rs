@@ -20,7 +20,10 @@ pub struct PanelModel {
     vars: VarMap,
     stiffness: PolyMatrix,
     damping: PolyMatrix,
-    cubic: Vec<Poly>,
+    /// `1 / m_i`, the modal masses' inverses.
+    inverse_mass: Vec<BigRational>,
+    /// The cubic forces, computed on first use (the linear analysis never needs them).
+    cubic: std::sync::OnceLock<Vec<Poly>>,
 }
 
 /// Variable map of the cubic forces: `pi, q1 .. qN`.
@@ -72,7 +75,6 @@ impl PanelModel {
                 damping.push((&p2 * &integral((j, 0), (i, 0))?).scale(&inverse_mass));
             }
         }
-        let cubic = cubic_forces(modes, &mass)?;
         let square = |entries: Vec<Poly>| {
             PolyMatrix::from_fn(modes, &vars, |r, c| entries[r * modes + c].clone())
         };
@@ -80,7 +82,8 @@ impl PanelModel {
             modes,
             stiffness: square(stiffness),
             damping: square(damping),
-            cubic,
+            inverse_mass: mass,
+            cubic: std::sync::OnceLock::new(),
             vars,
         })
     }
@@ -105,9 +108,12 @@ impl PanelModel {
         &self.damping
     }
 
-    /// The cubic forces `F_i(q)` over the variables `pi, q1 .. qN`.
+    /// The cubic forces `F_i(q)` over the variables `pi, q1 .. qN` (computed on first use).
     pub fn cubic_forces(&self) -> &[Poly] {
-        &self.cubic
+        self.cubic.get_or_init(|| {
+            cubic_forces(self.modes, &self.inverse_mass)
+                .expect("the cubic mode integrals are polynomial in pi (checked by the N = 2 test)")
+        })
     }
 
     /// The `2N x 2N` Jacobian at the flat equilibrium: `[[0, I], [-K, -p2 I]]`.

@@ -260,6 +260,11 @@ impl Crt {
         }
     }
 
+    /// True when every residue so far is zero (the value is zero if it is settled).
+    pub fn is_zero(&self) -> bool {
+        self.digits.iter().all(|&d| d == 0)
+    }
+
     /// The value of least absolute value with these residues.
     pub fn value(&self, basis: &CrtBasis) -> BigInt {
         let mut value = BigInt::zero();
