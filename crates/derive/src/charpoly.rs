@@ -17,15 +17,3 @@ pub fn characteristic_coefficients(a: &PolyMatrix) -> Result<Vec<Poly>> {
     }
     Ok(a.charpoly_berkowitz()?)
 }
-
-/// `sum_k a_k lambda^(n-k)` as one polynomial, with `lambda` appended to the variables.
-pub fn characteristic_polynomial(coefficients: &[Poly]) -> Result<Poly> {
-    let first = coefficients.first().ok_or(hopf_poly::Error::EmptyMatrix)?;
-    let lambda = first.var_named(LAMBDA);
-    let n = coefficients.len() - 1;
-    let mut acc = lambda.zero();
-    for (k, a) in coefficients.iter().enumerate() {
-        acc = &acc + &a.checked_mul(&lambda.pow((n - k) as u32)?)?;
-    }
-    Ok(acc)
-}

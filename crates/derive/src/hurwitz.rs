@@ -4,18 +4,26 @@ use hopf_poly::{Poly, PolyMatrix, RationalFunction};
 
 use crate::error::Result;
 
+/// Which coefficient stands at row `r`, column `c` (0-based) of the `n x n` Hurwitz matrix:
+/// `a_{2(r+1) - (c+1)}`, or `None` (a zero) outside `0..=n`.
+pub fn hurwitz_entry(r: usize, c: usize, n: usize) -> Option<usize> {
+    let k = 2 * (r as isize + 1) - (c as isize + 1);
+    (0..=n as isize).contains(&k).then_some(k as usize)
+}
+
+/// The orders `i = n-3, n-5, ... >= 1` of the minors that Theorem 2 needs positive.
+pub fn theorem2_minor_orders(n: usize) -> impl Iterator<Item = usize> {
+    (1..=n.saturating_sub(3)).rev().step_by(2)
+}
+
 /// The `n x n` Hurwitz matrix of `a0 lambda^n + ... + an`:
 /// `H[r][c] = a_{2(r+1) - (c+1)}` (0-based r, c), with `a_k = 0` outside `0..=n`.
 pub fn hurwitz_matrix(coefficients: &[Poly]) -> PolyMatrix {
     let n = coefficients.len() - 1;
     let vars = coefficients[0].vars().clone();
-    PolyMatrix::from_fn(n, &vars, |r, c| {
-        let k = 2 * (r as isize + 1) - (c as isize + 1);
-        if (0..=n as isize).contains(&k) {
-            coefficients[k as usize].clone()
-        } else {
-            coefficients[0].zero()
-        }
+    PolyMatrix::from_fn(n, &vars, |r, c| match hurwitz_entry(r, c, n) {
+        Some(k) => coefficients[k].clone(),
+        None => coefficients[0].zero(),
     })
 }
 
@@ -62,15 +70,11 @@ pub fn hopf_conditions(coefficients: &[Poly], minors: &[Poly]) -> Vec<Condition>
             relation: Relation::Zero,
             poly: minors[n - 2].clone(),
         });
-        let mut i = n as isize - 3;
-        while i >= 1 {
-            out.push(Condition {
-                label: format!("Delta_{i}"),
-                relation: Relation::Positive,
-                poly: minors[i as usize - 1].clone(),
-            });
-            i -= 2;
-        }
+        out.extend(theorem2_minor_orders(n).map(|i| Condition {
+            label: format!("Delta_{i}"),
+            relation: Relation::Positive,
+            poly: minors[i - 1].clone(),
+        }));
     }
     out
 }

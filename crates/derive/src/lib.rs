@@ -16,13 +16,13 @@ pub mod paper;
 mod reduce;
 mod trig;
 
-pub use charpoly::{characteristic_coefficients, characteristic_polynomial, LAMBDA};
+pub use charpoly::{characteristic_coefficients, LAMBDA};
 pub use check::{agrees_to_printed_digits, relative_difference, Check, Figure, Section, Status};
 pub use closed_form::{solve_for_square, TwoModeFlutter};
 pub use error::{Error, Result};
 pub use hurwitz::{
-    analyse, hopf_conditions, hopf_frequency_squared, hurwitz_matrix, hurwitz_minors, Condition,
-    HurwitzAnalysis, Relation,
+    analyse, hopf_conditions, hopf_frequency_squared, hurwitz_entry, hurwitz_matrix,
+    hurwitz_minors, theorem2_minor_orders, Condition, HurwitzAnalysis, Relation,
 };
 pub use modular_minors::{hurwitz_minors_modular, MAX_GRID_POINTS};
 pub use panel::{PanelModel, PANEL_PARAMETERS};

@@ -10,6 +10,7 @@ use hopf_poly::{BigInt, BigRational, Poly, VarMap};
 use num_traits::{One, Zero};
 
 use crate::error::{Error, Result};
+use crate::hurwitz::hurwitz_entry;
 
 /// Largest evaluation grid (points) before the method declines.
 pub const MAX_GRID_POINTS: usize = 4_000_000;
@@ -227,9 +228,8 @@ fn fill_hurwitz(a: &[u64], n: usize, m: &mut Vec<u64>) {
     m.resize(n * n, 0);
     for r in 0..n {
         for c in 0..n {
-            let k = 2 * (r as isize + 1) - (c as isize + 1);
-            if (0..=n as isize).contains(&k) {
-                m[r * n + c] = a[k as usize];
+            if let Some(k) = hurwitz_entry(r, c, n) {
+                m[r * n + c] = a[k];
             }
         }
     }
@@ -359,10 +359,7 @@ fn degree_bound(prep: &Prepared, v: usize, m: usize) -> usize {
     (1..=m)
         .map(|r| {
             (1..=m)
-                .filter_map(|c| {
-                    let k = 2 * r as isize - c as isize;
-                    (0..=n as isize).contains(&k).then(|| deg[k as usize])
-                })
+                .filter_map(|c| hurwitz_entry(r - 1, c - 1, n).map(|k| deg[k]))
                 .max()
                 .unwrap_or(0) as usize
         })

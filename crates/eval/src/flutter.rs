@@ -1,7 +1,7 @@
 //! Flutter solvers for the N-mode panel at given `p2`, `R_T`: the closed form (N = 2), the
 //! algebraic criterion on compiled Hurwitz minors, and the eigenvalue and bialternate baselines.
 
-use hopf_derive::{derive_panel, Algorithm, PanelModel};
+use hopf_derive::{derive_panel, theorem2_minor_orders, Algorithm, PanelModel};
 use hopf_poly::PolyMatrix;
 use nalgebra::{Complex, DMatrix, Matrix4};
 
@@ -279,10 +279,7 @@ impl HurwitzSolver {
 pub fn theorem2_holds(a: &[f64], deltas: &[f64]) -> bool {
     let n = a.len();
     let positive_coefficients = a.iter().all(|&x| x > 0.0);
-    let minors_ok = (1..=n.saturating_sub(3))
-        .rev()
-        .step_by(2)
-        .all(|i| deltas[i - 1] > 0.0);
+    let minors_ok = theorem2_minor_orders(n).all(|i| deltas[i - 1] > 0.0);
     positive_coefficients && minors_ok
 }
 

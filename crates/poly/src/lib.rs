@@ -36,7 +36,7 @@ pub use mul::MulMethod;
 pub use num_bigint::BigInt;
 pub use num_rational::BigRational;
 pub use poly::{ratio, rational, Poly, MAX_EXPONENT};
-pub use print::{latex_name, latex_rational, Syntax};
+pub use print::{latex_name, Syntax};
 pub use rational_function::RationalFunction;
 pub use transform::rational_to_f64;
 pub use vars::VarMap;

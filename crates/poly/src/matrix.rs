@@ -70,16 +70,6 @@ impl PolyMatrix {
         }
     }
 
-    /// The `n x n` identity over `vars`.
-    pub fn identity(n: usize, vars: &VarMap) -> PolyMatrix {
-        let one = Poly::constant_in(vars, crate::poly::rational(1));
-        PolyMatrix::from_fn(
-            n,
-            vars,
-            |r, c| if r == c { one.clone() } else { one.zero() },
-        )
-    }
-
     /// Number of rows.
     pub fn rows(&self) -> usize {
         self.rows
@@ -173,33 +163,6 @@ impl PolyMatrix {
             .chunks(self.cols)
             .map(<[Poly]>::to_vec)
             .collect()
-    }
-
-    /// Product of two matrices (dimensions must agree).
-    pub fn mul(&self, other: &PolyMatrix) -> Result<PolyMatrix> {
-        if self.cols != other.rows {
-            return Err(Error::NotSquare {
-                rows: self.cols,
-                cols: other.rows,
-            });
-        }
-        let vars = self.vars.union(&other.vars);
-        let mut entries = Vec::with_capacity(self.rows * other.cols);
-        for r in 0..self.rows {
-            for c in 0..other.cols {
-                let mut acc = Poly::zero_in(&vars);
-                for k in 0..self.cols {
-                    acc += &self.get(r, k).checked_mul(other.get(k, c))?;
-                }
-                entries.push(acc);
-            }
-        }
-        Ok(PolyMatrix {
-            rows: self.rows,
-            cols: other.cols,
-            vars,
-            entries,
-        })
     }
 }
 

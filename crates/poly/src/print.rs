@@ -123,12 +123,3 @@ impl fmt::Display for Poly {
         f.write_str(&self.to_plain())
     }
 }
-
-/// A rational number in LaTeX (`\frac{a}{b}`, sign in front).
-pub fn latex_rational(c: &BigRational) -> String {
-    if c.is_negative() {
-        format!("-{}", latex_number(&c.abs()))
-    } else {
-        latex_number(c)
-    }
-}

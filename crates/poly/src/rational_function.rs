@@ -66,11 +66,6 @@ impl RationalFunction {
         })
     }
 
-    /// The polynomial, if the denominator divides the numerator exactly.
-    pub fn to_poly(&self) -> Option<Poly> {
-        self.numerator.div_exact(&self.denominator).ok()
-    }
-
     /// `self + other`.
     pub fn add(&self, other: &RationalFunction) -> Result<RationalFunction> {
         if self.denominator == other.denominator {
