@@ -6,7 +6,8 @@ use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
-use hopf_derive::{derive_panel, Algorithm};
+use hopf_derive::Algorithm;
+use hopf_panel::derive_panel;
 
 fn derive_hurwitz(c: &mut Criterion) {
     let mut group = c.benchmark_group("derive_hurwitz");

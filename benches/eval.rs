@@ -5,9 +5,9 @@
 use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use hopf_derive::TwoModeFlutter;
-use hopf_eval::compile::{compile, Evaluator, Output};
-use hopf_eval::generated::panel_2mode;
+use hopf_eval::compile::{compile, Evaluator, Output, PI};
+use hopf_panel::generated::panel_2mode;
+use hopf_panel::TwoModeFlutter;
 use hopf_poly::BigRational;
 
 /// Points per batch; the batch bench's time divided by this is the time per point.
@@ -28,6 +28,7 @@ fn eval_delta3(c: &mut Criterion) {
     let tape = compile(
         &[Output::poly("hurwitz_delta3", delta3.clone())],
         &["p1", "p2", "R_T"],
+        &[PI],
     )
     .expect("compile");
     let mut group = c.benchmark_group("eval_delta3");

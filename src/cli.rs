@@ -59,14 +59,16 @@ pub enum SymbolicFormat {
     Text,
     /// LaTeX `align*` environments.
     Latex,
-    /// `{"variables", "charpoly", "hurwitz"}`, polynomials in SymPy syntax.
+    /// `{"variables", "charpoly", "hurwitz", "hopf"}`, polynomials in SymPy syntax.
     Json,
 }
 
 /// Output formats of the paper report.
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ReportFormat {
-    /// One Markdown table per section.
+    /// A wrapped text report (the default on a terminal).
+    Text,
+    /// One Markdown table per section (the default when the output is not a terminal).
     Markdown,
     /// `{"checks": [{"id", "paper", "ours", "rel_diff", "status", "note"}]}`.
     Json,
@@ -74,9 +76,9 @@ pub enum ReportFormat {
 
 #[derive(Args, Debug)]
 pub struct PaperArgs {
-    /// Output format.
-    #[arg(long, value_enum, default_value = "markdown")]
-    pub format: ReportFormat,
+    /// Output format [default: text on a terminal, markdown otherwise].
+    #[arg(long, value_enum)]
+    pub format: Option<ReportFormat>,
 }
 
 #[derive(Args, Debug)]
@@ -86,14 +88,19 @@ pub struct HurwitzArgs {
     /// Output format.
     #[arg(long, value_enum, default_value = "text")]
     pub format: SymbolicFormat,
+    /// Algorithm for the Hurwitz minors.
+    #[arg(long, value_enum, default_value = "auto")]
+    pub algorithm: AlgorithmArg,
 }
 
 /// How `derive` computes the minors.
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
 pub enum AlgorithmArg {
-    /// pi removed by weighted homogeneity, multi-modular evaluation-interpolation (fast).
+    /// The faster route for the input (modular for 3x3 and larger matrices with variables).
+    Auto,
+    /// Multi-modular evaluation-interpolation (for the panel: pi removed by weighted homogeneity).
     Modular,
-    /// One fraction-free Bareiss pass over Q[pi, p1, p2, R_T] (the simple oracle).
+    /// One fraction-free Bareiss pass over Q[variables] (the simple oracle).
     Bareiss,
 }
 
@@ -133,14 +140,14 @@ pub enum MethodArg {
 pub enum PointFormat {
     /// Readable lines.
     Text,
-    /// `{"modes", "p2", "R_T", "p1_cr", "omega", "method"}`.
+    /// `{"modes", "p2", "R_T", "p1_cr", "omega", "p1_div", "method"}`.
     Json,
 }
 
 #[derive(Args, Debug)]
 pub struct FlutterArgs {
     /// Number of Galerkin modes N (with --config: from the file).
-    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u32).range(1..=40), conflicts_with = "config")]
+    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u32).range(1..=8), conflicts_with = "config")]
     pub modes: u32,
     /// Aerodynamic damping p2 > 0: a number or start:stop:count.
     #[arg(
@@ -150,7 +157,7 @@ pub struct FlutterArgs {
         conflicts_with = "config"
     )]
     pub p2: Option<String>,
-    /// Thermal load R_T < 17 pi^2/5: a number or start:stop:count.
+    /// Thermal load R_T (below 17 pi^2/5 for 2 modes): a number or start:stop:count.
     #[arg(
         long,
         allow_hyphen_values = true,
@@ -237,7 +244,7 @@ pub struct CodegenArgs {
     #[arg(long, value_enum)]
     pub lang: LanguageArg,
     /// Number of Galerkin modes N.
-    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u32).range(1..=6))]
+    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u32).range(1..=8))]
     pub modes: u32,
     /// Which formulas.
     #[arg(long, value_enum, default_value = "all")]
@@ -252,7 +259,7 @@ pub struct ConvergeArgs {
     /// Aerodynamic damping p2 > 0.
     #[arg(long, default_value_t = 0.01, allow_hyphen_values = true)]
     pub p2: f64,
-    /// Thermal load R_T < 17 pi^2/5.
+    /// Thermal load R_T (below 17 pi^2/5 for 2 modes).
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
     pub rt: f64,
     /// Directory for converge.csv, converge.svg and stability_map.svg.

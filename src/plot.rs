@@ -36,116 +36,186 @@ const COLOURS: [RGBColor; 5] = [
     RGBColor(255, 127, 14),
 ];
 
-/// Renders the series to an SVG string (nothing touches the disk here).
-pub fn line_plot_svg(
-    title: &str,
-    x_label: &str,
-    y_label: &str,
-    series: &[Series],
-    marker: Option<&Marker>,
-    shades: &[Shade],
-) -> Result<String, String> {
-    let all: Vec<(f64, f64)> = series
+/// What one plot shows: axes, lines, an optional vertical marker and shaded regions.
+pub struct Plot<'a> {
+    /// The caption.
+    pub title: &'a str,
+    /// The x axis's label.
+    pub x_label: &'a str,
+    /// The y axis's label.
+    pub y_label: &'a str,
+    /// Whether x takes whole numbers only (ticks at integers, e.g. a number of modes).
+    pub integer_x: bool,
+    /// The lines.
+    pub series: &'a [Series],
+    /// A vertical line with its label.
+    pub marker: Option<&'a Marker>,
+    /// Shaded regions.
+    pub shades: &'a [Shade],
+}
+
+/// How a legend entry is drawn.
+#[derive(Clone, Copy)]
+enum Swatch {
+    Line(RGBColor),
+    Fill(RGBAColor),
+}
+
+/// Width of the SVG, of its plot panel and of the legend panel to its right (pixels).
+const WIDTH: u32 = 1120;
+const PLOT_WIDTH: u32 = 820;
+const HEIGHT: u32 = 540;
+/// Characters per legend line before a label wraps.
+const LEGEND_CHARS: usize = 34;
+
+/// The smallest and largest x and y of every point, marker and shade, padded by 5 %.
+fn bounds(plot: &Plot) -> Option<((f64, f64), (f64, f64))> {
+    let all: Vec<(f64, f64)> = plot
+        .series
         .iter()
         .flat_map(|s| s.points.iter().copied())
-        .chain(shades.iter().flat_map(|s| s.polygon.iter().copied()))
+        .chain(plot.shades.iter().flat_map(|s| s.polygon.iter().copied()))
         .collect();
     if all.is_empty() {
-        return Err("nothing to plot: no series has a point".into());
+        return None;
     }
     let (mut x0, mut x1) = all
         .iter()
         .fold((f64::MAX, f64::MIN), |(a, b), p| (a.min(p.0), b.max(p.0)));
-    let (mut y0, mut y1) = all
+    let (y0, y1) = all
         .iter()
         .fold((f64::MAX, f64::MIN), |(a, b), p| (a.min(p.1), b.max(p.1)));
-    if let Some(m) = marker {
+    if let Some(m) = plot.marker {
         x0 = x0.min(m.x);
         x1 = x1.max(m.x);
     }
-    let pad = |lo: f64, hi: f64| {
-        let d = if hi > lo { 0.05 * (hi - lo) } else { 1.0 };
+    let pad = |lo: f64, hi: f64, by: f64| {
+        let d = if hi > lo { by * (hi - lo) } else { 1.0 };
         (lo - d, hi + d)
     };
-    (x0, x1) = pad(x0, x1);
-    (y0, y1) = pad(y0, y1);
+    let x = if plot.integer_x {
+        (x0 - 0.5, x1 + 0.5)
+    } else {
+        pad(x0, x1, 0.05)
+    };
+    Some((x, pad(y0, y1, 0.05)))
+}
+
+/// A label cut into lines of at most [`LEGEND_CHARS`] characters at spaces.
+fn legend_lines(label: &str) -> Vec<String> {
+    let mut lines = vec![String::new()];
+    for word in label.split_whitespace() {
+        let line = lines.last_mut().expect("one line");
+        if !line.is_empty() && line.len() + 1 + word.len() > LEGEND_CHARS {
+            lines.push(word.to_string());
+        } else {
+            if !line.is_empty() {
+                line.push(' ');
+            }
+            line.push_str(word);
+        }
+    }
+    lines
+}
+
+/// Renders the plot to an SVG string (nothing touches the disk here). The legend stands in a
+/// panel of its own to the right of the plot, so it never covers data.
+pub fn line_plot_svg(plot: &Plot) -> Result<String, String> {
+    let ((x0, x1), (y0, y1)) =
+        bounds(plot).ok_or_else(|| "nothing to plot: no series has a point".to_string())?;
     let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, (860, 540)).into_drawing_area();
+        let root = SVGBackend::with_string(&mut svg, (WIDTH, HEIGHT)).into_drawing_area();
         let e = |e: &dyn std::fmt::Display| format!("plotting failed: {e}");
         root.fill(&WHITE).map_err(|x| e(&x))?;
-        let mut chart = ChartBuilder::on(&root)
-            .caption(title, ("sans-serif", 20))
+        let (plot_area, legend_area) = root.split_horizontally(PLOT_WIDTH);
+        let mut chart = ChartBuilder::on(&plot_area)
+            .caption(plot.title, ("sans-serif", 18))
             .margin(16)
             .x_label_area_size(44)
             .y_label_area_size(70)
             .build_cartesian_2d(x0..x1, y0..y1)
             .map_err(|x| e(&x))?;
-        chart
-            .configure_mesh()
-            .x_desc(x_label)
-            .y_desc(y_label)
-            .draw()
-            .map_err(|x| e(&x))?;
-        for region in shades {
+        let mut mesh = chart.configure_mesh();
+        mesh.x_desc(plot.x_label).y_desc(plot.y_label);
+        let integer_label = |x: &f64| {
+            if (x - x.round()).abs() < 1e-9 {
+                format!("{}", x.round() as i64)
+            } else {
+                String::new()
+            }
+        };
+        if plot.integer_x {
+            let ticks = ((x1 - x0).round() as usize).clamp(2, 40) + 1;
+            mesh.x_labels(ticks).x_label_formatter(&integer_label);
+        }
+        mesh.draw().map_err(|x| e(&x))?;
+        let mut legend: Vec<(String, Swatch)> = Vec::new();
+        for region in plot.shades {
             let fill = RGBColor(150, 150, 150).mix(0.35);
-            let drawn = chart
+            chart
                 .draw_series(std::iter::once(Polygon::new(
                     region.polygon.clone(),
                     fill.filled(),
                 )))
                 .map_err(|x| e(&x))?;
             if !region.label.is_empty() {
-                drawn.label(region.label.clone()).legend(move |(x, y)| {
-                    Rectangle::new([(x, y - 5), (x + 20, y + 5)], fill.filled())
-                });
+                legend.push((region.label.clone(), Swatch::Fill(fill)));
             }
         }
-        for (k, s) in series.iter().enumerate() {
+        for (k, s) in plot.series.iter().enumerate() {
             let colour = COLOURS[k % COLOURS.len()];
             chart
                 .draw_series(LineSeries::new(
                     s.points.iter().copied(),
                     colour.stroke_width(2),
                 ))
-                .map_err(|x| e(&x))?
-                .label(s.name.clone())
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2))
-                });
+                .map_err(|x| e(&x))?;
             chart
                 .draw_series(s.points.iter().map(|&p| Circle::new(p, 3, colour.filled())))
                 .map_err(|x| e(&x))?;
+            legend.push((s.name.clone(), Swatch::Line(colour)));
         }
-        if let Some(m) = marker {
+        if let Some(m) = plot.marker {
             let grey = RGBColor(60, 60, 60);
             chart
                 .draw_series(LineSeries::new(
                     vec![(m.x, y0), (m.x, y1)],
                     grey.stroke_width(3),
                 ))
-                .map_err(|x| e(&x))?
-                .label(m.label.clone())
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 20, y)], grey.stroke_width(1))
-                });
+                .map_err(|x| e(&x))?;
+            legend.push((m.label.clone(), Swatch::Line(grey)));
         }
-        // A shaded region sits low on the plot; the legend then goes to the lower left.
-        let legend = if shades.is_empty() {
-            SeriesLabelPosition::MiddleRight
-        } else {
-            SeriesLabelPosition::LowerLeft
-        };
-        chart
-            .configure_series_labels()
-            .position(legend)
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .draw()
-            .map_err(|x| e(&x))?;
+        draw_legend(&legend_area, &legend).map_err(|x| e(&x))?;
         root.present().map_err(|x| e(&x))?;
     }
     Ok(svg)
+}
+
+/// The legend entries, top to bottom, in the panel to the right of the plot.
+fn draw_legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, plotters::coord::Shift>,
+    entries: &[(String, Swatch)],
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let style = ("sans-serif", 14).into_font().color(&BLACK);
+    let mut y = 60;
+    for (label, swatch) in entries {
+        match *swatch {
+            Swatch::Line(c) => {
+                area.draw(&PathElement::new(vec![(8, y), (36, y)], c.stroke_width(3)))?
+            }
+            Swatch::Fill(c) => area.draw(&Rectangle::new([(8, y - 7), (36, y + 7)], c.filled()))?,
+        }
+        for (k, line) in legend_lines(label).iter().enumerate() {
+            area.draw(&Text::new(
+                line.clone(),
+                (44, y - 8 + 17 * k as i32),
+                style.clone(),
+            ))?;
+        }
+        y += 17 * legend_lines(label).len() as i32 + 14;
+    }
+    Ok(())
 }
 
 /// Writes every `(name, contents)` into `dir` through temporary files renamed at the end, so a

@@ -1,7 +1,7 @@
 //! `hopf codegen`: the panel's formulas as source code or LaTeX.
 
 use hopf_eval::compile::codegen::Language;
-use hopf_eval::panel_formulas::{panel_code, Formulas};
+use hopf_panel::formulas::{panel_code, Formulas};
 
 use crate::cli::{CodegenArgs, LanguageArg, WhatArg};
 use crate::failure::{Failure, Outcome};

@@ -3,11 +3,13 @@
 
 use std::path::PathBuf;
 
-use hopf_eval::convergence::{convergence, flutter_boundary, ConvergenceRow};
+use hopf_panel::convergence::{convergence, flutter_boundary, ConvergenceRow};
+use hopf_panel::criterion_r_t_bound;
 
 use crate::cli::ConvergeArgs;
+use crate::commands::flutter::{optional, validate_values};
 use crate::failure::{Failure, Outcome};
-use crate::plot::{line_plot_svg, write_all, Marker, Series};
+use crate::plot::{line_plot_svg, write_all, Marker, Plot, Series};
 
 /// Mode counts of the stability map.
 const MAP_MODES: [usize; 3] = [2, 4, 6];
@@ -16,22 +18,17 @@ const MAP_POINTS: usize = 61;
 
 /// Runs the study, writes the files, returns the table.
 pub fn run(args: &ConvergeArgs) -> Outcome {
-    let limit = hopf_eval::config::r_t_limit();
-    if !(args.p2.is_finite() && args.p2 > 0.0) {
-        return Err(Failure::input(format!(
-            "--p2 = {} is not allowed: the aerodynamic damping p2 must be positive",
-            args.p2
-        )));
-    }
-    if !(args.rt.is_finite() && args.rt < limit) {
-        return Err(Failure::input(format!(
-            "--rt = {} is not allowed: R_T must be finite and below 17 pi^2/5 = {limit:.4}",
-            args.rt
-        )));
-    }
+    // Each N has its own domain: rows where the criterion finds no Hopf point say so.
+    validate_values(&[args.p2], &[args.rt])?;
     let m = args.max_modes as usize;
     let quiet = |_: usize| {};
     let rows = convergence(m, args.p2, args.rt, &quiet).map_err(Failure::input)?;
+    if rows.iter().all(|r| r.hurwitz.is_none()) {
+        return Err(Failure::NoResult(format!(
+            "no flutter point for any N from 1 to {m} at p2 = {}, R_T = {}",
+            args.p2, args.rt
+        )));
+    }
     let reference = rows.last().and_then(|r| r.hurwitz).map(|p| p.p1_cr);
     let table = table(&rows, reference, args);
     let csv = csv(&rows);
@@ -39,22 +36,23 @@ pub fn run(args: &ConvergeArgs) -> Outcome {
         .iter()
         .filter_map(|r| r.hurwitz.map(|h| (r.modes as f64, h.p1_cr)))
         .collect();
-    let convergence_svg = line_plot_svg(
-        &format!(
+    let convergence_svg = line_plot_svg(&Plot {
+        title: &format!(
             "Flutter pressure against Galerkin modes (p2 = {}, R_T = {})",
             args.p2, args.rt
         ),
-        "modes N",
-        "p1_cr (dimensionless)",
-        &[Series {
+        x_label: "modes N",
+        y_label: "p1_cr (dimensionless)",
+        integer_x: true,
+        series: &[Series {
             name: "p1_cr, Hurwitz route".into(),
             points,
         }],
-        None,
-        &[],
-    )
+        marker: None,
+        shades: &[],
+    })
     .map_err(Failure::NoResult)?;
-    let map = stability_map(args.p2, limit)?;
+    let map = stability_map(args.p2)?;
     write_all(
         &args.out,
         &[
@@ -73,8 +71,16 @@ pub fn run(args: &ConvergeArgs) -> Outcome {
 fn table(rows: &[ConvergenceRow], reference: Option<f64>, args: &ConvergeArgs) -> String {
     let mut out = format!(
         "Flutter point against the number of Galerkin modes (p2 = {}, R_T = {})\n\
-         {:>3}  {:>14}  {:>12}  {:>12}  {:>14}  {:>13}\n",
-        args.p2, args.rt, "N", "p1_cr", "omega", "eigen check", "change vs N-1", "vs largest N"
+         {:>3}  {:>14}  {:>12}  {:>12}  {:>14}  {:>13}  {:>12}\n",
+        args.p2,
+        args.rt,
+        "N",
+        "p1_cr",
+        "omega",
+        "eigen check",
+        "change vs N-1",
+        "vs largest N",
+        "p1_div"
     );
     let mut previous: Option<f64> = None;
     for r in rows {
@@ -88,9 +94,10 @@ fn table(rows: &[ConvergenceRow], reference: Option<f64>, args: &ConvergeArgs) -
             format!("{:+.3} %", 100.0 * (h.p1_cr / p - 1.0))
         });
         let check = r.cross_check().map_or("—".into(), |c| format!("{c:.1e}"));
+        let p1_div = h.p1_div.map_or("—".into(), |p| format!("{p:.6}"));
         out += &format!(
-            "{:>3}  {:>14.6}  {:>12.6}  {:>12}  {:>14}  {:>13}\n",
-            r.modes, h.p1_cr, h.omega, check, change, error
+            "{:>3}  {:>14.6}  {:>12.6}  {:>12}  {:>14}  {:>13}  {:>12}\n",
+            r.modes, h.p1_cr, h.omega, check, change, error, p1_div
         );
         previous = Some(h.p1_cr);
     }
@@ -108,23 +115,24 @@ fn table(rows: &[ConvergenceRow], reference: Option<f64>, args: &ConvergeArgs) -
 }
 
 fn csv(rows: &[ConvergenceRow]) -> String {
-    let mut out = String::from("modes,p1_cr,omega,p1_cr_eigen,omega_eigen\n");
-    let f = |x: Option<f64>| x.map_or(String::new(), |v| v.to_string());
+    let mut out = String::from("modes,p1_cr,omega,p1_div,p1_cr_eigen,omega_eigen\n");
     for r in rows {
         out += &format!(
-            "{},{},{},{},{}\n",
+            "{},{},{},{},{},{}\n",
             r.modes,
-            f(r.hurwitz.map(|p| p.p1_cr)),
-            f(r.hurwitz.map(|p| p.omega)),
-            f(r.eigen.map(|p| p.p1_cr)),
-            f(r.eigen.map(|p| p.omega))
+            optional(r.hurwitz.map(|p| p.p1_cr)),
+            optional(r.hurwitz.map(|p| p.omega)),
+            optional(r.hurwitz.and_then(|p| p.p1_div)),
+            optional(r.eigen.map(|p| p.p1_cr)),
+            optional(r.eigen.map(|p| p.omega))
         );
     }
     out
 }
 
 /// p1_cr(R_T) for N = 2, 4, 6 with the buckling line R_T = pi^2.
-fn stability_map(p2: f64, limit: f64) -> Result<String, Failure> {
+fn stability_map(p2: f64) -> Result<String, Failure> {
+    let limit = criterion_r_t_bound(2).expect("the 2-mode bound");
     let r_t: Vec<f64> = (0..MAP_POINTS)
         .map(|k| 0.98 * limit * k as f64 / (MAP_POINTS - 1) as f64)
         .collect();
@@ -142,17 +150,18 @@ fn stability_map(p2: f64, limit: f64) -> Result<String, Failure> {
         });
     }
     let pi2 = std::f64::consts::PI.powi(2);
-    line_plot_svg(
-        &format!("Flutter boundary p1_cr(R_T), p2 = {p2}: stable below each line"),
-        "R_T (thermal load, dimensionless)",
-        "p1_cr (dimensionless)",
-        &series,
-        Some(&Marker {
+    line_plot_svg(&Plot {
+        title: &format!("Flutter boundary p1_cr(R_T), p2 = {p2}: stable below each line"),
+        x_label: "R_T (thermal load, dimensionless)",
+        y_label: "p1_cr (dimensionless)",
+        integer_x: false,
+        series: &series,
+        marker: Some(&Marker {
             x: pi2,
             label: "R_T = pi^2: buckled flat panel to the right at low p1".into(),
         }),
-        &[],
-    )
+        shades: &[],
+    })
     .map_err(Failure::NoResult)
 }
 

@@ -2,30 +2,28 @@
 
 use std::time::Instant;
 
-use hopf_derive::{
-    derive_panel, hopf_conditions, hopf_frequency_squared, Algorithm, HurwitzAnalysis,
-    PANEL_PARAMETERS,
-};
+use hopf_derive::{Algorithm, HurwitzAnalysis};
+use hopf_panel::{derive_panel, PANEL_PARAMETERS};
 
 use super::symbolic_report::render;
 use crate::cli::{AlgorithmArg, DeriveArgs};
 use crate::failure::{Failure, Outcome};
 
-/// Derives, reports, and (with `--time`) prints the stage timings on stderr.
-pub fn run(args: &DeriveArgs) -> Outcome {
-    let algorithm = match args.algorithm {
+/// The CLI's algorithm name as the library's.
+pub fn algorithm(a: AlgorithmArg) -> Algorithm {
+    match a {
+        AlgorithmArg::Auto => Algorithm::Auto,
         AlgorithmArg::Modular => Algorithm::Modular,
         AlgorithmArg::Bareiss => Algorithm::Bareiss,
-    };
-    let derivation = derive_panel(args.modes as usize, algorithm).map_err(Failure::input)?;
-    let conditions = hopf_conditions(&derivation.coefficients, &derivation.minors);
-    let omega_squared = hopf_frequency_squared(&derivation.coefficients, &derivation.minors).ok();
-    let analysis = HurwitzAnalysis {
-        coefficients: derivation.coefficients,
-        minors: derivation.minors,
-        conditions,
-        omega_squared,
-    };
+    }
+}
+
+/// Derives, reports, and (with `--time`) prints the stage timings on stderr.
+pub fn run(args: &DeriveArgs) -> Outcome {
+    let derivation =
+        derive_panel(args.modes as usize, algorithm(args.algorithm)).map_err(Failure::input)?;
+    let stages = derivation.stages.clone();
+    let analysis = HurwitzAnalysis::from(derivation);
     let title = format!(
         "Hurwitz analysis of the {0}-mode panel Jacobian ({1}x{1}, Galerkin modes sin(i*pi*x))",
         args.modes,
@@ -38,7 +36,7 @@ pub fn run(args: &DeriveArgs) -> Outcome {
         let mut table = String::from(
             "stage                                                              seconds\n",
         );
-        for (stage, took) in &derivation.stages {
+        for (stage, took) in &stages {
             table += &format!("{stage:<66} {:>9.4}\n", took.as_secs_f64());
         }
         table += &format!(

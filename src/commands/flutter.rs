@@ -1,14 +1,13 @@
 //! `hopf flutter`: the flutter point at given `p2`, `R_T`, a CSV map over ranges, or the
 //! flutter speed of a physical panel from a TOML configuration.
 
-use hopf_eval::flutter::{FlutterPoint, FlutterSolver, Method};
-use hopf_eval::sweep::sweep;
-use serde_json::json;
-
 use std::path::Path;
 
-use hopf_eval::config::{r_t_limit, Analysis, ResolvedPanel, MAX_MODES};
-use hopf_eval::panel_flutter::{PanelFlutter, PanelSolver};
+use hopf_panel::config::{Analysis, ResolvedPanel};
+use hopf_panel::grid::sweep;
+use hopf_panel::si_flutter::{PanelFlutter, PanelSolver};
+use hopf_panel::{criterion_r_t_bound, FlutterPoint, FlutterSolver, Method};
+use serde_json::json;
 
 use crate::cli::{FlutterArgs, MethodArg, PointFormat};
 use crate::commands::panel_config::LoadedConfig;
@@ -27,18 +26,31 @@ pub fn method(m: MethodArg) -> Method {
     }
 }
 
-/// Checks every value before any work: p2 > 0, R_T below the coefficient condition's limit.
-fn validate(p2: &[f64], r_t: &[f64]) -> Result<(), Failure> {
-    if let Some(x) = p2.iter().find(|&&x| x <= 0.0) {
+/// Checks every value before any work: p2 > 0, R_T finite and, for two modes, below the
+/// bound where the criterion stops applying.
+fn validate(modes: usize, p2: &[f64], r_t: &[f64]) -> Result<(), Failure> {
+    validate_values(p2, r_t)?;
+    if let Some(bound) = criterion_r_t_bound(modes) {
+        if let Some(x) = r_t.iter().find(|&&x| x >= bound) {
+            return Err(Failure::input(format!(
+                "--rt = {x} is not allowed with 2 modes: R_T must be below 17 pi^2/5 = {bound:.4}, where \
+                 a3 = p2 (17 pi^4 - 5 pi^2 R_T) turns non-positive and the criterion does not apply to the 2-mode flat panel"
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// p2 positive and finite, R_T finite.
+pub fn validate_values(p2: &[f64], r_t: &[f64]) -> Result<(), Failure> {
+    if let Some(x) = p2.iter().find(|&&x| !(x.is_finite() && x > 0.0)) {
         return Err(Failure::input(format!(
-            "--p2 = {x} is not allowed: the aerodynamic damping p2 must be positive"
+            "--p2 = {x} is not allowed: the aerodynamic damping p2 must be positive and finite"
         )));
     }
-    let limit = r_t_limit();
-    if let Some(x) = r_t.iter().find(|&&x| x >= limit) {
+    if let Some(x) = r_t.iter().find(|x| !x.is_finite()) {
         return Err(Failure::input(format!(
-            "--rt = {x} is not allowed: R_T must be below 17 pi^2/5 = {limit:.4}, where the coefficient \
-             condition of Theorem 2 fails and the criterion does not apply to the flat panel"
+            "--rt = {x} is not allowed: R_T must be finite"
         )));
     }
     Ok(())
@@ -54,9 +66,8 @@ pub fn run(args: &FlutterArgs) -> Outcome {
     };
     let p2 = parse_values("--p2", p2).map_err(Failure::Input)?;
     let r_t = parse_values("--rt", r_t).map_err(Failure::Input)?;
-    validate(&p2, &r_t)?;
+    validate(args.modes as usize, &p2, &r_t)?;
     let m = method(args.method);
-    check_modes(m, args.modes)?;
     let mut solver = FlutterSolver::new(m, args.modes as usize).map_err(Failure::input)?;
     if p2.len() == 1 && r_t.len() == 1 {
         let point = solver
@@ -71,25 +82,29 @@ pub fn run(args: &FlutterArgs) -> Outcome {
     let bar = progress_bar(grid.len() as u64);
     let results = sweep(&solver, &grid, &|| bar.inc(1));
     bar.finish_and_clear();
-    let mut csv = String::from("p2,R_T,p1_cr,omega,status\n");
+    let mut csv = String::from("p2,R_T,p1_cr,omega,p1_div,status\n");
     for ((a, b), r) in grid.iter().zip(results) {
         csv += &match r {
-            Ok(p) => format!("{a},{b},{},{},flutter\n", p.p1_cr, p.omega),
-            Err(_) => format!("{a},{b},,,no-flutter\n"),
+            Ok(p) => format!(
+                "{a},{b},{},{},{},{}\n",
+                p.p1_cr,
+                p.omega,
+                optional(p.p1_div),
+                if p.p1_div.is_some() {
+                    "window"
+                } else {
+                    "flutter"
+                }
+            ),
+            Err(_) => format!("{a},{b},,,,no-flutter\n"),
         };
     }
     Ok(csv)
 }
 
-/// The Hurwitz method derives its minors symbolically, up to `MAX_MODES` modes.
-fn check_modes(m: Method, modes: u32) -> Result<(), Failure> {
-    if m == Method::Hurwitz && modes > MAX_MODES {
-        return Err(Failure::input(format!(
-            "--modes {modes} with --method hurwitz: the symbolic derivation is supported up to {MAX_MODES} modes \
-             here; use --method eigen-brent for more"
-        )));
-    }
-    Ok(())
+/// A CSV field: the number, or empty.
+pub fn optional(x: Option<f64>) -> String {
+    x.map_or(String::new(), |v| v.to_string())
 }
 
 /// The analysis `--matched` asks for.
@@ -205,21 +220,31 @@ fn single(args: &FlutterArgs, m: Method, p2: f64, r_t: f64, point: FlutterPoint)
         PointFormat::Json => {
             let doc = json!({
                 "modes": args.modes, "p2": p2, "R_T": r_t,
-                "p1_cr": point.p1_cr, "omega": point.omega, "method": m.name(),
+                "p1_cr": point.p1_cr, "omega": point.omega, "p1_div": point.p1_div,
+                "method": m.name(),
             });
             format!(
                 "{}\n",
                 serde_json::to_string_pretty(&doc).expect("JSON values serialise")
             )
         }
-        PointFormat::Text => format!(
-            "Flutter point of the {}-mode panel at p2 = {p2}, R_T = {r_t} (method: {})\n  \
-             p1_cr = {:.10}   (dimensionless aerodynamic pressure)\n  \
-             omega = {:.10}   (dimensionless frequency, per tau = t/T)\n",
-            args.modes,
-            m.name(),
-            point.p1_cr,
-            point.omega
-        ),
+        PointFormat::Text => {
+            let mut out = format!(
+                "Flutter point of the {}-mode panel at p2 = {p2}, R_T = {r_t} (method: {})\n  \
+                 p1_cr = {:.10}   (dimensionless aerodynamic pressure)\n  \
+                 omega = {:.10}   (dimensionless frequency, per tau = t/T)\n",
+                args.modes,
+                m.name(),
+                point.p1_cr,
+                point.omega
+            );
+            if let Some(p1_div) = point.p1_div {
+                out += &format!(
+                    "  p1_div = {p1_div:.10}   (det A = 0: below it the flat panel diverges, i.e. is buckled)\n  \
+                     The flat panel is stable only in the window p1_div < p1 < p1_cr.\n"
+                );
+            }
+            out
+        }
     }
 }

@@ -5,6 +5,7 @@ use hopf_poly::{Error as PolyError, PolyMatrix};
 
 use super::symbolic_report::render;
 use crate::cli::HurwitzArgs;
+use crate::commands::derive::algorithm;
 use crate::failure::{Failure, Outcome};
 
 /// Reads the matrix file and reports coefficients, minors and conditions.
@@ -19,7 +20,8 @@ pub fn run(args: &HurwitzArgs) -> Outcome {
         )),
         other => Failure::input(format!("{name}: {other}")),
     })?;
-    let analysis = analyse(&matrix).map_err(|e| Failure::input(format!("{name}: {e}")))?;
+    let analysis = analyse(&matrix, algorithm(args.algorithm))
+        .map_err(|e| Failure::input(format!("{name}: {e}")))?;
     let n = matrix.rows();
     let title = format!("Hurwitz analysis of the {n}x{n} matrix in {name}");
     Ok(render(

@@ -3,8 +3,8 @@
 
 use std::path::{Path, PathBuf};
 
-use hopf_eval::config::{line_of_key, ConfigTable};
-use hopf_eval::Error;
+use hopf_panel::config::{line_of_key, ConfigTable};
+use hopf_panel::Error;
 
 use crate::failure::Failure;
 

@@ -3,16 +3,16 @@
 
 use std::path::Path;
 
-use hopf_eval::config::numeric_key_unit;
-use hopf_eval::flutter::Method;
-use hopf_eval::panel_flutter::PanelSolver;
-use hopf_eval::panel_sweep::{sweep_panel, sweep_values, Shard, SweepRow, SweepStatus};
+use hopf_panel::config::numeric_key_unit;
+use hopf_panel::si_flutter::PanelSolver;
+use hopf_panel::sweep::{sweep_panel, sweep_values, Shard, SweepRow, SweepStatus};
+use hopf_panel::Method;
 
 use crate::cli::SweepArgs;
 use crate::commands::flutter::analysis;
 use crate::commands::panel_config::LoadedConfig;
 use crate::failure::{Failure, Outcome};
-use crate::plot::{line_plot_svg, write_all, Series, Shade};
+use crate::plot::{line_plot_svg, write_all, Plot, Series, Shade};
 use crate::progress::progress_bar;
 
 /// The CSV columns after the step and the parameter; `note` (last, quoted) says why a step is
@@ -238,14 +238,15 @@ fn plot(csv: &SweepCsv) -> Result<String, Failure> {
         });
     }
     let shades = buckled_regions(&rows);
-    line_plot_svg(
-        &format!("Flutter speed against {}", csv.key),
-        &x_label,
-        "flow speed U (m/s)",
-        &series,
-        None,
-        &shades,
-    )
+    line_plot_svg(&Plot {
+        title: &format!("Flutter speed against {}", csv.key),
+        x_label: &x_label,
+        y_label: "flow speed U (m/s)",
+        integer_x: false,
+        series: &series,
+        marker: None,
+        shades: &shades,
+    })
     .map_err(Failure::NoResult)
 }
 

@@ -1,6 +1,7 @@
-//! Text, LaTeX and JSON reports of a Hurwitz analysis (shared by `hurwitz` and `derive`).
+//! Text, LaTeX and JSON reports of a Hurwitz analysis (shared by `hurwitz` and `derive`):
+//! coefficients, minors, and Liu's Hopf conditions with omega^2.
 
-use hopf_derive::{HurwitzAnalysis, Relation};
+use hopf_derive::{omega_squared_quantities, HopfConditions, HurwitzAnalysis};
 use hopf_poly::Poly;
 use serde::Serialize;
 
@@ -12,6 +13,16 @@ struct SymbolicJson {
     variables: Vec<String>,
     charpoly: Vec<String>,
     hurwitz: Vec<String>,
+    hopf: Option<HopfJson>,
+}
+
+/// Liu's conditions in JSON: `zero` must vanish, each of `positive` must be positive, and
+/// `omega_squared` is `[numerator, denominator]`.
+#[derive(Serialize)]
+struct HopfJson {
+    zero: String,
+    positive: Vec<String>,
+    omega_squared: Option<[String; 2]>,
 }
 
 /// The report of `analysis` in `format`; `title` heads the text and LaTeX forms.
@@ -33,68 +44,125 @@ fn json(analysis: &HurwitzAnalysis, variables: &[String]) -> String {
         variables: variables.to_vec(),
         charpoly: analysis.coefficients.iter().map(Poly::to_sympy).collect(),
         hurwitz: analysis.minors.iter().map(Poly::to_sympy).collect(),
+        hopf: analysis.hopf.as_ref().map(|h| HopfJson {
+            zero: h.zero.to_sympy(),
+            positive: h.positive.iter().map(|(_, p)| p.to_sympy()).collect(),
+            omega_squared: h
+                .omega_squared
+                .as_ref()
+                .map(|w| [w.numerator().to_sympy(), w.denominator().to_sympy()]),
+        }),
     };
     let mut s = serde_json::to_string_pretty(&doc).expect("strings serialise");
     s.push('\n');
     s
 }
 
+/// `omega^2 = a4 * Delta_1 / Delta_2` in words for degree `n`.
+fn omega_formula(n: usize) -> String {
+    let (numerator, denominator) = omega_squared_quantities(n).expect("n >= 2");
+    let top: Vec<String> = numerator.iter().map(|q| q.label()).collect();
+    match denominator {
+        Some(q) => format!("{} / {}", top.join(" * "), q.label()),
+        None => top.join(" * "),
+    }
+}
+
 fn text(analysis: &HurwitzAnalysis, variables: &[String], title: &str) -> String {
     let n = analysis.coefficients.len() - 1;
     let mut out = format!("{title}\nVariables: {}\n\n", variables.join(", "));
-    out += &format!(
-        "Characteristic polynomial det(lambda*I - A) = a0*lambda^{n} + a1*lambda^{} + ... + a{n}\n",
-        n.saturating_sub(1)
-    );
+    let shape = match n {
+        1 => "a0*lambda + a1".to_string(),
+        2 => "a0*lambda^2 + a1*lambda + a2".to_string(),
+        _ => format!("a0*lambda^{n} + a1*lambda^{} + ... + a{n}", n - 1),
+    };
+    out += &format!("Characteristic polynomial det(lambda*I - A) = {shape}\n");
     for (k, a) in analysis.coefficients.iter().enumerate() {
         out += &format!("  a{k} = {a}\n");
     }
-    out += "\nHurwitz minors\n";
+    out += &format!(
+        "\nHurwitz minors (derived by the {} route)\n",
+        analysis.route.name()
+    );
     for (k, d) in analysis.minors.iter().enumerate() {
         out += &format!("  Delta_{} = {d}   [{} terms]\n", k + 1, d.nterms());
     }
-    out += "\nTheorem 2: a pair of purely imaginary roots, all other roots with negative real parts, iff\n";
-    for c in &analysis.conditions {
-        let rel = match c.relation {
-            Relation::Positive => "> 0",
-            Relation::Zero => "= 0",
-        };
-        out += &format!("  {} {rel}\n", c.label);
+    out += "\n";
+    out += &match &analysis.hopf {
+        None => "Hopf conditions: a 1x1 matrix has the single real eigenvalue lambda = -a1, so there is \
+                 no pair of purely imaginary roots and no Hopf bifurcation.\n"
+            .to_string(),
+        Some(h) => hopf_text(h, n),
+    };
+    out
+}
+
+fn hopf_text(h: &HopfConditions, n: usize) -> String {
+    let mut out = String::from(
+        "Hopf conditions (Liu): a pair of purely imaginary roots +-i*omega, all other roots with \
+         negative real parts, iff\n",
+    );
+    out += &format!("  Delta_{} = 0\n", n - 1);
+    for (label, _) in &h.positive {
+        out += &format!("  {label} > 0\n");
     }
-    if let Some(w) = &analysis.omega_squared {
-        let lower = |k: isize| {
-            if k <= 0 {
-                "1".to_string()
-            } else {
-                format!("Delta_{k}")
-            }
-        };
-        out += &format!(
-            "\nTheorem 3: there, omega^2 = {} / {} * a{n} = ({}) / ({})\n",
-            lower(n as isize - 3),
-            lower(n as isize - 2),
+    out += &match &h.omega_squared {
+        Some(w) => format!(
+            "There omega^2 = {} = ({}) / ({})\n",
+            omega_formula(n),
             w.numerator(),
             w.denominator()
-        );
-    }
+        ),
+        None => format!(
+            "Delta_{} vanishes identically, so these conditions never hold.\n",
+            n - 2
+        ),
+    };
     out
 }
 
 fn latex(analysis: &HurwitzAnalysis, title: &str) -> String {
-    let mut out = format!("% {title}\n\\begin{{align*}}\n");
-    let n = analysis.coefficients.len();
-    for (k, a) in analysis.coefficients.iter().enumerate() {
-        out += &format!("a_{{{k}}} &= {} \\\\\n", a.to_latex());
-    }
-    for (k, d) in analysis.minors.iter().enumerate() {
-        let end = if k + 1 == analysis.minors.len() {
-            ""
-        } else {
-            " \\\\"
-        };
-        out += &format!("\\Delta_{{{}}} &= {}{end}\n", k + 1, d.to_latex());
-    }
-    debug_assert!(n > 0);
-    out += "\\end{align*}\n";
+    let mut lines: Vec<String> = analysis
+        .coefficients
+        .iter()
+        .enumerate()
+        .map(|(k, a)| format!("a_{{{k}}} &= {}", a.to_latex()))
+        .collect();
+    lines.extend(
+        analysis
+            .minors
+            .iter()
+            .enumerate()
+            .map(|(k, d)| format!("\\Delta_{{{}}} &= {}", k + 1, d.to_latex())),
+    );
+    let n = analysis.coefficients.len() - 1;
+    let mut out = format!(
+        "% {title}\n\\begin{{align*}}\n{}\n\\end{{align*}}\n",
+        lines.join(" \\\\\n")
+    );
+    out += &match &analysis.hopf {
+        None => "% n = 1: no pair of purely imaginary roots, no Hopf bifurcation.\n".to_string(),
+        Some(h) => {
+            let mut conditions = vec![format!("\\Delta_{{{}}} = 0", n - 1)];
+            conditions.extend(h.positive.iter().map(
+                |(label, _)| match label.strip_prefix("Delta_") {
+                    Some(k) => format!("\\Delta_{{{k}}} > 0"),
+                    None => format!("a_{{{}}} > 0", &label[1..]),
+                },
+            ));
+            let mut s = format!(
+                "% Hopf conditions (Liu): a pair of purely imaginary roots, all others in the open left half-plane, iff\n\\[ {} \\]\n",
+                conditions.join(",\\quad ")
+            );
+            if let Some(w) = &h.omega_squared {
+                s += &format!(
+                    "\\[ \\omega^2 = \\frac{{{}}}{{{}}} \\]\n",
+                    w.numerator().to_latex(),
+                    w.denominator().to_latex()
+                );
+            }
+            s
+        }
+    };
     out
 }

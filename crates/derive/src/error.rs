@@ -1,9 +1,9 @@
 //! The error type of `hopf-derive`.
 
-/// What can go wrong while deriving characteristic polynomials, minors and closed forms.
+/// What can go wrong while deriving characteristic polynomials, minors and Hopf conditions.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum Error {
-    /// An error of the exact polynomial layer.
+    /// An error of the exact polynomial layer (parsing, arithmetic, a non-square matrix).
     #[error(transparent)]
     Poly(#[from] hopf_poly::Error),
     /// The matrix uses the name reserved for the characteristic polynomial's variable.
@@ -11,25 +11,51 @@ pub enum Error {
         "the matrix uses `{0}`, which is reserved for the characteristic polynomial's variable"
     )]
     ReservedVariable(String),
-    /// The number of Galerkin modes is outside what is supported.
-    #[error("{0} modes asked for; the panel model needs at least 1 mode")]
-    NoModes(usize),
-    /// A mode integral did not reduce to a polynomial in pi (a bug in the model, reported rather
-    /// than hidden).
-    #[error("mode integral is not polynomial in pi: {0}")]
-    NotPolynomialInPi(String),
-    /// A required equation could not be solved in closed form.
-    #[error("cannot solve: {0}")]
-    Unsolvable(String),
-    /// A transcribed formula of the paper could not be read.
-    #[error("paper formula `{id}`: {source}")]
-    Transcription {
-        /// Which formula.
-        id: String,
-        /// What the parser said.
-        source: hopf_poly::Error,
+    /// The evaluation grid of the modular route would exceed its limit.
+    #[error("the modular route needs {points} grid points, more than its limit of {limit}")]
+    GridTooLarge {
+        /// Grid points the minors' degree box needs.
+        points: u128,
+        /// The limit.
+        limit: usize,
+    },
+    /// The multi-modular reconstruction did not settle within its prime budget.
+    #[error("the multi-modular reconstruction did not settle within {primes} primes")]
+    NotSettled {
+        /// Primes used.
+        primes: usize,
+    },
+    /// The reconstructed minors disagreed with a fresh elimination at a random point.
+    #[error("the multi-modular minors failed their check at a random point")]
+    CheckFailed,
+    /// `f = 0` was to be solved for `var^2`, but `f` is not of the form `c0 + c2 var^2`.
+    #[error(
+        "expected a polynomial of degree 1 in {variable}^2, found degree {degree} in {variable}"
+    )]
+    NotQuadraticIn {
+        /// The variable.
+        variable: String,
+        /// Its degree in `f`.
+        degree: usize,
+    },
+    /// An exact quotient that had to be a polynomial is not one.
+    #[error("{what} is not a polynomial")]
+    NotPolynomial {
+        /// Which quotient.
+        what: String,
+    },
+    /// A variable has no weight in a weighted-homogeneity rule.
+    #[error("the variable `{0}` has no weight in the homogeneity rule")]
+    UnweightedVariable(String),
+    /// A polynomial is not weighted-homogeneous of the weight it should have.
+    #[error("a term of weight {found} exceeds the total weight {total} of its polynomial")]
+    NotHomogeneous {
+        /// The term's weight without the eliminated variable.
+        found: u32,
+        /// The polynomial's weight.
+        total: u32,
     },
 }
 
 /// Result alias of `hopf-derive`.
-pub type Result<T> = std::result::Result<T, Error>;
+pub type Result<T, E = Error> = std::result::Result<T, E>;

@@ -1,32 +1,69 @@
-//! `hopf-derive`: characteristic polynomials, Hurwitz minors and the Hopf conditions of any
-//! polynomial matrix, and the N-mode heated-panel model of Cao & Yao (2019).
+//! `hopf-derive`: the algebraic Hopf criterion for any square polynomial matrix, derived exactly.
 //!
-//! Principal items: [`characteristic_coefficients`], [`hurwitz_minors`], [`hopf_conditions`],
-//! [`hopf_frequency_squared`], [`analyse`] for any matrix; [`PanelModel`] for the panel.
+//! Principal items: [`characteristic_coefficients`] (Berkowitz), [`hurwitz_minors`] (Bareiss)
+//! and [`hurwitz_minors_modular`] (multi-modular), [`derive`] (either route, timed, with an
+//! optional weighted-[`Homogeneity`] rule), [`hopf_conditions`] (Liu's conditions and `omega^2`
+//! for any degree), [`analyse`] (all of it for one matrix), and normal forms modulo `v^2 = r`
+//! ([`reduce`]). It knows no panel: the panel and the paper are its clients.
+//!
+//! ```
+//! use hopf_derive::{analyse, Algorithm};
+//! use hopf_poly::PolyMatrix;
+//! let a = PolyMatrix::parse_text("0, 1\n-k, -c", &["lambda"]).unwrap();
+//! let analysis = analyse(&a, Algorithm::Auto).unwrap();
+//! let hopf = analysis.hopf.unwrap();
+//! assert_eq!(hopf.zero.to_plain(), "c"); // Delta_1 = a1 = c must vanish
+//! ```
+
+#![deny(missing_docs)]
 
 mod charpoly;
-mod check;
-mod closed_form;
+mod derivation;
 mod error;
+mod homogeneity;
+mod hopf;
 mod hurwitz;
-mod modular_minors;
-mod modular_scale;
-mod panel;
-mod panel_derivation;
-pub mod paper;
+mod modular;
 mod reduce;
-mod trig;
+mod solve;
 
 pub use charpoly::{characteristic_coefficients, LAMBDA};
-pub use check::{agrees_to_printed_digits, relative_difference, Check, Figure, Section, Status};
-pub use closed_form::{solve_for_square, TwoModeFlutter};
+pub use derivation::{derive, Algorithm, Derivation};
 pub use error::{Error, Result};
-pub use hurwitz::{
-    analyse, hopf_conditions, hopf_frequency_squared, hurwitz_entry, hurwitz_matrix,
-    hurwitz_minors, theorem2_minor_orders, Condition, HurwitzAnalysis, Relation,
+pub use homogeneity::Homogeneity;
+pub use hopf::{
+    hopf_conditions, liu_quantities, omega_squared_quantities, HopfConditions, Quantity,
 };
-pub use modular_minors::{hurwitz_minors_modular, MAX_GRID_POINTS};
-pub use panel::{PanelModel, PANEL_PARAMETERS};
-pub use panel_derivation::{derive_panel, Algorithm, PanelDerivation};
+pub use hurwitz::{hurwitz_entry, hurwitz_matrix, hurwitz_minors};
+pub use modular::{hurwitz_minors_modular, MAX_GRID_POINTS};
 pub use reduce::{real_and_imaginary, reduce, vanishes, SquareRule};
-pub use trig::{integral_of_product, ModeDerivative};
+pub use solve::solve_for_square;
+
+/// Everything `hopf hurwitz` reports about a matrix.
+#[derive(Clone, Debug)]
+pub struct HurwitzAnalysis {
+    /// `a0 .. an` of `det(lambda I - A)`.
+    pub coefficients: Vec<hopf_poly::Poly>,
+    /// `Delta_1 .. Delta_n`.
+    pub minors: Vec<hopf_poly::Poly>,
+    /// Liu's conditions and `omega^2` (`None` for n = 1: no pair of imaginary roots).
+    pub hopf: Option<HopfConditions>,
+    /// The route that derived the minors.
+    pub route: Algorithm,
+}
+
+impl From<Derivation> for HurwitzAnalysis {
+    fn from(d: Derivation) -> HurwitzAnalysis {
+        HurwitzAnalysis {
+            hopf: d.hopf(),
+            route: d.route,
+            coefficients: d.coefficients,
+            minors: d.minors,
+        }
+    }
+}
+
+/// Characteristic polynomial, Hurwitz minors and Liu's Hopf conditions of a square matrix.
+pub fn analyse(a: &hopf_poly::PolyMatrix, algorithm: Algorithm) -> Result<HurwitzAnalysis> {
+    Ok(derive(a, algorithm, None)?.into())
+}

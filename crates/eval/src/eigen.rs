@@ -1,35 +1,23 @@
-//! Numeric eigenvalues of the Jacobian with nalgebra: the conventional baseline, and the
-//! checks of Table 2.
+//! Numeric matrices and their eigenvalues with nalgebra: the conventional baseline.
 
 use hopf_poly::PolyMatrix;
 use nalgebra::{Complex, DMatrix};
 
 use crate::error::Result;
 
-/// The point `(p1, p2, R_T)` in the panel's dimensionless parameters.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct PanelPoint {
-    /// Aerodynamic stiffness p1.
-    pub p1: f64,
-    /// Aerodynamic damping p2.
-    pub p2: f64,
-    /// Thermal parameter R_T.
-    pub r_t: f64,
-}
-
-/// The matrix evaluated at a point (`pi` as `std::f64::consts::PI`).
-pub fn numeric_matrix(a: &PolyMatrix, at: PanelPoint) -> Result<DMatrix<f64>> {
-    let values = [
-        ("pi", std::f64::consts::PI),
-        ("p1", at.p1),
-        ("p2", at.p2),
-        ("R_T", at.r_t),
-    ];
+/// The matrix evaluated at named values (every variable of the matrix must be named).
+///
+/// ```
+/// let a = hopf_poly::PolyMatrix::parse_text("0, 1\n-k, -c", &[]).unwrap();
+/// let m = hopf_eval::numeric_matrix(&a, &[("k", 4.0), ("c", 0.5)]).unwrap();
+/// assert_eq!(m[(1, 0)], -4.0);
+/// ```
+pub fn numeric_matrix(a: &PolyMatrix, values: &[(&str, f64)]) -> Result<DMatrix<f64>> {
     let n = a.rows();
-    let mut m = DMatrix::zeros(n, n);
+    let mut m = DMatrix::zeros(n, a.cols());
     for r in 0..n {
-        for c in 0..n {
-            m[(r, c)] = a.get(r, c).eval_f64_named(&values)?;
+        for c in 0..a.cols() {
+            m[(r, c)] = a.get(r, c).eval_f64_named(values)?;
         }
     }
     Ok(m)

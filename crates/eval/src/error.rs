@@ -1,6 +1,6 @@
 //! The error type of `hopf-eval`.
 
-/// What can go wrong in numeric evaluation, solving and simulation.
+/// What can go wrong in compilation, numeric evaluation and root finding.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum Error {
     /// An error of the symbolic layer.
@@ -9,46 +9,51 @@ pub enum Error {
     /// An error of the exact polynomial layer.
     #[error(transparent)]
     Poly(#[from] hopf_poly::Error),
-    /// A physical input is outside its allowed range.
-    #[error("{name} = {value} is not allowed: it must be {allowed}")]
-    OutOfRange {
-        /// The input's name.
-        name: String,
-        /// The value given.
+    /// A polynomial uses a variable that is neither an input nor a named constant.
+    #[error("the variable `{0}` is neither an input nor a named constant")]
+    UnknownVariable(String),
+    /// The matrix family is not linear in its parameter.
+    #[error("the matrix is not linear in `{parameter}` (degree {degree})")]
+    NotLinear {
+        /// The parameter.
+        parameter: String,
+        /// Its degree in some entry.
+        degree: u32,
+    },
+    /// A search left the region it was given without finding a boundary.
+    #[error("no stability boundary in {parameter} up to {limit:e}")]
+    NoBoundary {
+        /// The searched parameter.
+        parameter: String,
+        /// Where the search stopped.
+        limit: f64,
+    },
+    /// A necessary condition of a Hopf point does not depend on the parameter and fails: no
+    /// value of the parameter gives a Hopf point.
+    #[error("{condition} = {value:.6e} is not positive and does not depend on {parameter}, so no {parameter} gives a Hopf point")]
+    CriterionDoesNotApply {
+        /// The condition's quantity, e.g. `a3`.
+        condition: String,
+        /// Its value.
         value: f64,
-        /// What is allowed.
-        allowed: String,
+        /// The searched parameter.
+        parameter: String,
     },
-    /// A configuration file is malformed: bad TOML, an unknown key, a wrong type, a missing or
-    /// contradictory entry.
-    #[error("{}", located(*.line, .message))]
-    Config {
-        /// The line (1-based) the problem is on, when known.
-        line: Option<usize>,
-        /// What is wrong.
-        message: String,
+    /// No Hopf point in the searched range.
+    #[error("no Hopf point for {parameter} in (0, {limit:e}]")]
+    NoHopfPoint {
+        /// The searched parameter.
+        parameter: String,
+        /// The end of the range.
+        limit: f64,
     },
-    /// The inputs are valid but the algebraic criterion does not apply to them (the flat panel
-    /// fails the coefficient condition of Theorem 2).
-    #[error("{0}")]
-    CriterionDoesNotApply(String),
-    /// No flutter point exists for these inputs.
-    #[error("no flutter point: {0}")]
-    NoFlutter(String),
+    /// The matrix has no pair of complex eigenvalues (no Hopf frequency).
+    #[error("the matrix has no pair of complex eigenvalues here")]
+    NoComplexPair,
     /// An iterative method did not converge.
     #[error("{0} did not converge")]
-    NoConvergence(String),
-    /// The ODE integrator failed.
-    #[error("time integration failed: {0}")]
-    Integration(String),
-}
-
-fn located(line: Option<usize>, message: &str) -> String {
-    match line {
-        Some(l) => format!("line {l}: {message}"),
-        None => message.to_string(),
-    }
+    NoConvergence(&'static str),
 }
 
 /// Result alias of `hopf-eval`.
-pub type Result<T> = std::result::Result<T, Error>;
+pub type Result<T, E = Error> = std::result::Result<T, E>;

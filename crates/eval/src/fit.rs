@@ -15,10 +15,10 @@ pub struct Fit<const K: usize> {
 
 /// Minimises `sum r_i(x)^2` from `start` by Levenberg-Marquardt with a forward-difference
 /// Jacobian (relative step 1e-7). Stops when a step changes the cost by less than 1e-15 relative.
-pub fn least_squares<const K: usize>(
-    residuals: impl Fn(&[f64; K]) -> Result<Vec<f64>>,
+pub fn least_squares<const K: usize, E: From<Error>>(
+    residuals: impl Fn(&[f64; K]) -> Result<Vec<f64>, E>,
     start: [f64; K],
-) -> Result<Fit<K>> {
+) -> Result<Fit<K>, E> {
     let cost = |r: &[f64]| r.iter().map(|x| x * x).sum::<f64>();
     let mut x = start;
     let mut r = residuals(&x)?;
@@ -77,14 +77,14 @@ pub fn least_squares<const K: usize>(
             });
         }
     }
-    Err(Error::NoConvergence("least-squares fit".into()))
+    Err(Error::NoConvergence("least-squares fit").into())
 }
 
-fn forward_jacobian<const K: usize>(
-    residuals: &impl Fn(&[f64; K]) -> Result<Vec<f64>>,
+fn forward_jacobian<const K: usize, E>(
+    residuals: &impl Fn(&[f64; K]) -> Result<Vec<f64>, E>,
     x: &[f64; K],
     r: &[f64],
-) -> Result<Vec<[f64; K]>> {
+) -> Result<Vec<[f64; K]>, E> {
     let mut jacobian = vec![[0.0; K]; r.len()];
     for a in 0..K {
         let h = 1e-7 * x[a].abs().max(1e-7);

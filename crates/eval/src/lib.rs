@@ -1,35 +1,29 @@
-//! `hopf-eval`: the numeric layer — physical panels (TOML configurations, the ISA atmosphere,
-//! flutter speeds), nalgebra eigenvalue baselines, the paper's numerical example, the Lyapunov
-//! coefficient and time integration of the nonlinear panel.
+//! `hopf-eval`: the generic numeric layer of the algebraic Hopf criterion.
 //!
-//! Principal items: [`Panel`], [`Flow`], [`PistonTheory`]; [`config::PanelConfig`],
-//! [`panel_flutter::PanelSolver`]; [`numeric_matrix`], [`eigenvalues`];
-//! [`paper_example::fit_example`]; [`HopfNormalForm`]; [`simulate::simulate`].
+//! Principal items: the compiler [`compile::compile`] (polynomials -> Horner -> tape with
+//! common subexpressions -> [`compile::Evaluator`]) and its code printers
+//! ([`compile::codegen`]); [`CriterionSolver`] (Liu's criterion along one parameter, on compiled
+//! minors); root finding ([`roots`], [`real_roots`]); the eigenvalue and bialternate baselines
+//! on any family `A0 + mu B` ([`LinearFamily`], [`eigen_scan`], [`eigen_brent`],
+//! [`bialternate`]); the first Lyapunov coefficient ([`HopfNormalForm`]); and a small
+//! Levenberg-Marquardt fit ([`fit`]). It knows no panel: named constants such as `pi` are passed
+//! in by the caller.
 
-pub mod atmosphere;
+#![deny(missing_docs)]
+
 pub mod bialternate;
 pub mod compile;
-pub mod config;
-pub mod convergence;
-pub mod cubic;
-pub mod eigen;
+mod criterion;
+mod eigen;
 mod error;
 pub mod fit;
-pub mod flutter;
-pub mod generated;
-pub mod lyapunov;
-pub mod nonlinear;
-pub mod panel_flutter;
-pub mod panel_formulas;
-pub mod panel_sweep;
-pub mod paper_example;
-pub mod paper_report;
-pub mod physical;
+mod linear_family;
+mod lyapunov;
 pub mod roots;
-pub mod simulate;
-pub mod sweep;
 
-pub use eigen::{eigenvalues, numeric_matrix, spectral_abscissa, PanelPoint};
+pub use criterion::{CompiledUnivariate, CriterionSolver};
+pub use eigen::{eigenvalues, numeric_matrix, spectral_abscissa};
 pub use error::{Error, Result};
-pub use lyapunov::HopfNormalForm;
-pub use physical::{Flow, Panel, PistonTheory};
+pub use linear_family::{bialternate, eigen_brent, eigen_scan, HopfPoint, LinearFamily, TOLERANCE};
+pub use lyapunov::{HopfNormalForm, Trilinear};
+pub use roots::{real_roots, SearchRange};

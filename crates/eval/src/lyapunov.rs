@@ -1,12 +1,24 @@
-//! The first Lyapunov coefficient at a Hopf point (Kuznetsov's formula with vanishing quadratic
-//! terms) and the normal-form prediction of the limit-cycle amplitude.
+//! The first Lyapunov coefficient at a Hopf point of `x' = A x + C(x, x, x) / 6 + ...`
+//! (Kuznetsov's formula with vanishing quadratic terms) and the normal-form prediction of the
+//! limit-cycle amplitude.
 
 use nalgebra::{Complex, DMatrix, DVector};
 
-use crate::cubic::CubicForces;
 use crate::error::{Error, Result};
 
-/// The Hopf normal form `z' = (i omega + alpha' mu) z + c1 z |z|^2` of the panel at a Hopf point.
+/// The symmetric trilinear form `C(x, y, z)` of a system's cubic terms: the third derivative of
+/// the right-hand side at the equilibrium, applied to three complex vectors.
+pub trait Trilinear {
+    /// `C(x, y, z)`.
+    fn trilinear(
+        &self,
+        x: &[Complex<f64>],
+        y: &[Complex<f64>],
+        z: &[Complex<f64>],
+    ) -> Vec<Complex<f64>>;
+}
+
+/// The Hopf normal form `z' = (i omega + alpha' mu) z + c1 z |z|^2` at a Hopf point.
 #[derive(Clone, Debug)]
 pub struct HopfNormalForm {
     /// The crossing frequency omega (dimensionless, per tau).
@@ -25,26 +37,26 @@ pub struct HopfNormalForm {
 /// singular value).
 fn null_vector(m: &DMatrix<Complex<f64>>) -> Result<DVector<Complex<f64>>> {
     let svd = m.clone().svd(true, true);
-    let v_t = svd.v_t.ok_or_else(|| Error::NoConvergence("SVD".into()))?;
+    let v_t = svd.v_t.ok_or(Error::NoConvergence("SVD"))?;
     let (k, _) = svd
         .singular_values
         .iter()
         .enumerate()
         .min_by(|a, b| a.1.total_cmp(b.1))
-        .ok_or_else(|| Error::NoConvergence("SVD".into()))?;
+        .ok_or(Error::NoConvergence("SVD"))?;
     Ok(v_t.row(k).transpose().map(|z| z.conj()))
 }
 
 impl HopfNormalForm {
     /// The normal form at a Hopf point of `x' = A x + cubic(x)`; the crossing pair is the one
     /// whose real part is closest to zero.
-    pub fn at(a: &DMatrix<f64>, cubic: &CubicForces) -> Result<HopfNormalForm> {
+    pub fn at(a: &DMatrix<f64>, cubic: &impl Trilinear) -> Result<HopfNormalForm> {
         let eigen = a.complex_eigenvalues();
         let crossing = eigen
             .iter()
             .filter(|z| z.im > 0.0)
             .min_by(|x, y| x.re.abs().total_cmp(&y.re.abs()))
-            .ok_or_else(|| Error::NoFlutter("no complex pair at this point".into()))?;
+            .ok_or(Error::NoComplexPair)?;
         let omega = crossing.im;
         let n = a.nrows();
         let shifted = DMatrix::from_fn(n, n, |r, c| {

@@ -1,10 +1,9 @@
-//! Scalar root finding for flutter searches: bracketing by doubling or by a fixed-step scan,
-//! bisection and Brent's method.
+//! Scalar root finding: bracketing by doubling or by a fixed-step scan, bisection, Brent's
+//! method, and every real root of a univariate polynomial in an interval.
+
+use nalgebra::DMatrix;
 
 use crate::error::{Error, Result};
-
-/// Largest `p1` any search goes to.
-pub const MAX_P1: f64 = 1.0e7;
 
 /// A bracket `[lo, hi]` with `inside(lo)` true and `inside(hi)` false.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -15,20 +14,34 @@ pub struct Bracket {
     pub hi: f64,
 }
 
-/// Doubles `x` from 1 until the region `inside` has been entered and left again; `0` counts as
-/// the first point (so a region that starts at `p1 = 0` is found).
-pub fn bracket_by_doubling(inside: impl FnMut(f64) -> Result<bool>) -> Result<Bracket> {
-    bracket_by_doubling_from(0.0, inside)
+/// Where a bracketing search may go, and the name of its variable (for errors).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SearchRange<'a> {
+    /// The searched variable's name.
+    pub parameter: &'a str,
+    /// The largest value tried.
+    pub limit: f64,
 }
 
-/// Like `bracket_by_doubling`, starting at `from` (`from` first, then `max(1, 2 from)`, doubling).
-pub fn bracket_by_doubling_from(
+impl SearchRange<'_> {
+    fn exhausted(&self) -> Error {
+        Error::NoBoundary {
+            parameter: self.parameter.to_string(),
+            limit: self.limit,
+        }
+    }
+}
+
+/// Doubles `x` from `from` (`from` first, then `max(1, 2 from)`, doubling) until the region
+/// `inside` has been entered and left again.
+pub fn bracket_by_doubling<E: From<Error>>(
     from: f64,
-    mut inside: impl FnMut(f64) -> Result<bool>,
-) -> Result<Bracket> {
+    range: SearchRange,
+    mut inside: impl FnMut(f64) -> Result<bool, E>,
+) -> Result<Bracket, E> {
     let mut last_inside = if inside(from)? { Some(from) } else { None };
     let mut x = (2.0 * from).max(1.0);
-    while x <= MAX_P1 {
+    while x <= range.limit {
         match (inside(x)?, last_inside) {
             (true, _) => last_inside = Some(x),
             (false, Some(lo)) => return Ok(Bracket { lo, hi: x }),
@@ -36,21 +49,21 @@ pub fn bracket_by_doubling_from(
         }
         x *= 2.0;
     }
-    Err(Error::NoFlutter(format!(
-        "no stability boundary found for p1 up to {MAX_P1:e}"
-    )))
+    Err(range.exhausted().into())
 }
 
 /// Steps `x = 0, step, 2 step, ...` until the region has been entered and left.
-pub fn bracket_by_scan(step: f64, mut inside: impl FnMut(f64) -> Result<bool>) -> Result<Bracket> {
+pub fn bracket_by_scan<E: From<Error>>(
+    step: f64,
+    range: SearchRange,
+    mut inside: impl FnMut(f64) -> Result<bool, E>,
+) -> Result<Bracket, E> {
     let mut last_inside: Option<f64> = None;
     let mut k = 0u64;
     loop {
         let x = k as f64 * step;
-        if x > MAX_P1 {
-            return Err(Error::NoFlutter(format!(
-                "no stability boundary found for p1 up to {MAX_P1:e}"
-            )));
+        if x > range.limit {
+            return Err(range.exhausted().into());
         }
         match (inside(x)?, last_inside) {
             (true, _) => last_inside = Some(x),
@@ -62,11 +75,11 @@ pub fn bracket_by_scan(step: f64, mut inside: impl FnMut(f64) -> Result<bool>) -
 }
 
 /// Bisection on the bracket until its width is below `rel_tol * hi`.
-pub fn bisect(
+pub fn bisect<E>(
     b: Bracket,
     rel_tol: f64,
-    mut inside: impl FnMut(f64) -> Result<bool>,
-) -> Result<f64> {
+    mut inside: impl FnMut(f64) -> Result<bool, E>,
+) -> Result<f64, E> {
     let (mut lo, mut hi) = (b.lo, b.hi);
     while hi - lo > rel_tol * hi.abs() {
         let mid = 0.5 * (lo + hi);
@@ -78,10 +91,14 @@ pub fn bisect(
     }
     Ok(0.5 * (lo + hi))
 }
-
 /// Brent's method for `f(x) = 0` on `[a, b]` with `f(a)`, `f(b)` of opposite signs, to absolute
 /// tolerance `rel_tol * |x|` (inverse quadratic interpolation, secant, bisection).
-pub fn brent(mut f: impl FnMut(f64) -> Result<f64>, a: f64, b: f64, rel_tol: f64) -> Result<f64> {
+pub fn brent<E: From<Error>>(
+    mut f: impl FnMut(f64) -> Result<f64, E>,
+    a: f64,
+    b: f64,
+    rel_tol: f64,
+) -> Result<f64, E> {
     let (mut a, mut b) = (a, b);
     let (mut fa, mut fb) = (f(a)?, f(b)?);
     if fa == 0.0 {
@@ -91,9 +108,7 @@ pub fn brent(mut f: impl FnMut(f64) -> Result<f64>, a: f64, b: f64, rel_tol: f64
         return Ok(b);
     }
     if fa.signum() == fb.signum() {
-        return Err(Error::NoConvergence(
-            "Brent's method without a sign change".into(),
-        ));
+        return Err(Error::NoConvergence("Brent's method without a sign change").into());
     }
     let (mut c, mut fc) = (a, fa);
     let mut d = b - a;
@@ -151,5 +166,189 @@ pub fn brent(mut f: impl FnMut(f64) -> Result<f64>, a: f64, b: f64, rel_tol: f64
         b += if d.abs() > tol { d } else { tol.copysign(m) };
         fb = f(b)?;
     }
-    Err(Error::NoConvergence("Brent's method".into()))
+    Err(Error::NoConvergence("Brent's method").into())
+}
+
+/// `sum c_k x^k` by Horner's rule (`coefficients[k]` is `c_k`).
+pub fn polynomial_value(coefficients: &[f64], x: f64) -> f64 {
+    coefficients.iter().rev().fold(0.0, |acc, c| acc * x + c)
+}
+
+/// Every real root of `sum c_k x^k` in `(lo, hi)` at which the sign changes, in increasing
+/// order, each to relative tolerance `rel_tol`.
+///
+/// The variable is scaled, `x = s z`, so that every root has `|z| <= 2` and the coefficients
+/// stay within floating-point range however widely they spread (10^50 to 10^260 occur in the
+/// panel's minors). Candidates are the real parts of the eigenvalues of the balanced companion
+/// matrix; the midpoints between neighbouring candidates, with a log-spaced grid (64 points a
+/// decade between the root bounds), cut the interval into pieces that hold one root each, and
+/// Brent's method refines every piece whose ends differ in sign.
+/// A root of even multiplicity (no sign change) is not one.
+///
+/// ```
+/// // (x - 1)(x - 2)(x - 300) = x^3 - 303 x^2 + 902 x - 600
+/// let roots = hopf_eval::real_roots(&[-600.0, 902.0, -303.0, 1.0], 0.0, 1000.0, 1e-14);
+/// assert_eq!(roots.len(), 3);
+/// assert!((roots[2] - 300.0).abs() < 1e-9);
+/// ```
+pub fn real_roots(coefficients: &[f64], lo: f64, hi: f64, rel_tol: f64) -> Vec<f64> {
+    let Some(scaled) = ScaledPolynomial::new(coefficients) else {
+        return Vec::new();
+    };
+    let s = scaled.scale;
+    let (z_lo, z_hi) = (lo / s, (hi / s).min(2.0));
+    // Each candidate approximates one root; the midpoints between neighbouring candidates
+    // separate close roots, and the grid cuts the long stretches between them.
+    let mut candidates = scaled.companion_real_parts();
+    candidates.retain(|z| z.is_finite());
+    candidates.sort_by(f64::total_cmp);
+    let mut breaks: Vec<f64> = candidates
+        .windows(2)
+        .map(|w| 0.5 * (w[0] + w[1]))
+        .chain(scaled.grid(z_lo, z_hi))
+        .filter(|z| *z > z_lo && *z < z_hi)
+        .collect();
+    breaks.push(z_lo);
+    breaks.push(z_hi);
+    breaks.sort_by(f64::total_cmp);
+    breaks.dedup();
+    let f = |z: f64| polynomial_value(&scaled.b, z);
+    let mut roots = Vec::new();
+    for w in breaks.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        let (fa, fb) = (f(a), f(b));
+        if fa == 0.0 && a > z_lo {
+            roots.push(a * s);
+        } else if fa * fb < 0.0 {
+            if let Ok(z) = brent::<Error>(|z| Ok(f(z)), a, b, rel_tol) {
+                roots.push(z * s);
+            }
+        }
+    }
+    roots
+}
+
+/// `sum c_k x^k` as `sum b_k z^k` with `x = scale z`, every root in `|z| <= 2` and
+/// `max |b_k| = 1`.
+struct ScaledPolynomial {
+    b: Vec<f64>,
+    scale: f64,
+}
+
+impl ScaledPolynomial {
+    /// `None` for the zero polynomial or a non-zero constant (no roots).
+    fn new(c: &[f64]) -> Option<ScaledPolynomial> {
+        let degree = c.iter().rposition(|&x| x != 0.0)?;
+        if degree == 0 {
+            return None;
+        }
+        let c = &c[..=degree];
+        // Fujiwara's bound: every root has |x| <= 2 max_k |c_k / c_d|^(1 / (d - k)).
+        let ln_ratio = |k: usize| (c[k].abs().ln() - c[degree].abs().ln()) / (degree - k) as f64;
+        let ln_s = (0..degree)
+            .filter(|&k| c[k] != 0.0)
+            .map(ln_ratio)
+            .fold(f64::NEG_INFINITY, f64::max);
+        let ln_s = if ln_s.is_finite() { ln_s } else { 0.0 };
+        let logs: Vec<f64> = (0..=degree)
+            .map(|k| c[k].abs().ln() + k as f64 * ln_s)
+            .collect();
+        let top = logs.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        let b = (0..=degree)
+            .map(|k| {
+                if c[k] == 0.0 {
+                    0.0
+                } else {
+                    (logs[k] - top).exp().copysign(c[k])
+                }
+            })
+            .collect();
+        Some(ScaledPolynomial {
+            b,
+            scale: ln_s.exp(),
+        })
+    }
+
+    /// A lower bound of the smallest non-zero root modulus (Fujiwara's bound of the reversed
+    /// polynomial), or 0 if 0 is a root.
+    fn smallest_root_bound(&self) -> f64 {
+        let Some(low) = self.b.iter().position(|&x| x != 0.0) else {
+            return 0.0;
+        };
+        let rest = &self.b[low..];
+        let d = rest.len() - 1;
+        let bound = (1..=d)
+            .filter(|&k| rest[k] != 0.0)
+            .map(|k| (rest[k] / rest[0]).abs().powf(1.0 / k as f64))
+            .fold(0.0f64, f64::max);
+        if bound == 0.0 {
+            0.0
+        } else {
+            0.5 / bound
+        }
+    }
+
+    /// 64 points a decade from the smallest root bound (or `from`) to `to`.
+    fn grid(&self, from: f64, to: f64) -> Vec<f64> {
+        let start = from.max(self.smallest_root_bound()).max(to * 1e-300);
+        if !(start > 0.0 && to > start) {
+            return Vec::new();
+        }
+        let decades = (to / start).log10();
+        let points = ((decades * 64.0).ceil() as usize).clamp(2, 20_000);
+        (0..=points)
+            .map(|k| start * 10f64.powf(decades * k as f64 / points as f64))
+            .collect()
+    }
+
+    /// The real parts of the eigenvalues of the balanced companion matrix.
+    fn companion_real_parts(&self) -> Vec<f64> {
+        let d = self.b.len() - 1;
+        let lead = self.b[d];
+        let mut m = DMatrix::<f64>::zeros(d, d);
+        for k in 0..d {
+            m[(0, k)] = -self.b[d - 1 - k] / lead;
+            if k + 1 < d {
+                m[(k + 1, k)] = 1.0;
+            }
+        }
+        balance(&mut m);
+        m.complex_eigenvalues().iter().map(|z| z.re).collect()
+    }
+}
+
+/// Parlett-Reinsch balancing by powers of 2: a diagonal similarity that makes each row and
+/// column of `m` of comparable norm, so that the eigenvalues are computed accurately.
+fn balance(m: &mut DMatrix<f64>) {
+    let n = m.nrows();
+    for _ in 0..100 {
+        let mut converged = true;
+        for i in 0..n {
+            let c: f64 = (0..n).filter(|&j| j != i).map(|j| m[(j, i)].abs()).sum();
+            let r: f64 = (0..n).filter(|&j| j != i).map(|j| m[(i, j)].abs()).sum();
+            if c == 0.0 || r == 0.0 {
+                continue;
+            }
+            let (mut c2, mut f) = (c, 1.0);
+            let total = c + r;
+            while c2 < r / 2.0 {
+                f *= 2.0;
+                c2 *= 4.0;
+            }
+            while c2 > r * 2.0 {
+                f /= 2.0;
+                c2 /= 4.0;
+            }
+            if (c2 + r) / f < 0.95 * total {
+                converged = false;
+                for j in 0..n {
+                    m[(i, j)] /= f;
+                    m[(j, i)] *= f;
+                }
+            }
+        }
+        if converged {
+            break;
+        }
+    }
 }

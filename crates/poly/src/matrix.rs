@@ -131,6 +131,22 @@ impl PolyMatrix {
         }
     }
 
+    /// Each entry mapped through the fallible `f` (which must keep the variable map).
+    pub fn try_map<E>(
+        &self,
+        f: impl FnMut(&Poly) -> std::result::Result<Poly, E>,
+    ) -> std::result::Result<PolyMatrix, E> {
+        Ok(PolyMatrix {
+            entries: self
+                .entries
+                .iter()
+                .map(f)
+                .collect::<std::result::Result<_, E>>()?,
+            vars: self.vars.clone(),
+            ..*self
+        })
+    }
+
     /// The leading principal `k x k` submatrix.
     pub fn leading(&self, k: usize) -> PolyMatrix {
         PolyMatrix::from_fn(k, &self.vars, |r, c| self.get(r, c).clone())

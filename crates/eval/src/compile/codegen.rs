@@ -89,7 +89,10 @@ fn operand(tape: &Tape, s: Slot, language: Language) -> String {
     match s {
         Slot::Input(i) => tape.inputs[i].clone(),
         Slot::Constant(c) => match &tape.constants[c] {
-            Constant::Pi => language.syntax().pi.to_string(),
+            Constant::Named { name, value } if name == "pi" && *value == std::f64::consts::PI => {
+                language.syntax().pi.to_string()
+            }
+            Constant::Named { value, .. } => literal(*value),
             Constant::Rational(r) => literal(hopf_poly::rational_to_f64(r)),
         },
         Slot::Temp(t) => format!("t{t}"),

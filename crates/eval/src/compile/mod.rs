@@ -52,10 +52,23 @@ impl Output {
 /// Most variables for which every elimination order is tried.
 const MAX_ORDER_SEARCH: usize = 5;
 
-/// Compiles `outputs` over the inputs `inputs` (`pi` becomes a constant). Every variable used must
-/// be `pi` or an input. The Horner variable order is the one with the fewest operations over all
-/// orders (for up to 5 variables), else the map order.
-pub fn compile(outputs: &[Output], inputs: &[&str]) -> Result<Tape> {
+/// The constant `pi`, for [`compile`]'s `constants`.
+pub const PI: (&str, f64) = ("pi", std::f64::consts::PI);
+
+/// Compiles `outputs` over the inputs `inputs`; each variable named in `constants` becomes that
+/// constant (`[PI]` makes `pi` the circle constant). Every variable used must be an input or a
+/// constant. The Horner variable order is the one with the fewest operations over all orders
+/// (for up to 5 variables), else the map order.
+///
+/// ```
+/// use hopf_eval::compile::{compile, Evaluator, Output, PI};
+/// let p = hopf_poly::Poly::parse("pi*x^2 + 1").unwrap();
+/// let mut e = Evaluator::new(&compile(&[Output::poly("f", p)], &["x"], &[PI]).unwrap());
+/// let mut out = [0.0];
+/// e.evaluate(&[2.0], &mut out);
+/// assert!((out[0] - (4.0 * std::f64::consts::PI + 1.0)).abs() < 1e-12);
+/// ```
+pub fn compile(outputs: &[Output], inputs: &[&str], constants: &[(&str, f64)]) -> Result<Tape> {
     let vars = outputs
         .iter()
         .fold(VarMap::new(inputs), |m, o| m.union(o.poly.vars()));
@@ -67,14 +80,19 @@ pub fn compile(outputs: &[Output], inputs: &[&str]) -> Result<Tape> {
         .filter(|&v| polys.iter().any(|p| p.degree(v) > 0))
         .collect();
     let mut slots = Vec::with_capacity(vars.len());
+    // Every build registers the constants that occur first, in the order of `present`.
+    let present: Vec<(&str, f64)> = constants
+        .iter()
+        .filter(|(name, _)| vars.index_of(name).is_some() && !inputs.contains(name))
+        .copied()
+        .collect();
     for name in vars.names() {
-        slots.push(if name == "pi" {
-            // Every build registers pi as its first constant.
-            Slot::Constant(0)
-        } else if let Some(i) = inputs.iter().position(|n| n == name) {
+        slots.push(if let Some(i) = inputs.iter().position(|n| n == name) {
             Slot::Input(i)
+        } else if let Some(k) = present.iter().position(|(n, _)| n == name) {
+            Slot::Constant(k)
         } else {
-            return Err(Error::Poly(hopf_poly::Error::UnknownVariable(name.clone())));
+            return Err(Error::UnknownVariable(name.clone()));
         });
     }
     let binding = Binding { slots };
@@ -85,8 +103,11 @@ pub fn compile(outputs: &[Output], inputs: &[&str]) -> Result<Tape> {
     };
     let build = |order: &[usize]| {
         let mut b = TapeBuilder::default();
-        if vars.index_of("pi").is_some() {
-            b.constant(Constant::Pi);
+        for &(name, value) in &present {
+            b.constant(Constant::Named {
+                name: name.to_string(),
+                value,
+            });
         }
         let result: Vec<Slot> = polys
             .iter()

@@ -34,8 +34,14 @@ pub enum Instr {
 pub enum Constant {
     /// An exact rational.
     Rational(BigRational),
-    /// The circle constant (printed as the target language's `pi`).
-    Pi,
+    /// A named constant given to the compiler (e.g. `pi`), printed by name where the target
+    /// language knows it and as its value otherwise.
+    Named {
+        /// The variable's name.
+        name: String,
+        /// Its value.
+        value: f64,
+    },
 }
 
 impl Constant {
@@ -43,7 +49,7 @@ impl Constant {
     pub fn value(&self) -> f64 {
         match self {
             Constant::Rational(c) => hopf_poly::rational_to_f64(c),
-            Constant::Pi => std::f64::consts::PI,
+            Constant::Named { value, .. } => *value,
         }
     }
 }
@@ -160,7 +166,7 @@ impl TapeBuilder {
     pub fn constant(&mut self, c: Constant) -> Slot {
         let key = match &c {
             Constant::Rational(r) => r.to_string(),
-            Constant::Pi => "pi".to_string(),
+            Constant::Named { name, .. } => format!("#{name}"),
         };
         let next = self.constants.len();
         let index = *self.constant_index.entry(key).or_insert(next);

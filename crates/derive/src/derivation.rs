@@ -1,0 +1,163 @@
+//! The exact characteristic polynomial and Hurwitz minors of any square polynomial matrix, by
+//! the simple Bareiss route (the oracle) or the multi-modular route, optionally lightened by a
+//! weighted-homogeneity rule; each stage is timed.
+
+use std::time::{Duration, Instant};
+
+use hopf_poly::PolyMatrix;
+
+use crate::charpoly::characteristic_coefficients;
+use crate::error::{Error, Result};
+use crate::homogeneity::Homogeneity;
+use crate::hopf::{hopf_conditions, HopfConditions};
+use crate::hurwitz::hurwitz_minors;
+use crate::modular::hurwitz_minors_modular;
+use hopf_poly::Poly;
+
+/// How the minors are derived.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Algorithm {
+    /// The faster route for the input: modular for matrices of size 3 or more with variables,
+    /// Bareiss otherwise (and where the modular grid would be too large).
+    #[default]
+    Auto,
+    /// Berkowitz and one fraction-free Bareiss pass over Q[variables].
+    Bareiss,
+    /// Multi-modular evaluation-interpolation (Bareiss where it does not apply: no variables).
+    Modular,
+}
+
+impl Algorithm {
+    /// Its name in reports.
+    pub fn name(self) -> &'static str {
+        match self {
+            Algorithm::Auto => "auto",
+            Algorithm::Bareiss => "bareiss",
+            Algorithm::Modular => "modular",
+        }
+    }
+}
+
+/// The derived polynomials, the route taken and the time each stage took.
+#[derive(Clone, Debug)]
+pub struct Derivation {
+    /// `a0 .. an` of `det(lambda I - A)`.
+    pub coefficients: Vec<Poly>,
+    /// `Delta_1 .. Delta_n`.
+    pub minors: Vec<Poly>,
+    /// The route that produced the minors (`Bareiss` or `Modular`).
+    pub route: Algorithm,
+    /// `(stage, wall time)` in order.
+    pub stages: Vec<(String, Duration)>,
+}
+
+impl Derivation {
+    /// Liu's Hopf conditions of the result (`None` for a 1x1 matrix).
+    pub fn hopf(&self) -> Option<HopfConditions> {
+        hopf_conditions(&self.coefficients, &self.minors)
+    }
+}
+
+/// A stopwatch that records named laps.
+struct Laps {
+    clock: Instant,
+    stages: Vec<(String, Duration)>,
+}
+
+impl Laps {
+    fn start() -> Laps {
+        Laps {
+            clock: Instant::now(),
+            stages: Vec::new(),
+        }
+    }
+
+    fn lap(&mut self, name: String) {
+        self.stages.push((name, self.clock.elapsed()));
+        self.clock = Instant::now();
+    }
+}
+
+/// Whether the modular route is the faster one for `a`: size 3 or more, some variable used.
+fn modular_pays(a: &PolyMatrix) -> bool {
+    let used = (0..a.rows()).any(|r| (0..a.cols()).any(|c| !a.get(r, c).is_constant()));
+    a.rows() >= 3 && used
+}
+
+/// Derives `det(lambda I - A)` and every Hurwitz minor of `a`.
+///
+/// With a [`Homogeneity`] rule, its variable is set to 1 first and restored in the results.
+///
+/// ```
+/// use hopf_derive::{derive, Algorithm};
+/// use hopf_poly::PolyMatrix;
+/// let a = PolyMatrix::parse_text("0, 1, 0\n0, 0, 1\n-c, -b, -a", &["lambda"]).unwrap();
+/// let d = derive(&a, Algorithm::Auto, None).unwrap();
+/// assert_eq!(d.coefficients[3].to_plain(), "c");
+/// // Delta_2 = a1 a2 - a3
+/// assert_eq!(d.minors[1], hopf_poly::Poly::parse_in("a*b - c", a.vars()).unwrap());
+/// ```
+pub fn derive(
+    a: &PolyMatrix,
+    algorithm: Algorithm,
+    homogeneity: Option<&Homogeneity>,
+) -> Result<Derivation> {
+    let mut laps = Laps::start();
+    let light = match homogeneity {
+        Some(h) => a.try_map(|p| h.dehomogenise(p))?,
+        None => a.clone(),
+    };
+    let set = homogeneity.map_or(String::new(), |h| format!(", {} = 1", h.eliminated()));
+    let coefficients = characteristic_coefficients(&light)?;
+    laps.lap(format!("characteristic polynomial (Berkowitz{set})"));
+    let wants_modular = match algorithm {
+        Algorithm::Auto => modular_pays(a),
+        Algorithm::Modular => true,
+        Algorithm::Bareiss => false,
+    };
+    let modular = if wants_modular {
+        match hurwitz_minors_modular(&coefficients) {
+            Err(Error::GridTooLarge { .. }) if algorithm == Algorithm::Auto => None,
+            other => other?,
+        }
+    } else {
+        None
+    };
+    let (minors, route) = match modular {
+        Some(m) => {
+            laps.lap(format!(
+                "Hurwitz minors (multi-modular evaluation-interpolation{set})"
+            ));
+            (m, Algorithm::Modular)
+        }
+        None => {
+            let m = hurwitz_minors(&coefficients)?;
+            laps.lap(format!("Hurwitz minors (fraction-free Bareiss{set})"));
+            (m, Algorithm::Bareiss)
+        }
+    };
+    let (coefficients, minors) = match homogeneity {
+        None => (coefficients, minors),
+        Some(h) => {
+            let vars = a.vars();
+            let coefficients = coefficients
+                .iter()
+                .enumerate()
+                .map(|(k, p)| h.restore(p, h.coefficient_weight(k), vars))
+                .collect::<Result<Vec<_>>>()?;
+            let minors = minors
+                .iter()
+                .enumerate()
+                .map(|(m, p)| h.restore(p, h.minor_weight(m + 1), vars))
+                .collect::<Result<Vec<_>>>()?;
+            laps.lap(format!("restore {} from the weights", h.eliminated()));
+            (coefficients, minors)
+        }
+    };
+    Ok(Derivation {
+        coefficients,
+        minors,
+        route,
+        stages: laps.stages,
+    })
+}

@@ -1,0 +1,770 @@
+//! Hurwitz minors by multi-modular evaluation and interpolation: for each word-sized prime, the
+//! Hurwitz matrix is evaluated on a grid of integer points, its leading principal minors come
+//! from Gaussian elimination modulo the prime, and each minor is interpolated densely; the
+//! primes are combined by the Chinese remainder theorem until every coefficient is settled.
+//! Variables that occur only with even exponents are replaced by their squares first.
+//! The Bareiss pass (`hurwitz_minors`) is the oracle this is tested against.
+
+use hopf_poly::modular::{primes, Crt, CrtBasis, GridInterpolator, Prime};
+use hopf_poly::{BigInt, BigRational, Poly, VarMap};
+use rayon::prelude::*;
+
+use super::scale::Scaling;
+use crate::error::{Error, Result};
+use crate::hurwitz::hurwitz_entry;
+
+/// Largest evaluation grid (points) before the method declines.
+pub const MAX_GRID_POINTS: usize = 4_000_000;
+
+/// The grid's nodes on every axis are `FIRST_NODE, FIRST_NODE + 1, ..`: away from 0 and the
+/// other small integers, where the panel's coefficients vanish (a1 at p2 = 0, for one) and the
+/// division-free Routh array would meet zero pivots.
+const FIRST_NODE: u64 = 0x2545_F491_4F6C;
+
+/// Most primes a reconstruction may take before it gives up (each adds about 62 bits).
+const MAX_PRIMES: usize = 200;
+
+/// The characteristic coefficients prepared for modular evaluation: the variables that occur,
+/// which of them were halved (even exponents), and the integer coefficients of
+/// `L a_k(c_1 x_1, ..)` (see [`Scaling`]) over those grid variables.
+struct Prepared {
+    vars: VarMap,
+    /// For each `a_k`: terms `(integer coefficient, exponents over `used`)`.
+    terms: Vec<Vec<(BigInt, Vec<u32>)>>,
+    /// Indices (into `vars`) of the variables that occur.
+    used: Vec<usize>,
+    /// Whether each used variable occurs only with even exponents (then halved).
+    halved: Vec<bool>,
+    /// The factors that made the coefficients integral.
+    scaling: Scaling,
+}
+
+/// A monomial's exponents over the grid variables `used` (halved where `halved` says).
+fn grid_exponents(used: &[usize], halved: &[bool], e: &[u16]) -> Vec<u32> {
+    used.iter()
+        .zip(halved)
+        .map(|(&v, &h)| u32::from(e[v]) / if h { 2 } else { 1 })
+        .collect()
+}
+
+impl Prepared {
+    /// A monomial's exponents over the grid variables (halved where the variable is).
+    fn grid_exponents(&self, e: &[u16]) -> Vec<u32> {
+        grid_exponents(&self.used, &self.halved, e)
+    }
+
+    /// The exponents over all variables of a monomial over the grid variables.
+    fn full_exponents(&self, x: &[u32]) -> Result<Vec<u16>> {
+        let mut e = vec![0u16; self.vars.len()];
+        for ((&v, &h), &x) in self.used.iter().zip(&self.halved).zip(x) {
+            let x = if h { 2 * x } else { x };
+            e[v] = u16::try_from(x).map_err(|_| hopf_poly::Error::ExponentOverflow {
+                variable: self.vars.names()[v].clone(),
+                exponent: u64::from(x),
+            })?;
+        }
+        Ok(e)
+    }
+
+    /// `D_m` from `L^m D_m(c x)`, both over all variables.
+    fn unscale(&self, scaled: &Poly, m: usize) -> Poly {
+        let terms = scaled
+            .terms()
+            .map(|(c, e)| {
+                let x = self.grid_exponents(e);
+                (
+                    self.scaling.unscale(c.numer().clone(), m as u32, &x),
+                    e.to_vec(),
+                )
+            })
+            .collect();
+        Poly::from_terms(scaled.vars(), terms)
+    }
+}
+
+fn prepare(coefficients: &[Poly]) -> Prepared {
+    let vars = coefficients
+        .iter()
+        .fold(VarMap::empty(), |m, a| m.union(a.vars()));
+    let aligned: Vec<Poly> = coefficients
+        .iter()
+        .map(|a| a.with_vars(&vars).expect("union"))
+        .collect();
+    let used: Vec<usize> = (0..vars.len())
+        .filter(|&v| aligned.iter().any(|a| a.degree(v) > 0))
+        .collect();
+    let halved: Vec<bool> = used
+        .iter()
+        .map(|&v| {
+            aligned
+                .iter()
+                .all(|a| a.terms().all(|(_, e)| e[v] % 2 == 0))
+        })
+        .collect();
+    let rational: Vec<Vec<(BigRational, Vec<u32>)>> = aligned
+        .iter()
+        .map(|a| {
+            a.terms()
+                .map(|(c, e)| (c.clone(), grid_exponents(&used, &halved, e)))
+                .collect()
+        })
+        .collect();
+    let all: Vec<(BigRational, Vec<u32>)> = rational.iter().flatten().cloned().collect();
+    let scaling = Scaling::choose(&all, used.len());
+    let terms = rational
+        .into_iter()
+        .map(|a| {
+            a.into_iter()
+                .map(|(c, x)| (scaling.integer_coefficient(&c, &x), x))
+                .collect()
+        })
+        .collect();
+    Prepared {
+        vars,
+        terms,
+        used,
+        halved,
+        scaling,
+    }
+}
+
+/// `a_k` reduced modulo one prime.
+struct Reduced {
+    terms: Vec<Vec<(u64, Vec<u32>)>>,
+    p: Prime,
+}
+
+impl Reduced {
+    fn new(prep: &Prepared, p: Prime) -> Reduced {
+        let terms = prep
+            .terms
+            .iter()
+            .map(|a| {
+                a.iter()
+                    .map(|(c, e)| (p.to_montgomery(p.reduce(c)), e.clone()))
+                    .collect()
+            })
+            .collect();
+        Reduced { terms, p }
+    }
+
+    /// `L a_k` at a point, given tables `powers[v][e] = x_v^e`; tables, coefficients and the
+    /// result are in Montgomery form (one reduction per product).
+    fn coefficients_at(&self, powers: &[&[u64]], out: &mut [u64]) {
+        let p = self.p;
+        for (o, a) in out.iter_mut().zip(&self.terms) {
+            let mut sum = 0u64;
+            for (c, e) in a {
+                let mut t = *c;
+                for (v, &k) in e.iter().enumerate() {
+                    if k > 0 {
+                        t = p.mul_montgomery(t, powers[v][k as usize]);
+                    }
+                }
+                sum = p.add(sum, t);
+            }
+            *o = sum;
+        }
+    }
+
+    /// The leading principal minors `D_1 .. D_(n-1)` of the Hurwitz matrix of `coefficients`,
+    /// by the division-free Routh array (O(n^2), where elimination on the matrix is O(n^3)).
+    ///
+    /// Rows `R_0 = (a0, a2, ..)`, `R_1 = (a1, a3, ..)` and
+    /// `R_(i+1)[j] = R_i[0] R_(i-1)[j+1] - R_(i-1)[0] R_i[j+1]`. Gaussian elimination of the
+    /// Hurwitz matrix has the Routh rows as its pivot rows, so with `s_0 = s_1 = 1` and
+    /// `s_(i+1) = s_(i-1) R_i[0]` (the factor row `i + 1` carries), the pivots are `R_i[0] / s_i`
+    /// and `D_m = (R_1[0] .. R_m[0]) / (s_1 .. s_m)`; `normalise` divides (the caller batches the
+    /// inversions).
+    ///
+    /// `coefficients` are in Montgomery form. Returns true when the minors in `out` are final (a
+    /// zero pivot sent the point to elimination with exchanges); otherwise `out` holds the
+    /// numerators and `factor[i - 1] = s_i`.
+    fn minors(
+        &self,
+        coefficients: &[u64],
+        scratch: &mut Vec<u64>,
+        factor: &mut Vec<u64>,
+        out: &mut [u64],
+    ) -> bool {
+        let n = coefficients.len() - 1;
+        let p = self.p;
+        let one = p.to_montgomery(1);
+        let width = n / 2 + 1;
+        scratch.clear();
+        scratch.resize(2 * width, 0);
+        let (mut previous, mut current) = scratch.split_at_mut(width);
+        for (j, &a) in coefficients.iter().enumerate() {
+            if j % 2 == 0 {
+                previous[j / 2] = a;
+            } else {
+                current[j / 2] = a;
+            }
+        }
+        factor.clear();
+        factor.resize(n, 1);
+        let (mut s_previous, mut s_current) = (one, one);
+        let mut numerator = one;
+        for i in 1..n {
+            let pivot = current[0];
+            numerator = p.mul_montgomery(numerator, pivot);
+            out[i - 1] = p.from_montgomery(numerator);
+            if i == n - 1 {
+                break;
+            }
+            if pivot == 0 {
+                let plain: Vec<u64> = coefficients.iter().map(|&c| p.from_montgomery(c)).collect();
+                leading_minors_by_pivoting(&plain, n, p, out);
+                return true;
+            }
+            // R_(i+1) overwrites R_(i-1); its length shrinks by one every two rows.
+            let lead = previous[0];
+            let len = (n - i).div_ceil(2);
+            for j in 0..len {
+                previous[j] = p.sub(
+                    p.mul_montgomery(pivot, previous[j + 1]),
+                    p.mul_montgomery(lead, current[j + 1]),
+                );
+            }
+            previous[len..].fill(0);
+            std::mem::swap(&mut previous, &mut current);
+            let s_next = p.mul_montgomery(s_previous, pivot);
+            s_previous = s_current;
+            s_current = s_next;
+            factor[i] = p.from_montgomery(s_current);
+        }
+        false
+    }
+
+    /// `(s_1 .. s_(n-1))`, the denominator of `D_(n-1)` left by `minors`.
+    fn denominator(&self, factor: &[u64]) -> u64 {
+        factor[..factor.len() - 1]
+            .iter()
+            .fold(1u64, |acc, &f| self.p.mul(acc, f))
+    }
+
+    /// Divides the numerators by their denominators, given `(s_1 .. s_(n-1))^-1`: `inverse`
+    /// runs through `(s_1 .. s_m)^-1` for m = n-1 down to 1.
+    fn normalise(&self, mut inverse: u64, factor: &[u64], out: &mut [u64]) {
+        for m in (0..out.len()).rev() {
+            out[m] = self.p.mul(out[m], inverse);
+            inverse = self.p.mul(inverse, factor[m]);
+        }
+    }
+
+    /// The leading minors at one point, normalised (one modular inverse).
+    fn minors_at_point(
+        &self,
+        coefficients: &[u64],
+        scratch: &mut Vec<u64>,
+        factor: &mut Vec<u64>,
+        out: &mut [u64],
+    ) {
+        if !self.minors(coefficients, scratch, factor, out) {
+            let inverse = self
+                .p
+                .inverse(self.denominator(factor))
+                .expect("non-zero factors");
+            self.normalise(inverse, factor, out);
+        }
+    }
+}
+
+/// `H[r][c] = a_{2(r+1)-(c+1)}` (0-based), row-major into `m`.
+fn fill_hurwitz(a: &[u64], n: usize, m: &mut Vec<u64>) {
+    m.clear();
+    m.resize(n * n, 0);
+    for r in 0..n {
+        for c in 0..n {
+            if let Some(k) = hurwitz_entry(r, c, n) {
+                m[r * n + c] = a[k];
+            }
+        }
+    }
+}
+
+/// The leading minors `D_1 .. D_(n-1)`, each by its own elimination with row exchanges.
+fn leading_minors_by_pivoting(a: &[u64], n: usize, p: Prime, out: &mut [u64]) {
+    let mut h = Vec::new();
+    fill_hurwitz(a, n, &mut h);
+    for size in 1..n {
+        let mut m: Vec<u64> = (0..size * size)
+            .map(|k| h[(k / size) * n + k % size])
+            .collect();
+        out[size - 1] = determinant(&mut m, size, p);
+    }
+}
+
+/// Determinant modulo p by elimination with row exchanges.
+fn determinant(m: &mut [u64], n: usize, p: Prime) -> u64 {
+    let mut det = 1u64;
+    for k in 0..n {
+        let Some(r) = (k..n).find(|&r| m[r * n + k] != 0) else {
+            return 0;
+        };
+        if r != k {
+            for j in 0..n {
+                m.swap(r * n + j, k * n + j);
+            }
+            det = p.sub(0, det);
+        }
+        let pivot = m[k * n + k];
+        det = p.mul(det, pivot);
+        let inverse = p.inverse(pivot).expect("non-zero");
+        for i in k + 1..n {
+            let f = p.mul(m[i * n + k], inverse);
+            for j in k..n {
+                m[i * n + j] = p.sub(m[i * n + j], p.mul(f, m[k * n + j]));
+            }
+        }
+    }
+    det
+}
+
+/// `count` residues modulo p from a linear congruential generator (deterministic, so runs repeat).
+fn pseudo_random_point(state: &mut u64, count: usize, p: Prime) -> Vec<u64> {
+    (0..count)
+        .map(|_| {
+            *state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (*state >> 1) % p.value()
+        })
+        .collect()
+}
+
+/// Power tables `x^0 .. x^max` for one value, in Montgomery form.
+fn powers_of(x: u64, max: u32, p: Prime) -> Vec<u64> {
+    let mut t = Vec::with_capacity(max as usize + 1);
+    let x = p.to_montgomery(x % p.value());
+    let mut v = p.to_montgomery(1);
+    for _ in 0..=max {
+        t.push(v);
+        v = p.mul_montgomery(v, x);
+    }
+    t
+}
+
+/// The degree of every minor in variable `axis` (of the used ones): interpolate along that axis
+/// with the other variables at pseudo-random values. A wrong degree (probability about
+/// degree / 2^62) makes the final check at a random point fail, so it is never silent.
+fn probe_degrees(
+    prep: &Prepared,
+    red: &Reduced,
+    bound: usize,
+    axis: usize,
+    seed: u64,
+) -> Vec<usize> {
+    let n = prep.terms.len() - 1;
+    let k = prep.used.len();
+    let max_exp: Vec<u32> = (0..k).map(|v| max_exponent(prep, v)).collect();
+    let p = red.p;
+    let mut degrees = vec![0usize; n - 1];
+    let mut state = seed;
+    {
+        let point = pseudo_random_point(&mut state, k, p);
+        let mut values = vec![vec![0u64; bound + 1]; n - 1];
+        let (mut a, mut scratch, mut factor, mut minors) =
+            (vec![0u64; n + 1], Vec::new(), Vec::new(), vec![0u64; n - 1]);
+        for x in 0..=bound {
+            let powers: Vec<Vec<u64>> = (0..k)
+                .map(|v| {
+                    let x = if v == axis {
+                        FIRST_NODE + x as u64
+                    } else {
+                        point[v]
+                    };
+                    powers_of(x, max_exp[v], p)
+                })
+                .collect();
+            let views: Vec<&[u64]> = powers.iter().map(Vec::as_slice).collect();
+            red.coefficients_at(&views, &mut a);
+            red.minors_at_point(&a, &mut scratch, &mut factor, &mut minors);
+            for (line, &value) in values.iter_mut().zip(&minors) {
+                line[x] = value;
+            }
+        }
+        let mut interpolator = GridInterpolator::new(p, FIRST_NODE);
+        for m in 0..n - 1 {
+            interpolator.interpolate(&mut values[m], &[bound]);
+            let d = values[m].iter().rposition(|&c| c != 0).unwrap_or(0);
+            degrees[m] = degrees[m].max(d);
+        }
+    }
+    degrees
+}
+
+fn max_exponent(prep: &Prepared, v: usize) -> u32 {
+    prep.terms
+        .iter()
+        .flatten()
+        .map(|(_, e)| e[v])
+        .max()
+        .unwrap_or(0)
+}
+
+/// An upper bound of the degree of `D_m` in variable `v`: the sum over its rows of the largest
+/// degree in the row.
+fn degree_bound(prep: &Prepared, v: usize, m: usize) -> usize {
+    let n = prep.terms.len() - 1;
+    let deg: Vec<u32> = prep
+        .terms
+        .iter()
+        .map(|a| a.iter().map(|(_, e)| e[v]).max().unwrap_or(0))
+        .collect();
+    (1..=m)
+        .map(|r| {
+            (1..=m)
+                .filter_map(|c| hurwitz_entry(r - 1, c - 1, n).map(|k| deg[k]))
+                .max()
+                .unwrap_or(0) as usize
+        })
+        .sum()
+}
+
+/// `D_1 .. D_n` of the Hurwitz matrix of `a0 .. an` by multi-modular evaluation-interpolation;
+/// `Ok(None)` when the method does not apply (no variables, degree below 2): the caller then
+/// uses Bareiss. A grid over `MAX_GRID_POINTS` is `Err(GridTooLarge)`.
+pub fn hurwitz_minors_modular(coefficients: &[Poly]) -> Result<Option<Vec<Poly>>> {
+    let n = coefficients.len() - 1;
+    if n < 2 {
+        return Ok(None);
+    }
+    let prep = prepare(coefficients);
+    let k = prep.used.len();
+    if k == 0 {
+        return Ok(None);
+    }
+    let mut prime_source = primes();
+    let first = prime_source.next().expect("primes below 2^62");
+    let red = Reduced::new(&prep, first);
+    // Exact degrees of every minor in every variable.
+    let mut degrees = vec![vec![0usize; k]; n - 1];
+    for v in 0..k {
+        let bound = degree_bound(&prep, v, n - 1);
+        let d = probe_degrees(&prep, &red, bound, v, 0x9E37_79B9_7F4A_7C15 ^ v as u64);
+        for (minor, &degree) in degrees.iter_mut().zip(&d) {
+            minor[v] = degree;
+        }
+    }
+    let grid: Vec<usize> = (0..k)
+        .map(|v| degrees.iter().map(|d| d[v]).max().unwrap_or(0))
+        .collect();
+    let points: u128 = grid.iter().map(|&d| d as u128 + 1).product();
+    if points > MAX_GRID_POINTS as u128 {
+        return Err(Error::GridTooLarge {
+            points,
+            limit: MAX_GRID_POINTS,
+        });
+    }
+    // One CRT accumulator per coefficient of each minor's degree box (zeros included).
+    let mut crts: Vec<Vec<Crt>> = degrees
+        .iter()
+        .map(|d| vec![Crt::default(); d.iter().map(|x| x + 1).product()])
+        .collect();
+    let mut basis = CrtBasis::default();
+    // A minor whose coefficients have all settled takes no further primes. Each prime's grid
+    // and interpolations run in parallel.
+    let mut open = vec![true; n - 1];
+    let mut p = first;
+    while open.iter().any(|&o| o) {
+        if basis.len() >= MAX_PRIMES {
+            return Err(Error::NotSettled {
+                primes: basis.len(),
+            });
+        }
+        basis.push(p);
+        let residues = minors_modulo(&prep, &grid, &degrees, &open, p);
+        for (m, coefficients) in residues.into_iter().enumerate() {
+            let Some(coefficients) = coefficients else {
+                continue;
+            };
+            for (crt, c) in crts[m].iter_mut().zip(coefficients) {
+                crt.push(c, &basis);
+            }
+            open[m] = !crts[m].iter().all(|c| c.settled(&basis));
+        }
+        p = prime_source.next().ok_or(Error::NotSettled {
+            primes: basis.len(),
+        })?;
+    }
+    let scaled: Vec<Poly> = crts
+        .iter()
+        .zip(&degrees)
+        .map(|(crt, d)| scaled_minor(&prep, crt, &basis, d))
+        .collect::<Result<_>>()?;
+    let mut minors: Vec<Poly> = scaled
+        .iter()
+        .enumerate()
+        .map(|(m, p)| prep.unscale(p, m + 1))
+        .collect();
+    // `p` is the prime after the last one used: fresh for the check.
+    if !agrees_at_random_point(&prep, &minors, p)? {
+        return Err(Error::CheckFailed);
+    }
+    // Delta_n = a_n Delta_(n-1), multiplied in integers: L a_n(c x) times L^(n-1) Delta_(n-1)(c x).
+    let scaled_a_n = Poly::from_terms(
+        &prep.vars,
+        prep.terms[n]
+            .iter()
+            .map(|(c, x)| {
+                Ok((
+                    BigRational::from_integer(c.clone()),
+                    prep.full_exponents(x)?,
+                ))
+            })
+            .collect::<Result<Vec<_>>>()?,
+    );
+    minors.push(prep.unscale(&scaled_a_n.checked_mul(&scaled[n - 2])?, n));
+    Ok(Some(minors))
+}
+
+/// Compares the reconstructed minors with a fresh elimination at a pseudo-random point modulo
+/// another prime (a wrong degree or an unsettled coefficient shows up here).
+fn agrees_at_random_point(prep: &Prepared, minors: &[Poly], p: Prime) -> Result<bool> {
+    let n = prep.terms.len() - 1;
+    let red = Reduced::new(prep, p);
+    let k = prep.used.len();
+    // A point x of the grid variables; the minors are compared at the original c x.
+    let point = pseudo_random_point(&mut 0xD1B5_4A32_D192_ED03u64, k, p);
+    let original: Vec<u64> = (0..k)
+        .map(|v| p.mul(p.reduce(prep.scaling.variable(v)), point[v]))
+        .collect();
+    let eval = |poly: &Poly| -> Option<u64> {
+        let mut sum = 0u64;
+        for (c, e) in poly.with_vars(&prep.vars).ok()?.terms() {
+            let mut t = p.reduce_ratio(c.numer(), c.denom())?;
+            for (v, x) in prep.grid_exponents(e).into_iter().enumerate() {
+                t = p.mul(t, p.pow(original[v], u64::from(x)));
+            }
+            sum = p.add(sum, t);
+        }
+        Some(sum)
+    };
+    let powers: Vec<Vec<u64>> = (0..k)
+        .map(|v| powers_of(point[v], max_exponent(prep, v), p))
+        .collect();
+    let (mut a, mut scratch, mut factor, mut direct) =
+        (vec![0u64; n + 1], Vec::new(), Vec::new(), vec![0u64; n - 1]);
+    let views: Vec<&[u64]> = powers.iter().map(Vec::as_slice).collect();
+    red.coefficients_at(&views, &mut a);
+    red.minors_at_point(&a, &mut scratch, &mut factor, &mut direct);
+    let scale = p.reduce(prep.scaling.overall());
+    let mut scale_power = 1u64;
+    for (m, minor) in minors.iter().enumerate() {
+        scale_power = p.mul(scale_power, scale);
+        let Some(value) = eval(minor) else {
+            return Ok(false);
+        };
+        if p.mul(value, scale_power) != direct[m] {
+            return Ok(false);
+        }
+    }
+    Ok(true)
+}
+
+/// Every minor at every grid point, laid out `[point][minor]`; the grid lines (last variable
+/// running) are shared out between threads.
+fn grid_minors(prep: &Prepared, red: &Reduced, grid: &[usize]) -> Vec<u64> {
+    let n = prep.terms.len() - 1;
+    let k = grid.len();
+    let p = red.p;
+    let max_exp: Vec<u32> = (0..k).map(|v| max_exponent(prep, v)).collect();
+    let tables: Vec<Vec<Vec<u64>>> = (0..k)
+        .map(|v| {
+            (0..=grid[v])
+                .map(|x| powers_of(FIRST_NODE + x as u64, max_exp[v], p))
+                .collect()
+        })
+        .collect();
+    let points: usize = grid.iter().map(|d| d + 1).product();
+    let line_len = grid[k - 1] + 1;
+    let mut out = vec![0u64; points * (n - 1)];
+    out.par_chunks_mut(line_len * (n - 1))
+        .enumerate()
+        .for_each_init(
+            || LineWork::new(n, line_len, max_exp[k - 1]),
+            |work, (line, out)| work.minors_on_line(red, &tables, grid, line, out),
+        );
+    out
+}
+
+/// Buffers for the minors along one grid line.
+struct LineWork {
+    a: Vec<u64>,
+    scratch: Vec<u64>,
+    factor: Vec<u64>,
+    factors: Vec<u64>,
+    denominators: Vec<u64>,
+    prefixes: Vec<u64>,
+    finished: Vec<bool>,
+    /// `line[j][e]`: the coefficient of `x_last^e` in `a_j` on the current line.
+    line: Vec<Vec<u64>>,
+}
+
+impl LineWork {
+    fn new(n: usize, line_len: usize, max_exp_last: u32) -> LineWork {
+        LineWork {
+            a: vec![0u64; n + 1],
+            scratch: Vec::new(),
+            factor: Vec::new(),
+            factors: vec![0u64; line_len * n],
+            denominators: vec![0u64; line_len],
+            prefixes: vec![0u64; line_len],
+            finished: vec![false; line_len],
+            line: vec![vec![0u64; max_exp_last as usize + 1]; n + 1],
+        }
+    }
+
+    /// The minors at the points of grid line `line` (the other variables at the digits of
+    /// `line`, last of them fastest) into `out` (`[point][minor]`): the coefficients of every
+    /// `a_k` in the last variable are formed once, each point costs one dot product per `a_k`,
+    /// and one inversion serves the whole line (Montgomery's trick on the denominators).
+    fn minors_on_line(
+        &mut self,
+        red: &Reduced,
+        tables: &[Vec<Vec<u64>>],
+        grid: &[usize],
+        line: usize,
+        out: &mut [u64],
+    ) {
+        let n = self.a.len() - 1;
+        let last = grid.len() - 1;
+        let p = red.p;
+        let mut index = vec![0usize; last];
+        let mut rest = line;
+        for v in (0..last).rev() {
+            index[v] = rest % (grid[v] + 1);
+            rest /= grid[v] + 1;
+        }
+        for (coefficients, terms) in self.line.iter_mut().zip(&red.terms) {
+            coefficients.fill(0);
+            for (c, e) in terms {
+                let mut t = *c;
+                for v in 0..last {
+                    if e[v] > 0 {
+                        t = p.mul_montgomery(t, tables[v][index[v]][e[v] as usize]);
+                    }
+                }
+                let slot = &mut coefficients[e[last] as usize];
+                *slot = p.add(*slot, t);
+            }
+        }
+        for (x, powers) in tables[last].iter().enumerate() {
+            for (value, coefficients) in self.a.iter_mut().zip(&self.line) {
+                *value = p.dot_montgomery(coefficients, powers);
+            }
+            let slot = &mut out[x * (n - 1)..(x + 1) * (n - 1)];
+            let done = red.minors(&self.a, &mut self.scratch, &mut self.factor, slot);
+            self.factors[x * n..(x + 1) * n].copy_from_slice(&self.factor);
+            self.denominators[x] = if done {
+                1
+            } else {
+                red.denominator(&self.factor)
+            };
+            self.finished[x] = done;
+        }
+        let mut running = 1u64;
+        for (prefix, &d) in self.prefixes.iter_mut().zip(&self.denominators) {
+            running = p.mul(running, d);
+            *prefix = running;
+        }
+        let mut inverse = p.inverse(running).expect("non-zero denominators");
+        for x in (0..self.denominators.len()).rev() {
+            let before = if x == 0 { 1 } else { self.prefixes[x - 1] };
+            let own = p.mul(inverse, before);
+            inverse = p.mul(inverse, self.denominators[x]);
+            if !self.finished[x] {
+                red.normalise(
+                    own,
+                    &self.factors[x * n..(x + 1) * n],
+                    &mut out[x * (n - 1)..(x + 1) * (n - 1)],
+                );
+            }
+        }
+    }
+}
+
+/// The dense coefficients modulo `p` of every minor still `open` (box order, last variable
+/// fastest), from one evaluation of the grid.
+fn minors_modulo(
+    prep: &Prepared,
+    grid: &[usize],
+    degrees: &[Vec<usize>],
+    open: &[bool],
+    p: Prime,
+) -> Vec<Option<Vec<u64>>> {
+    let red = Reduced::new(prep, p);
+    let values = grid_minors(prep, &red, grid);
+    (0..open.len())
+        .into_par_iter()
+        .map_init(
+            || GridInterpolator::new(p, FIRST_NODE),
+            |interpolator, m| {
+                open[m].then(|| {
+                    interpolate_minor(&values, m, open.len(), grid, &degrees[m], interpolator)
+                })
+            },
+        )
+        .collect()
+}
+
+/// Interpolates minor `m` on its own degree box (a corner of the grid); returns its dense
+/// coefficients modulo p in box order (last variable fastest).
+fn interpolate_minor(
+    values: &[u64],
+    m: usize,
+    count: usize,
+    grid: &[usize],
+    degrees: &[usize],
+    interpolator: &mut GridInterpolator,
+) -> Vec<u64> {
+    let k = grid.len();
+    let dims: Vec<usize> = degrees.iter().map(|d| d + 1).collect();
+    let size: usize = dims.iter().product();
+    let mut sub = vec![0u64; size];
+    let mut index = vec![0usize; k];
+    for slot in sub.iter_mut() {
+        let mut flat = 0usize;
+        for v in 0..k {
+            flat = flat * (grid[v] + 1) + index[v];
+        }
+        *slot = values[flat * count + m];
+        for v in (0..k).rev() {
+            index[v] += 1;
+            if index[v] < dims[v] {
+                break;
+            }
+            index[v] = 0;
+        }
+    }
+    interpolator.interpolate(&mut sub, degrees);
+    sub
+}
+
+/// `L^m D_m` (integer coefficients) from the CRT values, halved variables restored.
+fn scaled_minor(
+    prep: &Prepared,
+    crts: &[Crt],
+    basis: &CrtBasis,
+    degrees: &[usize],
+) -> Result<Poly> {
+    let k = degrees.len();
+    let mut terms = Vec::new();
+    let mut index = vec![0u32; k];
+    for crt in crts {
+        if !crt.is_zero() {
+            let c = crt.value(basis);
+            let e = prep.full_exponents(&index)?;
+            terms.push((BigRational::from_integer(c), e));
+        }
+        for v in (0..k).rev() {
+            index[v] += 1;
+            if (index[v] as usize) <= degrees[v] {
+                break;
+            }
+            index[v] = 0;
+        }
+    }
+    Ok(Poly::from_terms(&prep.vars, terms))
+}

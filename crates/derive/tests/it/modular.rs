@@ -1,0 +1,70 @@
+//! The multi-modular Hurwitz minors against the Bareiss oracle.
+
+use hopf_derive::{characteristic_coefficients, hurwitz_minors, hurwitz_minors_modular};
+use hopf_poly::PolyMatrix;
+
+#[test]
+fn modular_minors_equal_bareiss_on_a_general_matrix() {
+    let m = PolyMatrix::parse_text("x, 1, 0\n-y, 2*x - 1/3, z\n3, y^2, -z + x", &[]).unwrap();
+    let a = characteristic_coefficients(&m).unwrap();
+    assert_eq!(
+        hurwitz_minors_modular(&a).unwrap().unwrap(),
+        hurwitz_minors(&a).unwrap()
+    );
+}
+
+#[test]
+fn derive_routes_agree_and_auto_picks_modular_for_larger_matrices() {
+    use hopf_derive::{derive, Algorithm, Homogeneity};
+    let m = PolyMatrix::parse_text(
+        "0, 1, 0, 0\n0, 0, 1, 0\n0, 0, 0, 1\n-k*s^4, -c*s^3, -b*s^2, -a*s",
+        &[],
+    )
+    .unwrap();
+    let bareiss = derive(&m, Algorithm::Bareiss, None).unwrap();
+    let auto = derive(&m, Algorithm::Auto, None).unwrap();
+    assert_eq!(auto.route, Algorithm::Modular);
+    assert_eq!(bareiss.route, Algorithm::Bareiss);
+    assert_eq!(auto.minors, bareiss.minors);
+    // lambda I - A is homogeneous with s, lambda of weight 1 and a, b, c, k of weight 0.
+    let h = Homogeneity::new("s", &[("s", 1), ("a", 0), ("b", 0), ("c", 0), ("k", 0)], 1);
+    let light = derive(&m, Algorithm::Modular, Some(&h)).unwrap();
+    assert_eq!(light.coefficients, bareiss.coefficients);
+    assert_eq!(light.minors, bareiss.minors);
+}
+
+mod random_matrices {
+    use super::*;
+    use proptest::prelude::*;
+
+    /// One entry `c0 + c1 x + c2 y + c3 x y + c4 x^2` as text, with denominators on any term
+    /// (among them a prime above the small-prime limit of the scaling).
+    fn entry() -> impl Strategy<Value = String> {
+        let coefficient = (
+            -9i64..=9,
+            prop::sample::select(vec![1i64, 2, 3, 7, 9, 1_000_003]),
+        );
+        prop::collection::vec(coefficient, 5).prop_map(|c| {
+            let monomials = ["1", "x", "y", "x*y", "x^2"];
+            c.iter()
+                .zip(monomials)
+                .map(|((n, d), m)| format!("({n}/{d})*{m}"))
+                .collect::<Vec<_>>()
+                .join(" + ")
+        })
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(24))]
+
+        #[test]
+        fn modular_minors_equal_bareiss(entries in prop::collection::vec(entry(), 9)) {
+            let text: Vec<String> = entries.chunks(3).map(|row| row.join(", ")).collect();
+            let m = PolyMatrix::parse_text(&text.join("\n"), &[]).unwrap();
+            let a = characteristic_coefficients(&m).unwrap();
+            if let Some(fast) = hurwitz_minors_modular(&a).unwrap() {
+                prop_assert_eq!(fast, hurwitz_minors(&a).unwrap());
+            }
+        }
+    }
+}

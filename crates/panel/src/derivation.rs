@@ -1,0 +1,35 @@
+//! The exact characteristic polynomial and Hurwitz minors of the N-mode panel, through the
+//! generic derivation: pi is removed by weighted homogeneity (pi 1, p1 4, p2 2, R_T 2,
+//! lambda 2) before the minors and restored after them.
+
+use std::time::Instant;
+
+use hopf_derive::{derive, Algorithm, Derivation, Homogeneity};
+
+use crate::error::Result;
+use crate::model::PanelModel;
+
+/// The weights under which every entry of `lambda I - A` of the panel is homogeneous:
+/// pi 1, p1 4, p2 2, R_T 2, lambda 2. Then `a_k` has weight `2k` and `Delta_m` weight `m(m+1)`.
+pub fn panel_homogeneity() -> Homogeneity {
+    Homogeneity::new("pi", &[("pi", 1), ("p1", 4), ("p2", 2), ("R_T", 2)], 2)
+}
+
+/// Derives the panel's characteristic polynomial and Hurwitz minors; the first stage is the
+/// model itself (mode integrals and Jacobian).
+///
+/// ```
+/// use hopf_derive::Algorithm;
+/// let d = hopf_panel::derive_panel(2, Algorithm::Auto).unwrap();
+/// assert_eq!(d.coefficients[1].to_plain(), "2*p2");
+/// ```
+pub fn derive_panel(modes: usize, algorithm: Algorithm) -> Result<Derivation> {
+    let started = Instant::now();
+    let model = PanelModel::new(modes)?;
+    let jacobian = model.jacobian();
+    let built = started.elapsed();
+    let mut d = derive(&jacobian, algorithm, Some(&panel_homogeneity()))?;
+    d.stages
+        .insert(0, ("model: mode integrals and Jacobian".to_string(), built));
+    Ok(d)
+}

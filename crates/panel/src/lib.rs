@@ -1,0 +1,46 @@
+//! `hopf-panel`: the heated panel in supersonic flow (Cao & Yao 2019) as a client of the
+//! generic core.
+//!
+//! Principal items: [`PanelModel`] (the N-mode Galerkin model from exact mode integrals) and
+//! [`derive_panel`] (its characteristic polynomial and Hurwitz minors); [`FlutterSolver`]
+//! (`p1_cr`, `omega` and `p1_div` at given `p2`, `R_T` by five [`Method`]s);
+//! [`TwoModeFlutter`] (the 2-mode closed forms); SI physics ([`Panel`], [`Flow`],
+//! [`PistonTheory`], the ISA [`atmosphere`]), TOML [`config`]urations, [`si_flutter`] (flutter
+//! speeds) and [`sweep`]s; the convergence study ([`convergence`]); the cubic forces, the
+//! Lyapunov coefficient and time integration ([`nonlinear`], [`simulate`]).
+//!
+//! ```
+//! let model = hopf_panel::PanelModel::new(2).unwrap();
+//! assert_eq!(model.jacobian().rows(), 4);
+//! ```
+
+#![deny(missing_docs)]
+
+pub mod atmosphere;
+mod closed_form;
+pub mod config;
+pub mod convergence;
+mod cubic;
+mod derivation;
+mod error;
+mod flutter;
+pub mod formulas;
+#[allow(missing_docs)]
+pub mod generated;
+pub mod grid;
+mod model;
+pub mod nonlinear;
+mod physical;
+pub mod si_flutter;
+pub mod simulate;
+pub mod sweep;
+mod trig;
+
+pub use closed_form::TwoModeFlutter;
+pub use cubic::CubicForces;
+pub use derivation::{derive_panel, panel_homogeneity};
+pub use error::{Error, Result};
+pub use flutter::{criterion_r_t_bound, FlutterPoint, FlutterSolver, Method, MAX_P1};
+pub use model::{PanelModel, PanelPoint, MAX_MODES, PANEL_PARAMETERS};
+pub use physical::{flutter_speed, Flow, Panel, PistonTheory};
+pub use trig::{integral_of_product, ModeDerivative};

@@ -1,0 +1,3 @@
+//! Integration tests of `hopf-paper`, one binary: the symbolic checks of the paper.
+
+mod symbolic;

@@ -1,0 +1,7 @@
+//! Integration tests of `hopf-poly`, one binary: ring laws, parsing and printing, matrices, modular arithmetic.
+
+mod common;
+mod matrix;
+mod modular;
+mod parse_print;
+mod ring;

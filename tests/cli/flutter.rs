@@ -1,0 +1,145 @@
+//! End-to-end tests of `hopf flutter`: methods agree through the command line, sweeps write CSV,
+//! bad values are refused with exit 2 and no output.
+
+use crate::common::{assert_input_error, hopf};
+use serde_json::Value;
+
+fn point(args: &[&str]) -> Value {
+    let run = hopf(args);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    serde_json::from_str(&run.stdout).expect("JSON")
+}
+
+#[test]
+fn every_method_gives_the_same_flutter_point() {
+    let base = [
+        "flutter", "--modes", "2", "--p2", "1.25624", "--rt", "7.0761", "--format", "json",
+        "--method",
+    ];
+    let reference = point(&[&base[..], &["eigen-brent"]].concat());
+    for method in ["closed-form", "hurwitz", "eigen", "bialternate"] {
+        let p = point(&[&base[..], &[method]].concat());
+        assert_eq!(p["method"], method);
+        for key in ["p1_cr", "omega"] {
+            let (a, b) = (p[key].as_f64().unwrap(), reference[key].as_f64().unwrap());
+            assert!(((a - b) / b).abs() < 1e-9, "{method} {key}: {a} vs {b}");
+        }
+    }
+    // The paper's flutter point (Sec. 4.2 prints p1_cr = 234.99, omega = 25.5613).
+    assert!((reference["p1_cr"].as_f64().unwrap() - 234.99).abs() < 0.01);
+    assert!((reference["omega"].as_f64().unwrap() - 25.5613).abs() < 1e-3);
+}
+
+#[test]
+fn two_mode_closed_form_at_rest_is_45_pi4_over_16() {
+    let p = point(&[
+        "flutter",
+        "--p2",
+        "1e-9",
+        "--rt",
+        "0",
+        "--method",
+        "closed-form",
+        "--format",
+        "json",
+    ]);
+    let expected = 45.0 * std::f64::consts::PI.powi(4) / 16.0;
+    assert!((p["p1_cr"].as_f64().unwrap() - expected).abs() < 1e-6 * expected);
+}
+
+#[test]
+fn ranges_give_one_csv_row_per_point() {
+    let run = hopf(&[
+        "flutter", "--modes", "3", "--p2", "0.5:2:4", "--rt", "0:30:5", "--method", "hurwitz",
+    ]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let lines: Vec<&str> = run.stdout.lines().collect();
+    assert_eq!(lines[0], "p2,R_T,p1_cr,omega,p1_div,status");
+    assert_eq!(lines.len(), 1 + 4 * 5);
+    // p1_cr falls as the panel heats (rows for p2 = 0.5: R_T = 0, 7.5, ..., 30).
+    let p1: Vec<f64> = lines[1..6]
+        .iter()
+        .map(|l| l.split(',').nth(2).unwrap().parse().unwrap())
+        .collect();
+    assert!(p1.windows(2).all(|w| w[1] < w[0]), "{p1:?}");
+    let jacobian = hopf_panel::PanelModel::new(3).unwrap().jacobian();
+    for line in &lines[1..] {
+        let f: Vec<&str> = line.split(',').collect();
+        let (r_t, p1_cr): (f64, f64) = (f[1].parse().unwrap(), f[2].parse().unwrap());
+        if r_t < std::f64::consts::PI.powi(2) {
+            // Below the buckling load the flat panel is stable from p1 = 0.
+            assert!(line.ends_with(",,flutter"), "{line}");
+            continue;
+        }
+        assert_eq!(f[5], "window", "{line}");
+        let p1_div: f64 = f[4].parse().unwrap();
+        assert!(0.0 < p1_div && p1_div < p1_cr, "{line}");
+        // det A vanishes at p1_div (nalgebra's determinant, independent of the criterion).
+        let det = |p1: f64| {
+            let values = hopf_panel::PanelPoint { p1, p2: 0.5, r_t }.values();
+            hopf_eval::numeric_matrix(&jacobian, &values)
+                .unwrap()
+                .determinant()
+        };
+        assert!(det(p1_div).abs() < 1e-9 * det(0.0).abs(), "{line}");
+    }
+}
+
+#[test]
+fn bad_values_are_refused() {
+    let f = |p2: &str, rt: &str| hopf(&["flutter", "--p2", p2, "--rt", rt]);
+    assert_input_error(
+        &f("-1", "0"),
+        "--p2 = -1 is not allowed: the aerodynamic damping p2 must be positive",
+    );
+    assert_input_error(&f("0", "0"), "must be positive");
+    assert_input_error(&f("1", "40"), "below 17 pi^2/5");
+    assert_input_error(&f("1", "0:3"), "expected a number or start:stop:count");
+    assert_input_error(&f("1", "0:3:0"), "count");
+    assert_input_error(&f("1", "0:3:x"), "count");
+    assert_input_error(&f("abc", "0"), "is not a number");
+    assert_input_error(&f("nan", "0"), "finite");
+    assert_input_error(&f("1", "2:3:1"), "start = stop");
+    let run = hopf(&[
+        "flutter",
+        "--modes",
+        "3",
+        "--p2",
+        "1",
+        "--rt",
+        "0",
+        "--method",
+        "closed-form",
+    ]);
+    assert_input_error(&run, "2 modes only");
+    // One maximum of modes for every method (clap's usage error, exit 2).
+    for method in ["hurwitz", "eigen-brent"] {
+        let run = hopf(&[
+            "flutter", "--modes", "9", "--p2", "1", "--rt", "0", "--method", method,
+        ]);
+        assert_eq!(run.code, 2);
+        assert!(run.stderr.contains("9 is not in 1..=8"), "{}", run.stderr);
+    }
+}
+
+#[test]
+fn one_mode_has_no_flutter_and_says_so() {
+    let run = hopf(&[
+        "flutter",
+        "--modes",
+        "1",
+        "--p2",
+        "1",
+        "--rt",
+        "0",
+        "--method",
+        "eigen-brent",
+    ]);
+    assert_eq!(run.code, 1, "{}", run.stdout);
+    assert!(run.stdout.is_empty());
+    assert!(
+        run.stderr.starts_with("error: no flutter point"),
+        "{}",
+        run.stderr
+    );
+}

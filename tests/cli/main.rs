@@ -1,0 +1,9 @@
+//! End-to-end tests of the `hopf` binary, one test binary for all subcommands.
+
+mod codegen;
+mod common;
+mod converge;
+mod flutter;
+mod hurwitz;
+mod panel;
+mod paper;
