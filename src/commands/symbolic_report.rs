@@ -107,6 +107,9 @@ fn hopf_text(h: &HopfConditions, n: usize) -> String {
         out += &format!("  {label} > 0\n");
     }
     out += &match &h.omega_squared {
+        Some(w) if w.denominator().is_constant() && w.denominator() == &w.denominator().one() => {
+            format!("There omega^2 = {} = {}\n", omega_formula(n), w.numerator())
+        }
         Some(w) => format!(
             "There omega^2 = {} = ({}) / ({})\n",
             omega_formula(n),
@@ -155,11 +158,12 @@ fn latex(analysis: &HurwitzAnalysis, title: &str) -> String {
                 conditions.join(",\\quad ")
             );
             if let Some(w) = &h.omega_squared {
-                s += &format!(
-                    "\\[ \\omega^2 = \\frac{{{}}}{{{}}} \\]\n",
-                    w.numerator().to_latex(),
-                    w.denominator().to_latex()
-                );
+                let (top, bottom) = (w.numerator().to_latex(), w.denominator().to_latex());
+                s += &if bottom == "1" {
+                    format!("\\[ \\omega^2 = {top} \\]\n")
+                } else {
+                    format!("\\[ \\omega^2 = \\frac{{{top}}}{{{bottom}}} \\]\n")
+                };
             }
             s
         }

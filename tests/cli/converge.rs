@@ -115,3 +115,39 @@ fn converge_refuses_bad_input() {
     );
     assert_eq!(hopf(&["converge", "--max-modes", "9"]).code, 2);
 }
+
+/// The buckled panel (R_T = 15 > pi^2): the CSV's p1_div column holds the lower end of the
+/// stable window; for N = 2 it is the closed form 3/8 sqrt(-k1 k2), computed here.
+#[test]
+fn converge_csv_has_p1_div_for_a_buckled_panel() {
+    let out = std::env::temp_dir().join(format!("hopf-converge-div-{}", std::process::id()));
+    let run = hopf(&[
+        "converge",
+        "--max-modes",
+        "3",
+        "--p2",
+        "0.01",
+        "--rt",
+        "15",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let csv = std::fs::read_to_string(out.join("converge.csv")).unwrap();
+    let mut lines = csv.lines();
+    assert_eq!(
+        lines.next(),
+        Some("modes,p1_cr,omega,p1_div,p1_cr_eigen,omega_eigen")
+    );
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    let pi2 = std::f64::consts::PI.powi(2);
+    let expected = 3.0 / 8.0 * (-(pi2 * pi2 - 15.0 * pi2) * (16.0 * pi2 * pi2 - 60.0 * pi2)).sqrt();
+    let p1_div: f64 = rows[1][3].parse().unwrap();
+    assert!(
+        (p1_div / expected - 1.0).abs() < 1e-10,
+        "{p1_div} vs {expected}"
+    );
+    let three: f64 = rows[2][3].parse().unwrap();
+    assert!(three > 0.0 && three < rows[2][1].parse::<f64>().unwrap());
+    assert!(run.stdout.contains("p1_div"));
+}

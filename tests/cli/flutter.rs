@@ -143,3 +143,22 @@ fn one_mode_has_no_flutter_and_says_so() {
         run.stderr
     );
 }
+
+/// `p1_div` in JSON: null for a panel stable from p1 = 0, the closed form 3/8 sqrt(-k1 k2) for
+/// the buckled 2-mode panel at R_T = 15 (computed here), and said in the text.
+#[test]
+fn json_and_text_give_p1_div() {
+    let json = |rt: &str| -> serde_json::Value {
+        let run = hopf(&["flutter", "--p2", "0.01", "--rt", rt, "--format", "json"]);
+        assert_eq!(run.code, 0, "{}", run.stderr);
+        serde_json::from_str(&run.stdout).unwrap()
+    };
+    assert!(json("0")["p1_div"].is_null());
+    let pi2 = std::f64::consts::PI.powi(2);
+    let expected = 3.0 / 8.0 * (-(pi2 * pi2 - 15.0 * pi2) * (16.0 * pi2 * pi2 - 60.0 * pi2)).sqrt();
+    let p1_div = json("15")["p1_div"].as_f64().unwrap();
+    assert!((p1_div / expected - 1.0).abs() < 1e-10, "{p1_div}");
+    let text = hopf(&["flutter", "--p2", "0.01", "--rt", "15"]);
+    assert!(text.stdout.contains("p1_div = 82.95"), "{}", text.stdout);
+    assert!(text.stdout.contains("window"));
+}

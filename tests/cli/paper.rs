@@ -7,14 +7,51 @@ use crate::common::hopf;
 use serde_json::Value;
 
 /// The JSON report, computed once for all tests.
-fn report() -> &'static Vec<Value> {
-    static REPORT: OnceLock<Vec<Value>> = OnceLock::new();
+fn document() -> &'static Value {
+    static REPORT: OnceLock<Value> = OnceLock::new();
     REPORT.get_or_init(|| {
         let run = hopf(&["paper", "--format", "json"]);
         assert_eq!(run.code, 0, "hopf paper failed: {}", run.stderr);
-        let doc: Value = serde_json::from_str(&run.stdout).expect("valid JSON");
-        doc["checks"].as_array().expect("checks").clone()
+        serde_json::from_str(&run.stdout).expect("valid JSON")
     })
+}
+
+fn report() -> &'static Vec<Value> {
+    document()["checks"].as_array().expect("checks")
+}
+
+#[test]
+fn the_summary_counts_every_status() {
+    let summary = &document()["summary"];
+    let mut total = 0;
+    for status in ["identical", "equivalent", "matches", "differs"] {
+        let counted = report().iter().filter(|c| c["status"] == status).count();
+        assert_eq!(summary[status].as_u64(), Some(counted as u64), "{status}");
+        total += counted;
+    }
+    assert_eq!(total, report().len());
+}
+
+#[test]
+fn theorem_two_is_liu_for_n_4() {
+    assert_eq!(status("conditions.theorem2_liu"), "equivalent");
+}
+
+#[test]
+fn text_is_wrapped_and_markdown_is_the_default_off_a_terminal() {
+    let text = hopf(&["paper", "--format", "text"]);
+    assert_eq!(text.code, 0, "{}", text.stderr);
+    assert!(text.stdout.lines().all(|l| l.chars().count() <= 100));
+    assert!(text.stdout.contains("eq24  [identical]"));
+    assert!(text
+        .stdout
+        .trim_end()
+        .ends_with("(each difference explained)."));
+    // The test harness's stdout is a pipe: the default is the Markdown table.
+    let piped = hopf(&["paper"]);
+    assert!(piped
+        .stdout
+        .contains("| id | paper | ours | rel. diff | status | note |"));
 }
 
 fn check(id: &str) -> &'static Value {

@@ -85,7 +85,8 @@ impl HopfNormalForm {
         })
     }
 
-    /// Predicted amplitude of state component `k` on the limit cycle at `mu = p1 - p1_cr`:
+    /// Predicted amplitude of state component `k` on the limit cycle at `mu` past the Hopf point
+    /// (the distance of the parameter from its critical value):
     /// `2 |z| |q_k|` with `|z|^2 = -alpha' mu / Re(c1)`; `None` where no cycle exists.
     pub fn amplitude(&self, alpha_prime: f64, mu: f64, k: usize) -> Option<f64> {
         let z2 = -alpha_prime * mu / self.c1.re;

@@ -57,8 +57,12 @@ pub fn panel_formulas(modes: usize, which: Formulas) -> Result<Vec<Output>> {
     }
     if which == Formulas::Flutter || (which == Formulas::All && modes == 2) {
         let f = TwoModeFlutter::derive()?;
-        out.push(Output::sqrt_of("flutter_p1_cr", f.p1_cr_squared));
-        out.push(Output::sqrt_of("flutter_omega", f.omega_squared));
+        out.push(
+            Output::sqrt_of("flutter_p1_cr", f.p1_cr_squared).with_latex("p_{1,\\mathrm{cr}}"),
+        );
+        out.push(
+            Output::sqrt_of("flutter_omega", f.omega_squared).with_latex("\\omega_{\\mathrm{cr}}"),
+        );
     }
     Ok(out)
 }

@@ -59,17 +59,16 @@ impl Language {
     }
 }
 
-/// The mathematical symbol of an output name: `charpoly_a3` is `a_{3}`, `hurwitz_delta3` is
-/// `\Delta_{3}`, `flutter_p1_cr` is `p_{1,\mathrm{cr}}`, `flutter_omega` is `\omega_{\mathrm{cr}}`.
-fn latex_symbol(name: &str) -> String {
-    if let Some(k) = name.strip_prefix("charpoly_a") {
+/// The mathematical symbol of an output: its own, or by its name `charpoly_a3` is `a_{3}`,
+/// `hurwitz_delta3` is `\Delta_{3}`, anything else `\mathrm{name}`.
+fn latex_symbol(output: &Output) -> String {
+    let name = output.name.as_str();
+    if let Some(symbol) = &output.latex {
+        symbol.clone()
+    } else if let Some(k) = name.strip_prefix("charpoly_a") {
         format!("a_{{{k}}}")
     } else if let Some(k) = name.strip_prefix("hurwitz_delta") {
         format!("\\Delta_{{{k}}}")
-    } else if name == "flutter_p1_cr" {
-        "p_{1,\\mathrm{cr}}".to_string()
-    } else if name == "flutter_omega" {
-        "\\omega_{\\mathrm{cr}}".to_string()
     } else {
         format!("\\mathrm{{{}}}", name.replace('_', "\\_"))
     }
@@ -190,7 +189,7 @@ pub fn generate(tape: &Tape, outputs: &[Output], language: Language, about: &str
                 body
             };
             let end = if k + 1 == outputs.len() { "" } else { " \\\\" };
-            out += &format!("{} &= {body}{end}\n", latex_symbol(&o.name));
+            out += &format!("{} &= {body}{end}\n", latex_symbol(o));
         }
         out += "\\end{align*}\n";
         return out;

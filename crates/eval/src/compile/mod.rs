@@ -27,6 +27,9 @@ pub struct Output {
     pub poly: Poly,
     /// Whether the output is `sqrt(poly)`.
     pub sqrt: bool,
+    /// Its LaTeX symbol, if the name's default (`charpoly_a3` is `a_{3}`, `hurwitz_delta3` is
+    /// `\Delta_{3}`, anything else `\mathrm{name}`) is not wanted.
+    pub latex: Option<String>,
 }
 
 impl Output {
@@ -36,6 +39,7 @@ impl Output {
             name: name.to_string(),
             poly,
             sqrt: false,
+            latex: None,
         }
     }
 
@@ -45,7 +49,14 @@ impl Output {
             name: name.to_string(),
             poly,
             sqrt: true,
+            latex: None,
         }
+    }
+
+    /// The same output with the LaTeX symbol `symbol`.
+    pub fn with_latex(mut self, symbol: &str) -> Output {
+        self.latex = Some(symbol.to_string());
+        self
     }
 }
 
