@@ -5,7 +5,7 @@ within a time limit) and `hopf derive` (this project), and print the ratios.
 
 Installs nothing: first `pip install python-flint sympy` (in a virtual environment) and
 `cargo build --release`. Then:  python3 benches/compare/peers.py --max-modes 7
-The Jacobian is typed here from DESIGN.md's conventions, independently of the Rust code, and
+The Jacobian is typed here from docs/conventions.md, independently of the Rust code, and
 hopf's Delta_(n-1) is checked against FLINT's (term count and an exact value at a point)."""
 
 import argparse
@@ -21,7 +21,7 @@ VARS = ("pi", "p1", "p2", "R_T")
 
 
 def jacobian_entries(n):
-    """The 2N x 2N Jacobian as a function of the four generators (DESIGN.md)."""
+    """The 2N x 2N Jacobian as a function of the four generators (docs/conventions.md)."""
     def build(pi, p1, p2, rt, zero, one, rational):
         size = 2 * n
         a = [[zero for _ in range(size)] for _ in range(size)]

@@ -1,10 +1,10 @@
 //! End-to-end test of `hopf converge`: the table's flutter pressures against an eigenvalue
-//! computation done here from the DESIGN.md model, the files it writes, and bad input.
+//! computation done here from the model of docs/conventions.md, the files it writes, and bad input.
 
 use crate::common::{assert_input_error, hopf};
 use nalgebra::DMatrix;
 
-/// The N-mode Jacobian from DESIGN.md's conventions, typed here independently of the crates.
+/// The N-mode Jacobian from docs/conventions.md, typed here independently of the crates.
 fn jacobian(n: usize, p1: f64, p2: f64, r_t: f64) -> DMatrix<f64> {
     let pi = std::f64::consts::PI;
     let mut a = DMatrix::zeros(2 * n, 2 * n);

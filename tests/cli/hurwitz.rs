@@ -164,7 +164,7 @@ fn derive_fast_route_equals_the_bareiss_oracle_up_to_five_modes() {
         assert_eq!(oracle.code, 0, "{}", oracle.stderr);
         assert_eq!(fast.stdout, oracle.stdout, "N = {modes}");
     }
-    // The last minor's term counts of the issue: 6, 43, 217, 820 for N = 2..5.
+    // The last minor's term counts, 6, 43, 217, 820 for N = 2..5 (python-flint, benches/compare/peers.py).
     for (modes, terms) in [(2, 6), (3, 43), (4, 217), (5, 820)] {
         let run = hopf(&["derive", "--modes", &modes.to_string(), "--format", "json"]);
         let doc: serde_json::Value = serde_json::from_str(&run.stdout).unwrap();

@@ -16,7 +16,7 @@ use crate::read::read;
 use crate::transcription::example as ex;
 use crate::transcription::EQ32;
 
-/// Pressures of the limit-cycle runs and of the stability run (Sec. 4 of issue 3).
+/// Pressures of the limit-cycle runs and of the stability run.
 pub const CYCLE_P1: [f64; 2] = [236.0, 240.0];
 /// Below flutter: the flat panel must be stable there.
 pub const STABLE_P1: f64 = 230.0;

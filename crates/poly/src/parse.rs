@@ -497,6 +497,14 @@ fn integer_exponent(c: Option<BigRational>) -> std::result::Result<u32, String> 
 
 impl Poly {
     /// Reads a polynomial from text; variables appear in the map in order of first use.
+    ///
+    /// ```
+    /// use hopf_poly::{Error, Poly};
+    /// let p = Poly::parse("(p1 + 1/3)^2 - p1^2").unwrap();
+    /// assert_eq!(p.to_plain(), "2/3*p1 + 1/9");
+    /// // Errors carry the line and column.
+    /// assert!(matches!(Poly::parse("x + $"), Err(Error::Parse { line: 1, column: 5, .. })));
+    /// ```
     pub fn parse(text: &str) -> Result<Poly> {
         Poly::parse_in(text, &VarMap::empty())
     }
