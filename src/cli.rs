@@ -263,6 +263,6 @@ pub struct ConvergeArgs {
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
     pub rt: f64,
     /// Directory for converge.csv, converge.svg and stability_map.svg.
-    #[arg(long, default_value_os_t = crate::commands::converge::default_out())]
+    #[arg(long, default_value = "out/converge")]
     pub out: std::path::PathBuf,
 }

@@ -1,13 +1,11 @@
 //! `hopf converge`: flutter pressure and frequency for N = 1..M Galerkin modes (Hurwitz route,
 //! cross-checked by eigenvalues), as a table, a CSV and SVG plots (convergence, stability map).
 
-use std::path::PathBuf;
-
 use hopf_panel::convergence::{convergence, flutter_boundary, ConvergenceRow};
 use hopf_panel::criterion_r_t_bound;
 
 use crate::cli::ConvergeArgs;
-use crate::commands::flutter::{optional, validate_values};
+use crate::commands::inputs::{optional, validate_values};
 use crate::failure::{Failure, Outcome};
 use crate::plot::{line_plot_svg, write_all, Marker, Plot, Series};
 
@@ -163,9 +161,4 @@ fn stability_map(p2: f64) -> Result<String, Failure> {
         shades: &[],
     })
     .map_err(Failure::NoResult)
-}
-
-/// Default output directory.
-pub fn default_out() -> PathBuf {
-    PathBuf::from("out/converge")
 }

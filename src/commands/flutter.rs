@@ -10,6 +10,7 @@ use hopf_panel::{criterion_r_t_bound, FlutterPoint, FlutterSolver, Method};
 use serde_json::json;
 
 use crate::cli::{FlutterArgs, MethodArg, PointFormat};
+use crate::commands::inputs::{optional, validate_values};
 use crate::commands::panel_config::LoadedConfig;
 use crate::failure::{Failure, Outcome};
 use crate::progress::progress_bar;
@@ -37,21 +38,6 @@ fn validate(modes: usize, p2: &[f64], r_t: &[f64]) -> Result<(), Failure> {
                  a3 = p2 (17 pi^4 - 5 pi^2 R_T) turns non-positive and the criterion does not apply to the 2-mode flat panel"
             )));
         }
-    }
-    Ok(())
-}
-
-/// p2 positive and finite, R_T finite.
-pub fn validate_values(p2: &[f64], r_t: &[f64]) -> Result<(), Failure> {
-    if let Some(x) = p2.iter().find(|&&x| !(x.is_finite() && x > 0.0)) {
-        return Err(Failure::input(format!(
-            "--p2 = {x} is not allowed: the aerodynamic damping p2 must be positive and finite"
-        )));
-    }
-    if let Some(x) = r_t.iter().find(|x| !x.is_finite()) {
-        return Err(Failure::input(format!(
-            "--rt = {x} is not allowed: R_T must be finite"
-        )));
     }
     Ok(())
 }
@@ -100,11 +86,6 @@ pub fn run(args: &FlutterArgs) -> Outcome {
         };
     }
     Ok(csv)
-}
-
-/// A CSV field: the number, or empty.
-pub fn optional(x: Option<f64>) -> String {
-    x.map_or(String::new(), |v| v.to_string())
 }
 
 /// The analysis `--matched` asks for.

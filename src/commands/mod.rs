@@ -5,6 +5,7 @@ pub mod converge;
 pub mod derive;
 pub mod flutter;
 pub mod hurwitz;
+mod inputs;
 pub mod panel_config;
 pub mod paper;
 pub mod sweep;

@@ -78,7 +78,9 @@ impl CompiledUnivariate {
 pub struct CriterionSolver {
     parameter: String,
     n: usize,
-    /// Outputs `a_1..a_n`, then `Delta_1..Delta_(n-1)`.
+    /// The quantities Liu's conditions, `omega^2` and the parameter-free check read, compiled
+    /// in this order.
+    needed: Vec<Quantity>,
     quantities: Evaluator,
     values: Vec<f64>,
     zero: CompiledUnivariate,
@@ -99,21 +101,34 @@ impl CriterionSolver {
     ) -> Result<CriterionSolver> {
         let n = coefficients.len() - 1;
         let (zero, positive) = liu_quantities(n).ok_or(Error::NoComplexPair)?;
+        let (numerator, denominator) = omega_squared_quantities(n).ok_or(Error::NoComplexPair)?;
         let mut inputs = vec![parameter];
         inputs.extend_from_slice(others);
-        let mut outputs: Vec<Output> = (1..=n)
-            .map(|k| Output::poly(&format!("a{k}"), coefficients[k].clone()))
-            .collect();
-        outputs.extend((1..n).map(|k| Output::poly(&format!("delta{k}"), minors[k - 1].clone())));
         let free = |q: &Quantity| q.of(coefficients, minors).degree_in(parameter) == 0;
         let mut independent: Vec<Quantity> = (1..=n).map(Quantity::Coefficient).collect();
         independent.extend(positive.iter().filter(|q| matches!(q, Quantity::Minor(_))));
         independent.retain(free);
+        let mut needed: Vec<Quantity> = Vec::new();
+        for q in positive
+            .iter()
+            .chain(&numerator)
+            .chain(&denominator)
+            .chain(&independent)
+        {
+            if !needed.contains(q) {
+                needed.push(*q);
+            }
+        }
+        let outputs: Vec<Output> = needed
+            .iter()
+            .map(|q| Output::poly(&q.label(), q.of(coefficients, minors).clone()))
+            .collect();
         Ok(CriterionSolver {
             parameter: parameter.to_string(),
             n,
             values: vec![0.0; outputs.len()],
             quantities: Evaluator::new(&compile(&outputs, &inputs, constants)?),
+            needed,
             zero: CompiledUnivariate::new(
                 zero.of(coefficients, minors),
                 parameter,
@@ -124,13 +139,14 @@ impl CriterionSolver {
         })
     }
 
-    /// The value of `q` from the last evaluation.
+    /// The value of `q` (one of `needed`) from the last evaluation.
     fn value(&self, q: Quantity) -> f64 {
-        match q {
-            Quantity::Coefficient(0) => 1.0,
-            Quantity::Coefficient(k) => self.values[k - 1],
-            Quantity::Minor(k) => self.values[self.n + k - 1],
-        }
+        let k = self
+            .needed
+            .iter()
+            .position(|&x| x == q)
+            .expect("only compiled quantities are read");
+        self.values[k]
     }
 
     fn evaluate(&mut self, mu: f64, others: &[f64]) {
@@ -195,14 +211,5 @@ impl CriterionSolver {
                 parameter: self.parameter.clone(),
                 limit,
             })
-    }
-
-    /// Whether every root has a negative real part at `mu` (Routh-Hurwitz: `a_n > 0` and
-    /// `Delta_1, .., Delta_(n-1) > 0`).
-    pub fn is_stable(&mut self, mu: f64, others: &[f64]) -> bool {
-        self.evaluate(mu, others);
-        let n = self.n;
-        self.value(Quantity::Coefficient(n)) > 0.0
-            && (1..n).all(|k| self.value(Quantity::Minor(k)) > 0.0)
     }
 }

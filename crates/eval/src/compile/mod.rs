@@ -63,13 +63,17 @@ impl Output {
 /// Most variables for which every elimination order is tried.
 const MAX_ORDER_SEARCH: usize = 5;
 
+/// Most terms (over all outputs) for which every elimination order is tried; larger sets are
+/// compiled in one order (variables by decreasing highest degree), so compiling stays linear.
+const MAX_ORDER_SEARCH_TERMS: usize = 5_000;
+
 /// The constant `pi`, for [`compile`]'s `constants`.
 pub const PI: (&str, f64) = ("pi", std::f64::consts::PI);
 
 /// Compiles `outputs` over the inputs `inputs`; each variable named in `constants` becomes that
 /// constant (`[PI]` makes `pi` the circle constant). Every variable used must be an input or a
 /// constant. The Horner variable order is the one with the fewest operations over all orders
-/// (for up to 5 variables), else the map order.
+/// (for up to 5 variables and 5,000 terms), else by decreasing degree.
 ///
 /// ```
 /// use hopf_eval::compile::{compile, Evaluator, Output, PI};
@@ -107,10 +111,14 @@ pub fn compile(outputs: &[Output], inputs: &[&str], constants: &[(&str, f64)]) -
         });
     }
     let binding = Binding { slots };
-    let orders = if used.len() <= MAX_ORDER_SEARCH {
+    let terms: usize = polys.iter().map(Poly::nterms).sum();
+    let orders = if used.len() <= MAX_ORDER_SEARCH && terms <= MAX_ORDER_SEARCH_TERMS {
         permutations(&used)
     } else {
-        vec![used.clone()]
+        let mut by_degree = used.clone();
+        let degree = |v: usize| polys.iter().map(|p| p.degree(v)).max().unwrap_or(0);
+        by_degree.sort_by_key(|&v| std::cmp::Reverse(degree(v)));
+        vec![by_degree]
     };
     let build = |order: &[usize]| {
         let mut b = TapeBuilder::default();
