@@ -7,6 +7,16 @@ fn poly_from_json(v: &serde_json::Value, vars: &VarMap) -> Poly {
     Poly::parse_in(v.as_str().expect("string"), vars).expect("SymPy syntax parses back")
 }
 
+/// The `variables` of a JSON report, in order.
+fn variable_names(doc: &serde_json::Value) -> Vec<String> {
+    doc["variables"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_str().unwrap().to_string())
+        .collect()
+}
+
 #[test]
 fn json_has_the_documented_shape_and_the_papers_polynomials() {
     let run = hopf(&["hurwitz", "examples/panel-2mode.txt", "--format", "json"]);
@@ -22,12 +32,7 @@ fn json_has_the_documented_shape_and_the_papers_polynomials() {
     for k in ["variables", "charpoly", "hurwitz", "hopf"] {
         assert!(keys.contains(&k), "missing {k}");
     }
-    let names: Vec<String> = doc["variables"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|v| v.as_str().unwrap().to_string())
-        .collect();
+    let names = variable_names(&doc);
     let mut sorted = names.clone();
     sorted.sort();
     assert_eq!(sorted, ["R_T", "p1", "p2", "pi"]);
@@ -259,13 +264,7 @@ fn json_hopf_object_equals_an_independent_computation_for_n_1_to_6() {
             let run = hopf(&["hurwitz", file.to_str().unwrap(), "--format", "json"]);
             assert_eq!(run.code, 0, "{}", run.stderr);
             let doc: serde_json::Value = serde_json::from_str(&run.stdout).unwrap();
-            let names: Vec<String> = doc["variables"]
-                .as_array()
-                .unwrap()
-                .iter()
-                .map(|v| v.as_str().unwrap().to_string())
-                .collect();
-            let vars = VarMap::new(&names);
+            let vars = VarMap::new(&variable_names(&doc));
             let a: Vec<Poly> = charpoly_by_laplace(&text)
                 .iter()
                 .map(|p| p.with_vars(&vars).unwrap())

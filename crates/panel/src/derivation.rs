@@ -11,7 +11,7 @@ use crate::model::PanelModel;
 
 /// The weights under which every entry of `lambda I - A` of the panel is homogeneous:
 /// pi 1, p1 4, p2 2, R_T 2, lambda 2. Then `a_k` has weight `2k` and `Delta_m` weight `m(m+1)`.
-pub fn panel_homogeneity() -> Homogeneity {
+pub(crate) fn panel_homogeneity() -> Homogeneity {
     Homogeneity::new("pi", &[("pi", 1), ("p1", 4), ("p2", 2), ("R_T", 2)], 2)
 }
 

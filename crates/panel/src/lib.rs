@@ -37,10 +37,8 @@ pub mod sweep;
 mod trig;
 
 pub use closed_form::TwoModeFlutter;
-pub use cubic::CubicForces;
-pub use derivation::{derive_panel, panel_homogeneity};
+pub use derivation::derive_panel;
 pub use error::{Error, Result};
 pub use flutter::{criterion_r_t_bound, FlutterPoint, FlutterSolver, Method, MAX_P1};
 pub use model::{PanelModel, PanelPoint, MAX_MODES, PANEL_PARAMETERS};
 pub use physical::{flutter_speed, Flow, Panel, PistonTheory};
-pub use trig::{integral_of_product, ModeDerivative};

@@ -215,12 +215,8 @@ fn lambda_is_reserved() {
     );
 }
 
-const EQ22: &str = "
-0, 0, 1, 0
-0, 0, 0, 1
--(pi^4 - R_T*pi^2), 8/3*p1, -p2, 0
--8/3*p1, -(16*pi^4 - 4*R_T*pi^2), 0, -p2
-";
+/// The paper's Eq. 22 as typed in `examples/panel-2mode.txt` (from the paper's text).
+const EQ22: &str = include_str!("../../../../examples/panel-2mode.txt");
 
 #[test]
 fn eq22_gives_the_papers_eq24_and_eq25() {

@@ -9,12 +9,8 @@ fn p(text: &str) -> Poly {
     Poly::parse(text).unwrap()
 }
 
-const EQ22: &str = "
-0, 0, 1, 0
-0, 0, 0, 1
--(pi^4 - R_T*pi^2), 8/3*p1, -p2, 0
--8/3*p1, -(16*pi^4 - 4*R_T*pi^2), 0, -p2
-";
+/// The paper's Eq. 22 as typed in `examples/panel-2mode.txt` (from the paper's text).
+const EQ22: &str = include_str!("../../../../examples/panel-2mode.txt");
 
 #[test]
 fn two_mode_model_is_the_papers_eq22() {
