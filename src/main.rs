@@ -1,8 +1,11 @@
-//! The `hopf` command-line program: parses arguments, runs a subcommand, maps errors to exit codes.
+//! The `hopf` command-line program: parses arguments, runs a subcommand, writes its output in
+//! one piece and maps errors to exit codes.
 
 mod cli;
 mod commands;
 mod failure;
+mod files;
+mod output;
 mod plot;
 mod progress;
 mod range;
@@ -12,10 +15,10 @@ use std::process::ExitCode;
 use clap::Parser;
 
 use crate::cli::{Cli, Command};
+use crate::failure::Outcome;
 
-fn main() -> ExitCode {
-    let cli = Cli::parse();
-    let outcome = match cli.command {
+fn run(command: Command) -> Outcome {
+    match command {
         Command::Paper(args) => commands::paper::run(&args),
         Command::Hurwitz(args) => commands::hurwitz::run(&args),
         Command::Derive(args) => commands::derive::run(&args),
@@ -23,14 +26,22 @@ fn main() -> ExitCode {
         Command::Codegen(args) => commands::codegen::run(&args),
         Command::Converge(args) => commands::converge::run(&args),
         Command::Sweep(args) => commands::sweep::run(&args),
-    };
-    match outcome {
-        Ok(text) => {
-            print!("{text}");
-            ExitCode::SUCCESS
+    }
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    files::remove_temporaries_on_signal();
+    let result = output::configure_threads().and_then(|note| {
+        if let Some(note) = note {
+            output::write_stderr(&note);
         }
+        run(cli.command).and_then(|text| output::write_stdout(&text))
+    });
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
         Err(failure) => {
-            eprintln!("error: {}", failure.message());
+            output::write_stderr(&format!("error: {}\n", failure.message()));
             ExitCode::from(failure.exit_code())
         }
     }

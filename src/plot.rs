@@ -1,7 +1,5 @@
 //! SVG line plots (plotters, SVG backend: text is SVG text, so no system fonts are needed).
 
-use std::path::Path;
-
 use plotters::prelude::*;
 
 /// One named line of points.
@@ -214,25 +212,6 @@ fn draw_legend<DB: DrawingBackend>(
             ))?;
         }
         y += 17 * legend_lines(label).len() as i32 + 14;
-    }
-    Ok(())
-}
-
-/// Writes every `(name, contents)` into `dir` through temporary files renamed at the end, so a
-/// failure leaves no half-written result.
-pub fn write_all(dir: &Path, files: &[(&str, String)]) -> Result<(), String> {
-    std::fs::create_dir_all(dir)
-        .map_err(|e| format!("{}: cannot create the output directory: {e}", dir.display()))?;
-    let mut written = Vec::new();
-    for (name, contents) in files {
-        let tmp = dir.join(format!(".{name}.tmp"));
-        std::fs::write(&tmp, contents)
-            .map_err(|e| format!("{}: cannot write: {e}", tmp.display()))?;
-        written.push((tmp, dir.join(name)));
-    }
-    for (tmp, target) in written {
-        std::fs::rename(&tmp, &target)
-            .map_err(|e| format!("{}: cannot write: {e}", target.display()))?;
     }
     Ok(())
 }

@@ -1,16 +1,35 @@
-//! Command-line values that are a number or a range `start:stop:count`.
+//! Command-line values that are a number or a range `start:stop:count`, and how a typed value
+//! is echoed in messages.
+
+/// The most points one range may have, and the most points of a grid of ranges.
+pub const MAX_POINTS: usize = 1_000_000;
+
+/// `text` as typed, cut to at most 80 characters, for echoing in a message.
+pub fn shown(text: &str) -> String {
+    const LIMIT: usize = 80;
+    if text.chars().count() <= LIMIT {
+        text.to_string()
+    } else {
+        let head: String = text.chars().take(LIMIT - 3).collect();
+        format!("{head}...")
+    }
+}
 
 /// The values of `text` for the option `option`: one number, or `count` evenly spaced values
 /// from `start` to `stop` inclusive. The message says what is allowed.
 pub fn parse_values(option: &str, text: &str) -> Result<Vec<f64>, String> {
+    let typed = shown(text);
     let number = |s: &str| -> Result<f64, String> {
         let x: f64 = s.trim().parse().map_err(|_| {
-            format!("{option} {text:?}: {s:?} is not a number; give a number or start:stop:count, e.g. 0:30:301")
+            format!(
+                "{option} {typed:?}: {:?} is not a number; give a number or start:stop:count, e.g. 0:30:301",
+                shown(s)
+            )
         })?;
         if x.is_finite() {
             Ok(x)
         } else {
-            Err(format!("{option} {text:?}: values must be finite"))
+            Err(format!("{option} {typed:?}: values must be finite"))
         }
     };
     let parts: Vec<&str> = text.split(':').collect();
@@ -18,26 +37,28 @@ pub fn parse_values(option: &str, text: &str) -> Result<Vec<f64>, String> {
         [one] => Ok(vec![number(one)?]),
         [start, stop, count] => {
             let (a, b) = (number(start)?, number(stop)?);
-            let n: usize = count.trim().parse().ok().filter(|&n| (1..=10_000_000).contains(&n)).ok_or_else(|| {
-                format!("{option} {text:?}: the count {count:?} must be a whole number from 1 to 10000000")
+            let n: usize = count.trim().parse().ok().filter(|&n| (1..=MAX_POINTS).contains(&n)).ok_or_else(|| {
+                format!("{option} {typed:?}: the count {:?} must be a whole number from 1 to {MAX_POINTS}", shown(count))
             })?;
             if n == 1 && a != b {
                 return Err(format!(
-                    "{option} {text:?}: a range of 1 point needs start = stop"
+                    "{option} {typed:?}: a range of 1 point needs start = stop"
                 ));
             }
+            // a (1 - t) + b t stays finite between finite ends (b - a may not).
             Ok((0..n)
                 .map(|k| {
-                    if n == 1 {
-                        a
+                    let t = if n == 1 {
+                        0.0
                     } else {
-                        a + (b - a) * k as f64 / (n - 1) as f64
-                    }
+                        k as f64 / (n - 1) as f64
+                    };
+                    a * (1.0 - t) + b * t
                 })
                 .collect())
         }
         _ => Err(format!(
-            "{option} {text:?}: expected a number or start:stop:count, e.g. 0:30:301"
+            "{option} {typed:?}: expected a number or start:stop:count, e.g. 0:30:301"
         )),
     }
 }

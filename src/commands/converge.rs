@@ -7,7 +7,8 @@ use hopf_panel::criterion_r_t_bound;
 use crate::cli::ConvergeArgs;
 use crate::commands::inputs::{optional, validate_values};
 use crate::failure::{Failure, Outcome};
-use crate::plot::{line_plot_svg, write_all, Marker, Plot, Series};
+use crate::files::write_all;
+use crate::plot::{line_plot_svg, Marker, Plot, Series};
 
 /// Mode counts of the stability map.
 const MAP_MODES: [usize; 3] = [2, 4, 6];
@@ -17,7 +18,8 @@ const MAP_POINTS: usize = 61;
 /// Runs the study, writes the files, returns the table.
 pub fn run(args: &ConvergeArgs) -> Outcome {
     // Each N has its own domain: rows where the criterion finds no Hopf point say so.
-    validate_values(&[args.p2], &[args.rt])?;
+    let (p2, r_t) = (args.p2.to_string(), args.rt.to_string());
+    validate_values((&p2, &[args.p2]), (&r_t, &[args.rt]))?;
     let m = args.max_modes as usize;
     let quiet = |_: usize| {};
     let rows = convergence(m, args.p2, args.rt, &quiet).map_err(Failure::input)?;

@@ -44,7 +44,7 @@ pub fn run(args: &DeriveArgs) -> Outcome {
             "printing the report",
             started.elapsed().as_secs_f64()
         );
-        eprint!("{table}");
+        crate::output::write_stderr(&table);
     }
     Ok(text)
 }

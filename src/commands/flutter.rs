@@ -3,6 +3,7 @@
 
 use std::path::Path;
 
+use hopf_eval::format_number;
 use hopf_panel::config::{Analysis, ResolvedPanel};
 use hopf_panel::grid::sweep;
 use hopf_panel::si_flutter::{PanelFlutter, PanelSolver};
@@ -10,11 +11,11 @@ use hopf_panel::{criterion_r_t_bound, FlutterPoint, FlutterSolver, Method};
 use serde_json::json;
 
 use crate::cli::{FlutterArgs, MethodArg, PointFormat};
-use crate::commands::inputs::{optional, validate_values};
+use crate::commands::inputs::{echo, optional, validate_values};
 use crate::commands::panel_config::LoadedConfig;
 use crate::failure::{Failure, Outcome};
 use crate::progress::progress_bar;
-use crate::range::parse_values;
+use crate::range::{parse_values, MAX_POINTS};
 
 /// The CLI's method name as the solver's.
 pub fn method(m: MethodArg) -> Method {
@@ -29,13 +30,14 @@ pub fn method(m: MethodArg) -> Method {
 
 /// Checks every value before any work: p2 > 0, R_T finite and, for two modes, below the
 /// bound where the criterion stops applying.
-fn validate(modes: usize, p2: &[f64], r_t: &[f64]) -> Result<(), Failure> {
+fn validate(modes: usize, p2: (&str, &[f64]), r_t: (&str, &[f64])) -> Result<(), Failure> {
     validate_values(p2, r_t)?;
     if let Some(bound) = criterion_r_t_bound(modes) {
-        if let Some(x) = r_t.iter().find(|&&x| x >= bound) {
+        if let Some(k) = r_t.1.iter().position(|&x| x >= bound) {
             return Err(Failure::input(format!(
-                "--rt = {x} is not allowed with 2 modes: R_T must be below 17 pi^2/5 = {bound:.4}, where \
-                 a3 = p2 (17 pi^4 - 5 pi^2 R_T) turns non-positive and the criterion does not apply to the 2-mode flat panel"
+                "{} is not allowed with 2 modes: R_T must be below 17 pi^2/5 = {bound:.4}, where \
+                 a3 = p2 (17 pi^4 - 5 pi^2 R_T) turns non-positive and the criterion does not apply to the 2-mode flat panel",
+                echo("--rt", r_t.0, r_t.1, k)
             )));
         }
     }
@@ -47,12 +49,26 @@ pub fn run(args: &FlutterArgs) -> Outcome {
     if let Some(path) = &args.config {
         return run_config(args, path);
     }
+    if args.matched {
+        return Err(Failure::input(
+            "--matched needs --config FILE: the matched analysis solves for the Mach number of a physical panel",
+        ));
+    }
     let (Some(p2), Some(r_t)) = (&args.p2, &args.rt) else {
         return Err(Failure::input("give --p2 and --rt, or --config FILE"));
     };
-    let p2 = parse_values("--p2", p2).map_err(Failure::Input)?;
-    let r_t = parse_values("--rt", r_t).map_err(Failure::Input)?;
-    validate(args.modes as usize, &p2, &r_t)?;
+    let (p2_text, r_t_text) = (p2, r_t);
+    let p2 = parse_values("--p2", p2_text).map_err(Failure::Input)?;
+    let r_t = parse_values("--rt", r_t_text).map_err(Failure::Input)?;
+    validate(args.modes as usize, (p2_text, &p2), (r_t_text, &r_t))?;
+    if p2.len().saturating_mul(r_t.len()) > MAX_POINTS {
+        return Err(Failure::input(format!(
+            "--p2 and --rt give {} x {} = {} points, more than the {MAX_POINTS} allowed: use fewer points per range",
+            p2.len(),
+            r_t.len(),
+            p2.len() as u128 * r_t.len() as u128
+        )));
+    }
     let m = method(args.method);
     let mut solver = FlutterSolver::new(m, args.modes as usize).map_err(Failure::input)?;
     if p2.len() == 1 && r_t.len() == 1 {
@@ -68,13 +84,21 @@ pub fn run(args: &FlutterArgs) -> Outcome {
     let bar = progress_bar(grid.len() as u64);
     let results = sweep(&solver, &grid, &|| bar.inc(1));
     bar.finish_and_clear();
+    if results.iter().all(Result::is_err) {
+        return Err(Failure::NoResult(format!(
+            "no flutter point at any of the {} (p2, R_T) points",
+            grid.len()
+        )));
+    }
     let mut csv = String::from("p2,R_T,p1_cr,omega,p1_div,status\n");
     for ((a, b), r) in grid.iter().zip(results) {
         csv += &match r {
             Ok(p) => format!(
-                "{a},{b},{},{},{},{}\n",
-                p.p1_cr,
-                p.omega,
+                "{},{},{},{},{},{}\n",
+                format_number(*a),
+                format_number(*b),
+                format_number(p.p1_cr),
+                format_number(p.omega),
                 optional(p.p1_div),
                 if p.p1_div.is_some() {
                     "window"
@@ -82,7 +106,11 @@ pub fn run(args: &FlutterArgs) -> Outcome {
                     "flutter"
                 }
             ),
-            Err(_) => format!("{a},{b},,,,no-flutter\n"),
+            Err(_) => format!(
+                "{},{},,,,no-flutter\n",
+                format_number(*a),
+                format_number(*b)
+            ),
         };
     }
     Ok(csv)

@@ -6,6 +6,7 @@ use std::path::{Path, PathBuf};
 use hopf_panel::config::{line_of_key, ConfigTable};
 use hopf_panel::Error;
 
+use crate::commands::inputs::read_input_file;
 use crate::failure::Failure;
 
 /// A configuration file, read and parsed (its values not yet checked).
@@ -20,18 +21,22 @@ pub struct LoadedConfig {
 impl LoadedConfig {
     /// Reads and parses `path` (syntax, unknown keys, types).
     pub fn load(path: &Path) -> Result<LoadedConfig, Failure> {
-        let text = std::fs::read_to_string(path).map_err(|e| {
-            Failure::input(format!(
-                "{}: cannot read the configuration file: {e}",
-                path.display()
-            ))
-        })?;
+        let text = read_input_file(path, "configuration file")?;
         let table = ConfigTable::parse(&text).map_err(|e| failure(path, &text, e))?;
         Ok(LoadedConfig {
             path: path.to_path_buf(),
             text,
             table,
         })
+    }
+
+    /// A digest of the file's text (64-bit FNV-1a, hexadecimal): shards record it, and a merge
+    /// refuses shards of different configurations.
+    pub fn digest(&self) -> String {
+        let hash = self.text.bytes().fold(0xcbf2_9ce4_8422_2325u64, |h, b| {
+            (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
+        });
+        format!("fnv1a64:{hash:016x}")
     }
 
     /// The failure for an error about this file (see [`failure`]).

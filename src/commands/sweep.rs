@@ -12,7 +12,8 @@ use crate::cli::SweepArgs;
 use crate::commands::flutter::analysis;
 use crate::commands::panel_config::LoadedConfig;
 use crate::failure::{Failure, Outcome};
-use crate::plot::{line_plot_svg, write_all, Plot, Series, Shade};
+use crate::files::write_all;
+use crate::plot::{line_plot_svg, Plot, Series, Shade};
 use crate::progress::progress_bar;
 
 /// The CSV columns after the step and the parameter; `note` (last, quoted) says why a step is
@@ -49,6 +50,11 @@ pub fn run(args: &SweepArgs) -> Outcome {
             )));
         }
     }
+    if args.matched && key == "flow.mach" {
+        return Err(Failure::input(
+            "--param flow.mach with --matched is not allowed: the matched analysis solves for the Mach number, so flow.mach is not used",
+        ));
+    }
     let shard = parse_shard(args.shard.as_deref())?;
     let loaded = LoadedConfig::load(path)?;
     let config = loaded.table.config().map_err(|e| loaded.failure(e))?;
@@ -83,9 +89,60 @@ pub fn run(args: &SweepArgs) -> Outcome {
         Ok(summary(&args.out, &rows, &["sweep.csv", "sweep.svg"]))
     } else {
         let name = shard_file(shard);
-        write_all(&args.out, &[(name.as_str(), csv)]).map_err(Failure::Input)?;
-        Ok(summary(&args.out, &rows, &[name.as_str()]))
+        let provenance = Provenance {
+            hopf: env!("CARGO_PKG_VERSION").to_string(),
+            config: loaded.digest(),
+            param: key.clone(),
+            from,
+            to,
+            steps,
+            matched: args.matched,
+            shard: format!("{}/{}", shard.index, shard.count),
+        };
+        let sidecar =
+            serde_json::to_string_pretty(&provenance).expect("plain values serialise") + "\n";
+        let side = sidecar_file(shard);
+        write_all(&args.out, &[(name.as_str(), csv), (side.as_str(), sidecar)])
+            .map_err(Failure::Input)?;
+        Ok(summary(&args.out, &rows, &[name.as_str(), side.as_str()]))
     }
+}
+
+/// What produced a shard, in `sweep.shard-I-of-N.json` beside its CSV (so `cat` of the CSVs
+/// stays a clean table): a merge takes only shards of one command.
+#[derive(serde::Serialize, serde::Deserialize, PartialEq, Debug)]
+#[serde(deny_unknown_fields)]
+struct Provenance {
+    hopf: String,
+    config: String,
+    param: String,
+    from: f64,
+    to: f64,
+    steps: u32,
+    matched: bool,
+    shard: String,
+}
+
+impl Provenance {
+    /// The first field in which two shards' provenance differs, ignoring the shard itself.
+    fn difference(&self, other: &Provenance) -> Option<&'static str> {
+        [
+            ("hopf version", self.hopf == other.hopf),
+            ("configuration file", self.config == other.config),
+            ("--param", self.param == other.param),
+            ("--from", self.from == other.from),
+            ("--to", self.to == other.to),
+            ("--steps", self.steps == other.steps),
+            ("--matched", self.matched == other.matched),
+        ]
+        .into_iter()
+        .find(|(_, same)| !same)
+        .map(|(what, _)| what)
+    }
+}
+
+fn sidecar_file(shard: Shard) -> String {
+    format!("sweep.shard-{}-of-{}.json", shard.index, shard.count)
 }
 
 /// The first step's reason when no step has a flutter point.
@@ -192,6 +249,16 @@ fn parse_csv(text: &str, name: &str) -> Result<SweepCsv, Failure> {
         if fields.len() != columns.len() {
             return Err(bad());
         }
+        // The status is one of three words, and the note empty or one quoted field (so a row
+        // glued to the next one is caught).
+        let (status, note) = (fields[columns.len() - 2], fields[columns.len() - 1]);
+        let quoted = note.len() >= 2
+            && note.starts_with('"')
+            && note.ends_with('"')
+            && !note[1..note.len() - 1].contains('"');
+        if !["flutter", "window", "no-hopf"].contains(&status) || !(note.is_empty() || quoted) {
+            return Err(bad());
+        }
         let number = |s: &str| -> Result<Option<f64>, Failure> {
             if s.is_empty() {
                 Ok(None)
@@ -286,6 +353,25 @@ fn buckled_regions(rows: &[&PlotRow]) -> Vec<Shade> {
 }
 
 /// `--merge`: the shards of `dir` into one sorted `sweep.csv` and its `sweep.svg`.
+/// The provenance of `shard` in `dir`.
+fn read_provenance(dir: &Path, shard: Shard) -> Result<Provenance, Failure> {
+    let path = dir.join(sidecar_file(shard));
+    let text = std::fs::read_to_string(&path).map_err(|e| {
+        Failure::input(format!(
+            "{}: cannot read shard {} of {}'s record of what produced it: {e}",
+            path.display(),
+            shard.index,
+            shard.count
+        ))
+    })?;
+    serde_json::from_str(&text).map_err(|e| {
+        Failure::input(format!(
+            "{}: not a shard record written by hopf sweep: {e}",
+            path.display()
+        ))
+    })
+}
+
 fn merge(dir: &Path) -> Outcome {
     let entries = std::fs::read_dir(dir).map_err(|e| {
         Failure::input(format!(
@@ -332,20 +418,72 @@ fn merge(dir: &Path) -> Outcome {
         )));
     }
     shards.sort_by_key(|s| s.0.index);
-    let mut text = String::new();
-    for (_, path) in &shards {
-        text += &std::fs::read_to_string(path)
+    let first = read_provenance(dir, shards[0].0)?;
+    let mut header = String::new();
+    let mut rows = Vec::new();
+    for (shard, path) in &shards {
+        let provenance = read_provenance(dir, *shard)?;
+        if let Some(what) = first.difference(&provenance) {
+            return Err(Failure::input(format!(
+                "{}: shard {} of {count} came from another command than shard 1: its {what} differs; \
+                 merge the shards of one sweep only",
+                path.display(),
+                shard.index
+            )));
+        }
+        let text = std::fs::read_to_string(path)
             .map_err(|e| Failure::input(format!("{}: cannot read: {e}", path.display())))?;
+        if !text.is_empty() && !text.ends_with('\n') {
+            return Err(Failure::input(format!(
+                "{}: shard {} of {count} is cut short: its last line is incomplete",
+                path.display(),
+                shard.index
+            )));
+        }
+        if shard.index == 1 {
+            header = text.lines().next().unwrap_or_default().to_string();
+        }
+        let body = if shard.index == 1 {
+            text
+        } else {
+            format!("{header}\n{text}")
+        };
+        let part = parse_csv(&body, &path.display().to_string())?;
+        for (row, line) in part.rows {
+            if row.step == 0 || row.step > first.steps as usize || !shard.takes(row.step - 1) {
+                return Err(Failure::input(format!(
+                    "{}: step {} does not belong in shard {} of {count} of a {}-step sweep",
+                    path.display(),
+                    row.step,
+                    shard.index,
+                    first.steps
+                )));
+            }
+            rows.push((row, line));
+        }
     }
-    let mut csv = parse_csv(
-        &text,
-        &format!("{}/sweep.shard-*-of-{count}.csv", dir.display()),
-    )?;
+    let mut csv = SweepCsv {
+        key: first.param.clone(),
+        header,
+        rows,
+    };
     csv.rows.sort_by_key(|(r, _)| r.step);
-    if csv.rows.windows(2).any(|w| w[0].0.step == w[1].0.step) {
+    if let Some(w) = csv.rows.windows(2).find(|w| w[0].0.step == w[1].0.step) {
         return Err(Failure::input(format!(
-            "{}: a step occurs in two shards",
-            dir.display()
+            "{}: step {} occurs twice in the shards",
+            dir.display(),
+            w[0].0.step
+        )));
+    }
+    if csv.rows.len() != first.steps as usize {
+        let missing = (1..=first.steps as usize)
+            .find(|s| !csv.rows.iter().any(|(r, _)| r.step == *s))
+            .unwrap_or(0);
+        return Err(Failure::input(format!(
+            "{}: the shards hold {} of the sweep's {} steps (step {missing} is missing); re-run the shard that takes it",
+            dir.display(),
+            csv.rows.len(),
+            first.steps
         )));
     }
     let merged: String = std::iter::once(csv.header.as_str())

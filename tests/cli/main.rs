@@ -7,3 +7,4 @@ mod flutter;
 mod hurwitz;
 mod panel;
 mod paper;
+mod robustness;

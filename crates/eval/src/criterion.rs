@@ -84,8 +84,11 @@ pub struct CriterionSolver {
     quantities: Evaluator,
     values: Vec<f64>,
     zero: CompiledUnivariate,
-    /// Necessary conditions that do not depend on `mu`: `a_1..a_n` and Liu's minors.
+    /// Necessary conditions that do not depend on `mu` (`a_1..a_n` and Liu's minors), with
+    /// their own small tape.
     independent: Vec<Quantity>,
+    independent_tape: Evaluator,
+    independent_values: Vec<f64>,
 }
 
 impl CriterionSolver {
@@ -109,20 +112,18 @@ impl CriterionSolver {
         independent.extend(positive.iter().filter(|q| matches!(q, Quantity::Minor(_))));
         independent.retain(free);
         let mut needed: Vec<Quantity> = Vec::new();
-        for q in positive
-            .iter()
-            .chain(&numerator)
-            .chain(&denominator)
-            .chain(&independent)
-        {
+        for q in positive.iter().chain(&numerator).chain(&denominator) {
             if !needed.contains(q) {
                 needed.push(*q);
             }
         }
-        let outputs: Vec<Output> = needed
-            .iter()
-            .map(|q| Output::poly(&q.label(), q.of(coefficients, minors).clone()))
-            .collect();
+        let outputs_of = |qs: &[Quantity]| -> Vec<Output> {
+            qs.iter()
+                .map(|q| Output::poly(&q.label(), q.of(coefficients, minors).clone()))
+                .collect()
+        };
+        let outputs = outputs_of(&needed);
+        let independent_outputs = outputs_of(&independent);
         Ok(CriterionSolver {
             parameter: parameter.to_string(),
             n,
@@ -135,6 +136,8 @@ impl CriterionSolver {
                 &inputs,
                 constants,
             )?,
+            independent_values: vec![0.0; independent.len()],
+            independent_tape: Evaluator::new(&compile(&independent_outputs, &inputs, constants)?),
             independent,
         })
     }
@@ -158,9 +161,11 @@ impl CriterionSolver {
     /// `Err(CriterionDoesNotApply)` if a necessary condition that does not depend on `mu`
     /// fails at `others`: then no `mu` gives a Hopf point.
     pub fn check_applies(&mut self, others: &[f64]) -> Result<()> {
-        self.evaluate(0.0, others);
-        for q in self.independent.clone() {
-            let value = self.value(q);
+        let mut inputs = vec![0.0];
+        inputs.extend_from_slice(others);
+        self.independent_tape
+            .evaluate(&inputs, &mut self.independent_values);
+        for (q, &value) in self.independent.iter().zip(&self.independent_values) {
             if value.is_nan() || value <= 0.0 {
                 return Err(Error::CriterionDoesNotApply {
                     condition: q.label(),
@@ -189,24 +194,30 @@ impl CriterionSolver {
     /// Every Hopf point with `lo < mu <= hi`, increasing.
     pub fn hopf_points(&mut self, others: &[f64], lo: f64, hi: f64) -> Result<Vec<HopfPoint>> {
         self.check_applies(others)?;
-        let mut points = Vec::new();
-        for mu in self.zero.roots(others, lo, hi) {
-            self.evaluate(mu, others);
-            if self.liu_positive() {
-                points.push(HopfPoint {
-                    mu,
-                    omega: self.omega(),
-                });
-            }
-        }
-        Ok(points)
+        let roots = self.zero.roots(others, lo, hi);
+        Ok(roots
+            .into_iter()
+            .filter_map(|mu| self.hopf_point_at(mu, others))
+            .collect())
     }
 
-    /// The smallest Hopf point with `0 < mu <= limit`.
+    /// The Hopf point at a root `mu` of `Delta_(n-1)`, if Liu's other conditions hold there.
+    fn hopf_point_at(&mut self, mu: f64, others: &[f64]) -> Option<HopfPoint> {
+        self.evaluate(mu, others);
+        self.liu_positive().then(|| HopfPoint {
+            mu,
+            omega: self.omega(),
+        })
+    }
+
+    /// The smallest Hopf point with `0 < mu <= limit` (Liu's conditions are checked root by
+    /// root, from the smallest, until one passes).
     pub fn first_hopf_point(&mut self, others: &[f64], limit: f64) -> Result<HopfPoint> {
-        self.hopf_points(others, 0.0, limit)?
+        self.check_applies(others)?;
+        let roots = self.zero.roots(others, 0.0, limit);
+        roots
             .into_iter()
-            .next()
+            .find_map(|mu| self.hopf_point_at(mu, others))
             .ok_or_else(|| Error::NoHopfPoint {
                 parameter: self.parameter.clone(),
                 limit,

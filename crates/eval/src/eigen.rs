@@ -23,15 +23,22 @@ pub fn numeric_matrix(a: &PolyMatrix, values: &[(&str, f64)]) -> Result<DMatrix<
     Ok(m)
 }
 
-/// Eigenvalues sorted by decreasing imaginary part, then decreasing real part.
+/// Eigenvalues sorted by decreasing imaginary part, then decreasing real part; NaN for a
+/// matrix with a non-finite entry.
 pub fn eigenvalues(m: &DMatrix<f64>) -> Vec<Complex<f64>> {
+    if !m.iter().all(|x| x.is_finite()) {
+        return vec![Complex::new(f64::NAN, f64::NAN); m.nrows()];
+    }
     let mut ev: Vec<Complex<f64>> = m.complex_eigenvalues().iter().copied().collect();
     ev.sort_by(|a, b| b.im.total_cmp(&a.im).then(b.re.total_cmp(&a.re)));
     ev
 }
 
-/// The largest real part of the eigenvalues.
+/// The largest real part of the eigenvalues; NaN for a matrix with a non-finite entry.
 pub fn spectral_abscissa(m: &DMatrix<f64>) -> f64 {
+    if !m.iter().all(|x| x.is_finite()) {
+        return f64::NAN;
+    }
     m.complex_eigenvalues()
         .iter()
         .map(|z| z.re)

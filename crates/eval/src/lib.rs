@@ -27,3 +27,19 @@ pub use error::{Error, Result};
 pub use linear_family::{bialternate, eigen_brent, eigen_scan, HopfPoint, LinearFamily, TOLERANCE};
 pub use lyapunov::{HopfNormalForm, Trilinear};
 pub use roots::{real_roots, SearchRange};
+
+/// `x` in the shortest form that reads back to the same `f64`, with an exponent outside
+/// `1e-5 <= |x| < 1e15` (so `1e300` is not printed as 301 digits).
+///
+/// ```
+/// assert_eq!(hopf_eval::format_number(0.25), "0.25");
+/// assert_eq!(hopf_eval::format_number(-1e300), "-1e300");
+/// ```
+pub fn format_number(x: f64) -> String {
+    let magnitude = x.abs();
+    if x == 0.0 || !x.is_finite() || (1e-5..1e15).contains(&magnitude) {
+        x.to_string()
+    } else {
+        format!("{x:e}")
+    }
+}

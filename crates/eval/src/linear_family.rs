@@ -91,8 +91,13 @@ impl LinearFamily {
         }
     }
 
-    /// The eigenvalues at `mu`.
+    /// The eigenvalues at `mu`; NaN where `A(mu)` has a non-finite entry (the eigenvalue
+    /// iteration would not stop on it).
     pub fn eigenvalues(&self, mu: f64) -> Vec<Complex<f64>> {
+        let a = self.at(mu);
+        if !a.iter().all(|x| x.is_finite()) {
+            return vec![Complex::new(f64::NAN, f64::NAN); a.nrows()];
+        }
         match self {
             LinearFamily::Four { a0, b } => (a0 + b * mu)
                 .complex_eigenvalues()

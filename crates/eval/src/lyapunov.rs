@@ -51,6 +51,9 @@ impl HopfNormalForm {
     /// The normal form at a Hopf point of `x' = A x + cubic(x)`; the crossing pair is the one
     /// whose real part is closest to zero.
     pub fn at(a: &DMatrix<f64>, cubic: &impl Trilinear) -> Result<HopfNormalForm> {
+        if !a.iter().all(|x| x.is_finite()) {
+            return Err(Error::NoComplexPair);
+        }
         let eigen = a.complex_eigenvalues();
         let crossing = eigen
             .iter()

@@ -180,9 +180,10 @@ pub fn polynomial_value(coefficients: &[f64], x: f64) -> f64 {
 /// The variable is scaled, `x = s z`, so that every root has `|z| <= 2` and the coefficients
 /// stay within floating-point range however widely they spread (10^50 to 10^260 occur in the
 /// panel's minors). Candidates are the real parts of the eigenvalues of the balanced companion
-/// matrix; the midpoints between neighbouring candidates, with a log-spaced grid (64 points a
+/// matrix; the midpoints between neighbouring candidates, with a log-spaced grid (16 points a
 /// decade between the root bounds), cut the interval into pieces that hold one root each, and
-/// Brent's method refines every piece whose ends differ in sign.
+/// Brent's method refines every piece whose ends differ in sign. Degrees 1 and 2 are solved in
+/// closed form. Non-finite coefficients (an overflow upstream) give no roots.
 /// A root of even multiplicity (no sign change) is not one.
 ///
 /// ```
@@ -192,9 +193,21 @@ pub fn polynomial_value(coefficients: &[f64], x: f64) -> f64 {
 /// assert!((roots[2] - 300.0).abs() < 1e-9);
 /// ```
 pub fn real_roots(coefficients: &[f64], lo: f64, hi: f64, rel_tol: f64) -> Vec<f64> {
+    // Overflowed coefficients carry no roots; eigenvalue iterations on them would not stop.
+    if !coefficients.iter().all(|c| c.is_finite()) {
+        return Vec::new();
+    }
     let Some(scaled) = ScaledPolynomial::new(coefficients) else {
         return Vec::new();
     };
+    if let Some(roots) = scaled.low_degree_roots() {
+        let inside = |x: &f64| *x > lo && *x < hi;
+        return roots
+            .into_iter()
+            .map(|z| z * scaled.scale)
+            .filter(inside)
+            .collect();
+    }
     let s = scaled.scale;
     let (z_lo, z_hi) = (lo / s, (hi / s).min(2.0));
     // Each candidate approximates one root; the midpoints between neighbouring candidates
@@ -288,14 +301,37 @@ impl ScaledPolynomial {
         }
     }
 
-    /// 64 points a decade from the smallest root bound (or `from`) to `to`.
+    /// The real roots where the sign changes, increasing, in closed form for degree 1 and 2
+    /// (the stable form of the quadratic formula); `None` for higher degrees.
+    fn low_degree_roots(&self) -> Option<Vec<f64>> {
+        match *self.b.as_slice() {
+            [b0, b1] => Some(vec![-b0 / b1]),
+            [c, b, a] => {
+                let discriminant = b * b - 4.0 * a * c;
+                if discriminant <= 0.0 {
+                    return Some(Vec::new());
+                }
+                let q = -0.5 * (b + discriminant.sqrt().copysign(b));
+                let mut roots = if c == 0.0 {
+                    vec![0.0, -b / a]
+                } else {
+                    vec![q / a, c / q]
+                };
+                roots.sort_by(f64::total_cmp);
+                Some(roots)
+            }
+            _ => None,
+        }
+    }
+
+    /// 16 points a decade from the smallest root bound (or `from`) to `to`.
     fn grid(&self, from: f64, to: f64) -> Vec<f64> {
         let start = from.max(self.smallest_root_bound()).max(to * 1e-300);
         if !(start > 0.0 && to > start) {
             return Vec::new();
         }
         let decades = (to / start).log10();
-        let points = ((decades * 64.0).ceil() as usize).clamp(2, 20_000);
+        let points = ((decades * 16.0).ceil() as usize).clamp(2, 5_000);
         (0..=points)
             .map(|k| start * 10f64.powf(decades * k as f64 / points as f64))
             .collect()
@@ -313,6 +349,9 @@ impl ScaledPolynomial {
             }
         }
         balance(&mut m);
+        if !m.iter().all(|x| x.is_finite()) {
+            return Vec::new();
+        }
         m.complex_eigenvalues().iter().map(|z| z.re).collect()
     }
 }

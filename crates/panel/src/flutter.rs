@@ -4,6 +4,7 @@
 //! `p1_div`, the lower end of the stable window of a panel that diverges at low `p1`.
 
 use hopf_eval::compile::PI;
+use hopf_eval::format_number;
 use hopf_eval::{
     bialternate, eigen_brent, eigen_scan, CompiledUnivariate, CriterionSolver, HopfPoint,
     LinearFamily, SearchRange,
@@ -163,8 +164,9 @@ impl FlutterSolver {
     pub fn solve(&mut self, p2: f64, r_t: f64) -> Result<FlutterPoint> {
         if let Some(bound) = criterion_r_t_bound(self.modes).filter(|&b| r_t >= b) {
             return Err(Error::CriterionDoesNotApply(format!(
-                "R_T = {r_t} is not below 17 pi^2/5 = {bound:.4}: there a3 = p2 (17 pi^4 - 5 pi^2 R_T) <= 0 \
-                 for every p1, so the criterion does not apply to the 2-mode flat panel"
+                "R_T = {} is not below 17 pi^2/5 = {bound:.4}: there a3 = p2 (17 pi^4 - 5 pi^2 R_T) <= 0 \
+                 for every p1, so the criterion does not apply to the 2-mode flat panel",
+                format_number(r_t)
             )));
         }
         let point = match &mut self.route {
@@ -197,6 +199,7 @@ impl FlutterSolver {
 /// A failed search as the panel's error: no Hopf point (or no boundary) is "no flutter point",
 /// a failing `p1`-free condition is `CriterionDoesNotApply`.
 fn no_flutter(e: hopf_eval::Error, p2: f64, r_t: f64) -> Error {
+    let (p2, r_t) = (format_number(p2), format_number(r_t));
     match e {
         hopf_eval::Error::NoBoundary { .. } | hopf_eval::Error::NoHopfPoint { .. } => {
             Error::NoFlutter(format!("at p2 = {p2}, R_T = {r_t}: {e}"))
@@ -215,7 +218,9 @@ fn closed_form(p2: f64, r_t: f64) -> Result<HopfPoint> {
     let omega = panel_2mode::flutter_omega(0.0, p2, r_t);
     if !mu.is_finite() || !omega.is_finite() {
         return Err(Error::NoFlutter(format!(
-            "the closed form has no real value at p2 = {p2}, R_T = {r_t}"
+            "the closed form has no real value at p2 = {}, R_T = {}",
+            format_number(p2),
+            format_number(r_t)
         )));
     }
     Ok(HopfPoint { mu, omega })

@@ -255,8 +255,6 @@ pub(crate) trait Algebra: Sized {
     fn as_constant(&self) -> Option<BigRational>;
     /// `self + rhs`.
     fn plus(self, rhs: Self) -> Self;
-    /// `self - rhs`.
-    fn minus(self, rhs: Self) -> Self;
     /// `-self`.
     fn negated(self) -> Self;
     /// `self * rhs`.
@@ -265,6 +263,10 @@ pub(crate) trait Algebra: Sized {
     fn divided_by(self, rhs: Self) -> std::result::Result<Self, String>;
     /// `self ^ e`.
     fn power(self, e: u32) -> Result<Self>;
+    /// The sum of `items` (all over one variable map), `first` first.
+    fn sum(first: Self, rest: Vec<Self>) -> Self {
+        rest.into_iter().fold(first, Self::plus)
+    }
 }
 
 impl Algebra for Poly {
@@ -272,7 +274,23 @@ impl Algebra for Poly {
         Poly::constant_in(vars, c)
     }
     fn variable(vars: &VarMap, name: &str) -> Poly {
-        Poly::zero_in(vars).var_named(name)
+        match vars.index_of(name) {
+            Some(i) => Poly::var_in(vars, i),
+            None => Poly::zero_in(vars).var_named(name),
+        }
+    }
+    /// One sort of all the terms: linear-logarithmic in their number, where adding them one by
+    /// one would copy the growing sum each time.
+    fn sum(first: Poly, rest: Vec<Poly>) -> Poly {
+        if rest.iter().any(|p| !p.vars().same_as(first.vars())) {
+            return rest.into_iter().fold(first, |a, b| &a + &b);
+        }
+        let vars = first.vars().clone();
+        let terms = std::iter::once(&first)
+            .chain(&rest)
+            .flat_map(|p| p.terms().map(|(c, e)| (c.clone(), e.to_vec())))
+            .collect();
+        Poly::from_terms(&vars, terms)
     }
     fn var_map(&self) -> &VarMap {
         self.vars()
@@ -282,9 +300,6 @@ impl Algebra for Poly {
     }
     fn plus(self, rhs: Poly) -> Poly {
         &self + &rhs
-    }
-    fn minus(self, rhs: Poly) -> Poly {
-        &self - &rhs
     }
     fn negated(self) -> Poly {
         -self
@@ -349,20 +364,21 @@ impl Parser {
         Ok(())
     }
 
-    /// expr = term (('+' | '-') term)*
+    /// expr = term (('+' | '-') term)*, summed in one pass.
     fn expr<T: Algebra>(&mut self) -> Result<T> {
-        let mut acc: T = self.term()?;
+        let first: T = self.term()?;
+        let mut rest: Vec<T> = Vec::new();
         loop {
             match self.peek().token {
                 Token::Plus => {
                     self.advance();
-                    acc = acc.plus(self.term()?);
+                    rest.push(self.term()?);
                 }
                 Token::Minus => {
                     self.advance();
-                    acc = acc.minus(self.term()?);
+                    rest.push(self.term::<T>()?.negated());
                 }
-                _ => return Ok(acc),
+                _ => return Ok(T::sum(first, rest)),
             }
         }
     }
@@ -523,6 +539,25 @@ impl Poly {
     }
 }
 
+/// `vars` followed by the identifiers of `tokens` it lacks, in order of first appearance.
+fn with_names_of(vars: &VarMap, tokens: &[Spanned]) -> VarMap {
+    let mut seen: std::collections::HashSet<&str> =
+        vars.names().iter().map(String::as_str).collect();
+    let mut names: Vec<String> = vars.names().to_vec();
+    for t in tokens {
+        if let Token::Ident(name) = &t.token {
+            if seen.insert(name) {
+                names.push(name.clone());
+            }
+        }
+    }
+    if names.len() == vars.len() {
+        vars.clone()
+    } else {
+        VarMap::new(&names)
+    }
+}
+
 /// Parses `text` into any `Algebra`; returns the value and the map of every name read (which
 /// starts with `vars`).
 pub(crate) fn parse_algebra<T: Algebra>(
@@ -533,10 +568,12 @@ pub(crate) fn parse_algebra<T: Algebra>(
 ) -> Result<(T, VarMap)> {
     {
         let tokens = Lexer::new(text, line, column).tokens()?;
+        // Every name is in the map before parsing, so no partial result is ever re-mapped.
+        let vars = with_names_of(vars, &tokens);
         let mut parser = Parser {
             tokens,
             pos: 0,
-            vars: vars.clone(),
+            vars,
             depth: 0,
         };
         if parser.peek().token == Token::End {

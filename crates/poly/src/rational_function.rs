@@ -184,9 +184,6 @@ impl Algebra for RationalFunction {
     fn plus(self, rhs: RationalFunction) -> RationalFunction {
         self.add(&rhs).expect("sum of valid fractions")
     }
-    fn minus(self, rhs: RationalFunction) -> RationalFunction {
-        self.sub(&rhs).expect("difference of valid fractions")
-    }
     fn negated(self) -> RationalFunction {
         self.neg()
     }

@@ -13,10 +13,10 @@ impl VarMap {
     pub fn new<S: AsRef<str>>(names: &[S]) -> VarMap {
         let names: Vec<String> = names.iter().map(|n| n.as_ref().to_string()).collect();
         debug_assert!(
-            names
-                .iter()
-                .enumerate()
-                .all(|(i, n)| !names[..i].contains(n)),
+            {
+                let mut seen = std::collections::HashSet::new();
+                names.iter().all(|n| seen.insert(n))
+            },
             "variable names must be distinct"
         );
         VarMap(names.into())

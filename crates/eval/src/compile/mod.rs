@@ -65,7 +65,7 @@ const MAX_ORDER_SEARCH: usize = 5;
 
 /// Most terms (over all outputs) for which every elimination order is tried; larger sets are
 /// compiled in one order (variables by decreasing highest degree), so compiling stays linear.
-const MAX_ORDER_SEARCH_TERMS: usize = 5_000;
+const MAX_ORDER_SEARCH_TERMS: usize = 50_000;
 
 /// The constant `pi`, for [`compile`]'s `constants`.
 pub const PI: (&str, f64) = ("pi", std::f64::consts::PI);
@@ -73,7 +73,7 @@ pub const PI: (&str, f64) = ("pi", std::f64::consts::PI);
 /// Compiles `outputs` over the inputs `inputs`; each variable named in `constants` becomes that
 /// constant (`[PI]` makes `pi` the circle constant). Every variable used must be an input or a
 /// constant. The Horner variable order is the one with the fewest operations over all orders
-/// (for up to 5 variables and 5,000 terms), else by decreasing degree.
+/// (for up to 5 variables and 50,000 terms), else by decreasing degree.
 ///
 /// ```
 /// use hopf_eval::compile::{compile, Evaluator, Output, PI};

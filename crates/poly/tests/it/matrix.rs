@@ -91,3 +91,25 @@ fn matrix_text_errors() {
     ));
     assert!(matches!(err("1, (2\n3, 4"), Error::Parse { line: 1, .. }));
 }
+
+mod random_bytes {
+    use hopf_poly::PolyMatrix;
+    use proptest::prelude::*;
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(300))]
+
+        /// Any bytes, read as text: the matrix parser returns a matrix or an error, never panics.
+        #[test]
+        fn matrix_text_never_panics(bytes in prop::collection::vec(any::<u8>(), 0..200)) {
+            let text = String::from_utf8_lossy(&bytes);
+            let _ = PolyMatrix::parse_text(&text, &["lambda"]);
+        }
+
+        /// Text made of the grammar's own characters, which reaches deeper into the parser.
+        #[test]
+        fn matrix_like_text_never_panics(text in "[0-9xy+*/^(), \\n-]{0,120}") {
+            let _ = PolyMatrix::parse_text(&text, &["lambda"]);
+        }
+    }
+}

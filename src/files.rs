@@ -1,0 +1,77 @@
+//! Writing result files all or nothing: unique exclusive temporary files renamed into place
+//! under a directory lock, and removed on an error or on SIGINT/SIGTERM.
+
+use std::path::Path;
+
+/// Temporary files being written, removed by the SIGINT/SIGTERM handler.
+static PENDING: std::sync::Mutex<Vec<std::path::PathBuf>> = std::sync::Mutex::new(Vec::new());
+
+/// Installs the handler that removes every pending temporary file on SIGINT or SIGTERM and
+/// exits with 130 (as a shell reports an interrupted command).
+pub fn remove_temporaries_on_signal() {
+    let _ = ctrlc::set_handler(|| {
+        if let Ok(pending) = PENDING.lock() {
+            for path in pending.iter() {
+                let _ = std::fs::remove_file(path);
+            }
+        }
+        std::process::exit(130);
+    });
+}
+
+fn pending(path: &Path, add: bool) {
+    if let Ok(mut list) = PENDING.lock() {
+        if add {
+            list.push(path.to_path_buf());
+        } else {
+            list.retain(|p| p != path);
+        }
+    }
+}
+
+/// Writes every `(name, contents)` into `dir`, all or nothing: each goes to a temporary file
+/// created exclusively in `dir` (a unique name, never through a symlink), and only when every
+/// one is written are they renamed into place. The renames run under an exclusive lock on
+/// `dir/.hopf.lock`, so two runs into one directory each leave a complete set of their own.
+/// On an error, and on SIGINT or SIGTERM, no temporary file is left behind.
+pub fn write_all(dir: &Path, files: &[(&str, String)]) -> Result<(), String> {
+    std::fs::create_dir_all(dir)
+        .map_err(|e| format!("{}: cannot create the output directory: {e}", dir.display()))?;
+    for (name, _) in files {
+        let target = dir.join(name);
+        if target.is_dir() {
+            return Err(format!(
+                "{}: is a directory, so the result cannot be written there; remove it or choose another --out",
+                target.display()
+            ));
+        }
+    }
+    let mut written = Vec::new();
+    for (name, contents) in files {
+        let cannot = |e: std::io::Error| format!("{}: cannot write: {e}", dir.join(name).display());
+        let mut tmp = tempfile::Builder::new()
+            .prefix(&format!(".{name}."))
+            .suffix(".tmp")
+            .tempfile_in(dir)
+            .map_err(cannot)?;
+        pending(tmp.path(), true);
+        let result = std::io::Write::write_all(&mut tmp, contents.as_bytes())
+            .and_then(|()| tmp.as_file().sync_all());
+        if let Err(e) = result {
+            pending(tmp.path(), false);
+            return Err(cannot(e));
+        }
+        written.push((tmp, dir.join(name)));
+    }
+    let lock = std::fs::File::create(dir.join(".hopf.lock"))
+        .and_then(|f| f.lock().map(|()| f))
+        .map_err(|e| format!("{}: cannot lock the output directory: {e}", dir.display()))?;
+    for (tmp, target) in written {
+        let path = tmp.path().to_path_buf();
+        let result = tmp.persist(&target);
+        pending(&path, false);
+        result.map_err(|e| format!("{}: cannot write: {}", target.display(), e.error))?;
+    }
+    drop(lock);
+    Ok(())
+}

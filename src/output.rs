@@ -1,0 +1,84 @@
+//! Writing the result: stdout all at once, a closed pipe ends the run quietly (exit 0, as
+//! ripgrep does), any other write error is one line on stderr and exit 2; stderr writes never
+//! panic. Also the thread count, clamped before any parallel work.
+
+use std::io::{ErrorKind, Write};
+
+use crate::failure::Failure;
+
+/// Writes `text` to stdout and flushes it. A closed pipe is not an error.
+pub fn write_stdout(text: &str) -> Result<(), Failure> {
+    if stdout_is_closed() {
+        return Err(Failure::input(
+            "cannot write standard output: it is closed (run without `>&-`, or redirect it to a file)",
+        ));
+    }
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Ok(()) => Ok(()),
+        Err(e) if e.kind() == ErrorKind::BrokenPipe => Ok(()),
+        Err(e) => Err(Failure::input(format!(
+            "cannot write standard output: {}",
+            describe(&e)
+        ))),
+    }
+}
+
+/// Writes `text` to stderr; a failure to write there is ignored (there is nowhere to say it).
+pub fn write_stderr(text: &str) {
+    let mut err = std::io::stderr().lock();
+    let _ = err.write_all(text.as_bytes()).and_then(|()| err.flush());
+}
+
+/// An I/O error without Rust's `(os error N)` suffix: "No space left on device".
+fn describe(e: &std::io::Error) -> String {
+    let text = e.to_string();
+    match text.find(" (os error") {
+        Some(i) => text[..i].to_string(),
+        None => text,
+    }
+}
+
+/// Whether stdout was closed when the program started: the Rust runtime then opens
+/// `/dev/null` read-write in its place (a shell's `> /dev/null` opens it write-only), so the
+/// output would be lost silently.
+#[cfg(target_os = "linux")]
+fn stdout_is_closed() -> bool {
+    // SAFETY: F_GETFL on a file descriptor only reads its status flags.
+    let flags = unsafe { libc::fcntl(1, libc::F_GETFL) };
+    let read_write = flags >= 0 && flags & libc::O_ACCMODE == libc::O_RDWR;
+    read_write && std::fs::read_link("/proc/self/fd/1").is_ok_and(|p| p.as_os_str() == "/dev/null")
+}
+
+#[cfg(not(target_os = "linux"))]
+fn stdout_is_closed() -> bool {
+    false
+}
+
+/// Most worker threads the program starts, whatever `RAYON_NUM_THREADS` says: four per core.
+fn max_threads() -> usize {
+    4 * std::thread::available_parallelism().map_or(1, usize::from)
+}
+
+/// Builds the global thread pool from `RAYON_NUM_THREADS` (a whole number; 0 or unset means
+/// one thread per core), clamped to [`max_threads`]. Returns a note when it clamped.
+pub fn configure_threads() -> Result<Option<String>, Failure> {
+    let Ok(text) = std::env::var("RAYON_NUM_THREADS") else {
+        return Ok(None);
+    };
+    let shown: String = text.chars().take(40).collect();
+    let asked: usize = text.trim().parse().map_err(|_| {
+        Failure::input(format!(
+            "RAYON_NUM_THREADS = '{shown}' is not allowed: it must be a whole number of threads (0 for one per core)"
+        ))
+    })?;
+    let limit = max_threads();
+    let threads = if asked == 0 { 0 } else { asked.min(limit) };
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build_global()
+        .map_err(|e| Failure::input(format!("cannot start {threads} worker threads: {e}")))?;
+    Ok((asked > limit).then(|| {
+        format!("note: RAYON_NUM_THREADS = {asked} is more than {limit} (four per core); using {limit} threads\n")
+    }))
+}

@@ -1,0 +1,386 @@
+//! The robustness suite: closed pipes, full disks, closed streams, absurd thread counts, huge
+//! inputs, grids too large, messages that echo what was typed, files that are all or nothing,
+//! interrupted and concurrent runs, and damaged or mismatched shards. No timed assertions.
+
+use std::io::Read;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+
+use crate::common::{assert_input_error, hopf, scratch_file};
+
+fn binary() -> Command {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_hopf"));
+    c.current_dir(env!("CARGO_MANIFEST_DIR"));
+    c
+}
+
+/// A shell line run from the workspace root, `HOPF` standing for the binary.
+fn shell(line: &str) -> std::process::Output {
+    Command::new("sh")
+        .arg("-c")
+        .arg(line)
+        .env("HOPF", env!("CARGO_BIN_EXE_hopf"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("sh runs")
+}
+
+fn scratch_dir(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("hopf-robust-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// Every file name in `dir`, sorted.
+fn listing(dir: &Path) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(dir)
+        .map(|e| {
+            e.flatten()
+                .map(|e| e.file_name().to_string_lossy().into_owned())
+                .collect()
+        })
+        .unwrap_or_default();
+    names.sort();
+    names
+}
+
+/// No temporary file in `dir` but those named in `planted`.
+fn no_temporaries_but(dir: &Path, planted: &[&str]) {
+    let names = listing(dir);
+    let left: Vec<&String> = names
+        .iter()
+        .filter(|n| n.ends_with(".tmp") && !planted.contains(&n.as_str()))
+        .collect();
+    assert!(left.is_empty(), "{left:?}");
+}
+
+fn no_temporaries(dir: &Path) {
+    no_temporaries_but(dir, &[]);
+}
+
+#[test]
+fn a_closed_pipe_ends_quietly_with_exit_0() {
+    let mut child = binary()
+        .args(["derive", "--modes", "4"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut first = [0u8; 10];
+    child.stdout.take().unwrap().read_exact(&mut first).unwrap();
+    // The read end is dropped here: the rest of the output meets a closed pipe.
+    let out = child.wait_with_output().unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    assert!(
+        out.stderr.is_empty(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+#[test]
+fn a_full_disk_is_one_line_and_exit_2() {
+    let out = shell("\"$HOPF\" flutter --p2 1 --rt 0 > /dev/full");
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(
+        err.trim_end(),
+        "error: cannot write standard output: No space left on device"
+    );
+    // Bad input with stderr on a full disk: still exit 2, no panic.
+    let out = shell("\"$HOPF\" flutter --p2 -1 --rt 0 2> /dev/full");
+    assert_eq!(out.status.code(), Some(2));
+}
+
+#[test]
+fn a_closed_stdout_is_an_error_not_lost_output() {
+    let out = shell("\"$HOPF\" flutter --p2 1 --rt 0 >&-");
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("it is closed"));
+    // /dev/null is a choice, not an error.
+    assert_eq!(
+        shell("\"$HOPF\" flutter --p2 1 --rt 0 > /dev/null")
+            .status
+            .code(),
+        Some(0)
+    );
+}
+
+#[test]
+fn absurd_thread_counts_are_clamped_or_refused() {
+    let out = binary()
+        .args(["derive", "--modes", "3"])
+        .env("RAYON_NUM_THREADS", "100000")
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.starts_with("note: RAYON_NUM_THREADS = 100000"), "{err}");
+    assert!(!err.contains("panicked"));
+    let out = binary()
+        .args(["derive", "--modes", "2"])
+        .env("RAYON_NUM_THREADS", "many")
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(out.stdout.is_empty());
+}
+
+#[test]
+fn input_files_are_capped() {
+    assert_input_error(&hopf(&["hurwitz", "/dev/zero"]), "larger than 16 MiB");
+    assert_input_error(
+        &hopf(&["flutter", "--config", "/dev/zero"]),
+        "larger than 16 MiB",
+    );
+    let bytes = scratch_file("latin1.txt", "");
+    std::fs::write(&bytes, b"x, \xff\n1, 2\n").unwrap();
+    assert_input_error(&hopf(&["hurwitz", bytes.to_str().unwrap()]), "not UTF-8");
+}
+
+/// 5,000 variables in one entry: the parser reads them all (it was cubic in their number).
+#[test]
+fn five_thousand_variables_parse() {
+    let sum: Vec<String> = (0..5000).map(|i| format!("v{i}")).collect();
+    let file = scratch_file("v5000.txt", &sum.join(" + "));
+    let run = hopf(&["hurwitz", file.to_str().unwrap(), "--format", "json"]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let doc: serde_json::Value = serde_json::from_str(&run.stdout).unwrap();
+    assert_eq!(doc["variables"].as_array().unwrap().len(), 5000);
+    // a1 = -(v0 + ... + v4999): 5000 terms.
+    assert_eq!(
+        doc["charpoly"][1].as_str().unwrap().matches('v').count(),
+        5000
+    );
+}
+
+#[test]
+fn grids_and_values_are_checked_before_any_work() {
+    assert_input_error(
+        &hopf(&["flutter", "--p2", "0.1:1:100000", "--rt", "0:30:100000"]),
+        "100000 x 100000 = 10000000000 points",
+    );
+    // Values are echoed as typed, exponents with their sign, long text cut.
+    assert_input_error(
+        &hopf(&["flutter", "--p2", "1", "--rt", "1e300"]),
+        "--rt = 1e300 ",
+    );
+    assert_input_error(
+        &hopf(&["flutter", "--p2", "-1.5e-9", "--rt", "0"]),
+        "--p2 = -1.5e-9 ",
+    );
+    let long = "9".repeat(10_000);
+    let run = hopf(&["flutter", "--p2", &long, "--rt", "0", "--modes", "3"]);
+    assert_eq!(run.code, 2);
+    assert!(run.stderr.len() < 400, "{} bytes", run.stderr.len());
+}
+
+#[test]
+fn matched_needs_a_config_and_does_not_sweep_the_mach_number() {
+    assert_input_error(
+        &hopf(&["flutter", "--matched", "--p2", "1", "--rt", "0"]),
+        "--matched needs --config",
+    );
+    let out = scratch_dir("matched");
+    assert_input_error(
+        &hopf(&[
+            "sweep",
+            "--config",
+            "examples/paper.toml",
+            "--param",
+            "flow.mach",
+            "--from",
+            "2",
+            "--to",
+            "3",
+            "--steps",
+            "3",
+            "--matched",
+            "--out",
+            out.to_str().unwrap(),
+        ]),
+        "--param flow.mach with --matched is not allowed",
+    );
+    assert!(listing(&out).is_empty());
+}
+
+#[test]
+fn a_range_without_any_flutter_point_exits_1() {
+    let run = hopf(&[
+        "flutter", "--modes", "3", "--p2", "1:2:2", "--rt", "60:70:2",
+    ]);
+    assert_eq!(run.code, 1, "{}", run.stdout);
+    assert!(run.stdout.is_empty());
+    assert!(run.stderr.contains("no flutter point at any of the 4"));
+}
+
+#[test]
+fn names_that_sympy_cannot_read_back_are_refused() {
+    for name in ["if", "None", "lambda", "E", "Q"] {
+        let file = scratch_file(&format!("name-{name}.txt"), &format!("{name}, 1\n-1, 0"));
+        let run = hopf(&["hurwitz", file.to_str().unwrap(), "--format", "json"]);
+        assert_eq!(run.code, 2, "{name}: {}", run.stdout);
+        assert!(run.stdout.is_empty());
+    }
+}
+
+fn sweep(out: &Path, extra: &[&str]) -> crate::common::Run {
+    let mut args = vec![
+        "sweep",
+        "--config",
+        "examples/paper.toml",
+        "--param",
+        "thermal.delta_t",
+        "--from",
+        "0",
+        "--to",
+        "0.3",
+        "--steps",
+        "7",
+        "--out",
+    ];
+    let out = out.to_str().unwrap().to_string();
+    args.push(&out);
+    args.extend_from_slice(extra);
+    hopf(&args)
+}
+
+#[test]
+fn output_files_are_all_or_nothing() {
+    // A directory where the SVG should go: nothing is written, no temporary is left.
+    let out = scratch_dir("blocked");
+    std::fs::create_dir(out.join("sweep.svg")).unwrap();
+    assert_input_error(&sweep(&out, &[]), "is a directory");
+    assert_eq!(listing(&out), ["sweep.svg"]);
+    // A planted symlink with the old temporary name is never written through.
+    let out = scratch_dir("symlink");
+    let victim = out.join("victim");
+    std::fs::write(&victim, "keep me").unwrap();
+    std::os::unix::fs::symlink(&victim, out.join(".sweep.csv.tmp")).unwrap();
+    assert_eq!(sweep(&out, &[]).code, 0);
+    assert_eq!(std::fs::read_to_string(&victim).unwrap(), "keep me");
+    no_temporaries_but(&out, &[".sweep.csv.tmp"]);
+}
+
+#[test]
+fn an_interrupted_sweep_leaves_no_temporary_file() {
+    let out = scratch_dir("interrupted");
+    let mut child = binary()
+        .args([
+            "sweep",
+            "--config",
+            "examples/paper.toml",
+            "--param",
+            "thermal.delta_t",
+            "--from",
+            "0",
+            "--to",
+            "0.3",
+            "--steps",
+            "1000000",
+            "--out",
+        ])
+        .arg(&out)
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(1500));
+    let _ = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status();
+    let status = child.wait().unwrap();
+    assert_eq!(status.code(), Some(130), "the handler ran");
+    no_temporaries(&out);
+    assert!(!out.join("sweep.csv").exists());
+}
+
+#[test]
+fn two_sweeps_into_one_directory_leave_one_consistent_set() {
+    let out = scratch_dir("concurrent");
+    let spawn = |param: &str, from: &str, to: &str| {
+        binary()
+            .args([
+                "sweep",
+                "--config",
+                "examples/paper.toml",
+                "--param",
+                param,
+                "--from",
+                from,
+                "--to",
+                to,
+                "--steps",
+                "40",
+                "--out",
+            ])
+            .arg(&out)
+            .stdout(Stdio::null())
+            .spawn()
+            .unwrap()
+    };
+    let a = spawn("thermal.delta_t", "0", "0.3");
+    let b = spawn("flow.mach", "3", "4");
+    assert!(a.wait_with_output().unwrap().status.success());
+    assert!(b.wait_with_output().unwrap().status.success());
+    let csv = std::fs::read_to_string(out.join("sweep.csv")).unwrap();
+    let svg = std::fs::read_to_string(out.join("sweep.svg")).unwrap();
+    let param = csv.lines().next().unwrap().split(',').nth(1).unwrap();
+    assert!(
+        svg.contains(&format!("Flutter speed against {param}")),
+        "CSV and SVG from one run"
+    );
+    no_temporaries(&out);
+}
+
+#[test]
+fn damaged_or_mismatched_shards_are_not_merged() {
+    let fresh = |name: &str| {
+        let out = scratch_dir(name);
+        for i in 1..=3 {
+            assert_eq!(sweep(&out, &["--shard", &format!("{i}/3")]).code, 0);
+        }
+        out
+    };
+    let merge = |out: &Path| hopf(&["sweep", "--merge", "--out", out.to_str().unwrap()]);
+    // Intact shards merge.
+    let out = fresh("intact");
+    assert_eq!(merge(&out).code, 0);
+    // A shard cut in the middle of a row.
+    let out = fresh("cut");
+    let path = out.join("sweep.shard-2-of-3.csv");
+    let text = std::fs::read_to_string(&path).unwrap();
+    std::fs::write(&path, &text[..text.len() - 5]).unwrap();
+    assert_input_error(&merge(&out), "is cut short");
+    assert!(!out.join("sweep.csv").exists());
+    // An emptied shard: its steps are missing.
+    let out = fresh("empty");
+    std::fs::write(out.join("sweep.shard-3-of-3.csv"), "").unwrap();
+    assert_input_error(&merge(&out), "is missing");
+    // A shard of another sweep (other --to).
+    let out = fresh("other");
+    let other = hopf(&[
+        "sweep",
+        "--config",
+        "examples/paper.toml",
+        "--param",
+        "thermal.delta_t",
+        "--from",
+        "0",
+        "--to",
+        "0.4",
+        "--steps",
+        "7",
+        "--shard",
+        "2/3",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(other.code, 0);
+    assert_input_error(&merge(&out), "its --to differs");
+    // A shard without its record.
+    let out = fresh("record");
+    std::fs::remove_file(out.join("sweep.shard-1-of-3.json")).unwrap();
+    assert_input_error(&merge(&out), "record of what produced it");
+}
