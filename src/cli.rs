@@ -91,6 +91,10 @@ pub struct HurwitzArgs {
     /// Algorithm for the Hurwitz minors.
     #[arg(long, value_enum, default_value = "auto")]
     pub algorithm: AlgorithmArg,
+    /// Refuse a matrix whose coefficients or minors may have more terms than this (a bound
+    /// computed from the entries before any expansion; the default keeps memory to a few GB).
+    #[arg(long, default_value_t = 1_000_000, value_parser = clap::value_parser!(u64).range(1..))]
+    pub max_terms: u64,
 }
 
 /// How `derive` computes the minors.

@@ -9,6 +9,9 @@ use super::symbolic_report::render;
 use crate::cli::{AlgorithmArg, DeriveArgs};
 use crate::failure::{Failure, Outcome};
 
+/// The largest number of modes the Bareiss oracle is run for.
+const MAX_BAREISS_MODES: u32 = 6;
+
 /// The CLI's algorithm name as the library's.
 pub fn algorithm(a: AlgorithmArg) -> Algorithm {
     match a {
@@ -20,6 +23,14 @@ pub fn algorithm(a: AlgorithmArg) -> Algorithm {
 
 /// Derives, reports, and (with `--time`) prints the stage timings on stderr.
 pub fn run(args: &DeriveArgs) -> Outcome {
+    if args.algorithm == AlgorithmArg::Bareiss && args.modes > MAX_BAREISS_MODES {
+        return Err(Failure::input(format!(
+            "--algorithm bareiss with --modes {} is not allowed: the Bareiss oracle is offered up to \
+             {MAX_BAREISS_MODES} modes (15 s at 6 modes, growing about twentyfold a mode); the default \
+             modular route gives the same polynomials",
+            args.modes
+        )));
+    }
     let derivation =
         derive_panel(args.modes as usize, algorithm(args.algorithm)).map_err(Failure::input)?;
     let stages = derivation.stages.clone();

@@ -33,9 +33,11 @@ pub fn method(m: MethodArg) -> Method {
 fn validate(modes: usize, p2: (&str, &[f64]), r_t: (&str, &[f64])) -> Result<(), Failure> {
     validate_values(p2, r_t)?;
     if let Some(bound) = criterion_r_t_bound(modes) {
+        // Within 1e-9 of the bound, a3 = p2 (17 pi^4 - 5 pi^2 R_T) rounds to 0 in f64.
+        let bound = bound * (1.0 - 1e-9);
         if let Some(k) = r_t.1.iter().position(|&x| x >= bound) {
             return Err(Failure::input(format!(
-                "{} is not allowed with 2 modes: R_T must be below 17 pi^2/5 = {bound:.4}, where \
+                "{} is not allowed with 2 modes: R_T must be below 17 pi^2/5 (1 - 1e-9) = {bound:.10}, where \
                  a3 = p2 (17 pi^4 - 5 pi^2 R_T) turns non-positive and the criterion does not apply to the 2-mode flat panel",
                 echo("--rt", r_t.0, r_t.1, k)
             )));

@@ -1,6 +1,6 @@
 //! `hopf hurwitz FILE`: the Hurwitz analysis of a user-supplied polynomial matrix.
 
-use hopf_derive::{analyse, LAMBDA};
+use hopf_derive::{analyse_within, LAMBDA};
 use hopf_poly::{Error as PolyError, PolyMatrix};
 
 use super::symbolic_report::render;
@@ -21,9 +21,20 @@ pub fn run(args: &HurwitzArgs) -> Outcome {
         other => Failure::input(format!("{name}: {other}")),
     })?;
     check_names(&name, matrix.vars().names())?;
-    let analysis = analyse(&matrix, algorithm(args.algorithm))
-        .map_err(|e| Failure::input(format!("{name}: {e}")))?;
     let n = matrix.rows();
+    if n > MAX_SIZE {
+        return Err(Failure::input(format!(
+            "{name}: a {n}x{} matrix is larger than the {MAX_SIZE}x{MAX_SIZE} hopf hurwitz takes",
+            matrix.cols()
+        )));
+    }
+    let analysis = analyse_within(&matrix, algorithm(args.algorithm), args.max_terms as f64)
+        .map_err(|e| match e {
+            hopf_derive::Error::TooLarge { .. } => {
+                Failure::input(format!("{name}: {e}; raise --max-terms to try it anyway"))
+            }
+            other => Failure::input(format!("{name}: {other}")),
+        })?;
     let title = format!("Hurwitz analysis of the {n}x{n} matrix in {name}");
     Ok(render(
         &analysis,
@@ -32,6 +43,10 @@ pub fn run(args: &HurwitzArgs) -> Outcome {
         args.format,
     ))
 }
+
+/// The largest matrix `hopf hurwitz` takes (its characteristic polynomial by Berkowitz costs
+/// O(n^4) exact products).
+const MAX_SIZE: usize = 40;
 
 /// Python's keywords: `sympy.sympify` cannot read a string that uses one as a name.
 const PYTHON_KEYWORDS: [&str; 35] = [

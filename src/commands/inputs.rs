@@ -51,7 +51,12 @@ pub fn echo(option: &str, text: &str, values: &[f64], k: usize) -> String {
     }
 }
 
-/// p2 positive and finite, R_T finite; `p2_text`, `r_t_text` as typed.
+/// The smallest p2 the dimensionless commands take: below it the eigenvalue baselines cannot
+/// resolve the crossing (real parts near `-p2/2` drown in rounding; at p2 = 1e-10 they are off
+/// by 2e-6 relative), so no method is offered a point some method would get wrong.
+pub const MIN_P2: f64 = 1e-6;
+
+/// p2 from [`MIN_P2`] and finite, R_T finite; `p2_text`, `r_t_text` as typed.
 pub fn validate_values(
     (p2_text, p2): (&str, &[f64]),
     (r_t_text, r_t): (&str, &[f64]),
@@ -59,6 +64,13 @@ pub fn validate_values(
     if let Some(k) = p2.iter().position(|&x| !(x.is_finite() && x > 0.0)) {
         return Err(Failure::input(format!(
             "{} is not allowed: the aerodynamic damping p2 must be positive and finite",
+            echo("--p2", p2_text, p2, k)
+        )));
+    }
+    if let Some(k) = p2.iter().position(|&x| x < MIN_P2) {
+        return Err(Failure::input(format!(
+            "{} is not allowed: p2 must be at least {MIN_P2:e}, below which the eigenvalue \
+             baselines cannot resolve the flutter point",
             echo("--p2", p2_text, p2, k)
         )));
     }

@@ -35,7 +35,7 @@ fn two_mode_closed_form_at_rest_is_45_pi4_over_16() {
     let p = point(&[
         "flutter",
         "--p2",
-        "1e-9",
+        "1e-6",
         "--rt",
         "0",
         "--method",

@@ -384,3 +384,82 @@ fn damaged_or_mismatched_shards_are_not_merged() {
     std::fs::remove_file(out.join("sweep.shard-1-of-3.json")).unwrap();
     assert_input_error(&merge(&out), "record of what produced it");
 }
+
+/// Every method finds the buckled 2-mode panel's flutter point at R_T = 27 (the stable window
+/// 108.2 < p1 < 124.09 was skipped by eigen-Brent's doubling bracket), and agrees with Hurwitz.
+#[test]
+fn every_method_finds_the_window_of_a_buckled_panel() {
+    let p1 = |method: &str| -> f64 {
+        let run = hopf(&[
+            "flutter", "--p2", "0.5", "--rt", "27", "--method", method, "--format", "json",
+        ]);
+        assert_eq!(run.code, 0, "{method}: {}", run.stderr);
+        let doc: serde_json::Value = serde_json::from_str(&run.stdout).unwrap();
+        doc["p1_cr"].as_f64().unwrap()
+    };
+    let reference = p1("hurwitz");
+    for method in ["closed-form", "eigen", "eigen-brent", "bialternate"] {
+        let x = p1(method);
+        assert!(
+            (x / reference - 1.0).abs() < 1e-8,
+            "{method}: {x} vs {reference}"
+        );
+    }
+}
+
+#[test]
+fn inputs_no_method_can_resolve_are_refused_with_the_bound() {
+    assert_input_error(
+        &hopf(&["flutter", "--p2", "1e-50", "--rt", "0", "--method", "eigen"]),
+        "p2 must be at least 1e-6",
+    );
+    // The largest f64 below 17 pi^2/5: a3 rounds to 0 there.
+    assert_input_error(
+        &hopf(&["flutter", "--p2", "1", "--rt", "33.556654963703814"]),
+        "17 pi^2/5 (1 - 1e-9)",
+    );
+    assert_input_error(
+        &hopf(&["derive", "--modes", "7", "--algorithm", "bareiss"]),
+        "offered up to 6 modes",
+    );
+}
+
+/// A square matrix of distinct variables `a<r>_<c>`.
+fn generic_matrix(n: usize) -> String {
+    (0..n)
+        .map(|r| {
+            (0..n)
+                .map(|c| format!("a{r}_{c}"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+#[test]
+fn symbolic_work_past_the_term_budget_is_refused_before_it_starts() {
+    // 5x5 of 25 variables: Delta_4 would need gigabytes (it aborted on allocation before).
+    let five = scratch_file("generic5.txt", &generic_matrix(5));
+    assert_input_error(
+        &hopf(&["hurwitz", five.to_str().unwrap()]),
+        "Delta_4 may have up to",
+    );
+    // The generic 4x4 is within the default budget and is derived.
+    let four = scratch_file("generic4.txt", &generic_matrix(4));
+    assert_eq!(hopf(&["hurwitz", four.to_str().unwrap()]).code, 0);
+    // The budget is the user's: a small one refuses even the paper's matrix.
+    assert_input_error(
+        &hopf(&["hurwitz", "examples/panel-2mode.txt", "--max-terms", "5"]),
+        "raise --max-terms",
+    );
+    // Large matrices: refused by size.
+    let rows: Vec<String> = (0..100)
+        .map(|r| vec![(r % 7).to_string(); 100].join(", "))
+        .collect();
+    let big = scratch_file("big100.txt", &rows.join("\n"));
+    assert_input_error(
+        &hopf(&["hurwitz", big.to_str().unwrap()]),
+        "larger than the 40x40",
+    );
+}

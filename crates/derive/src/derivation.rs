@@ -6,6 +6,7 @@ use std::time::{Duration, Instant};
 
 use hopf_poly::PolyMatrix;
 
+use crate::budget::{check_bounds, coefficient_term_bounds, minor_term_bounds};
 use crate::charpoly::characteristic_coefficients;
 use crate::error::{Error, Result};
 use crate::homogeneity::Homogeneity;
@@ -102,13 +103,36 @@ pub fn derive(
     algorithm: Algorithm,
     homogeneity: Option<&Homogeneity>,
 ) -> Result<Derivation> {
+    derive_within(a, algorithm, homogeneity, f64::INFINITY)
+}
+
+/// [`derive`] within a budget: before the characteristic polynomial is expanded, a bound on the
+/// terms of each coefficient from the entries ([`coefficient_term_bounds`]), and before the
+/// minors, a bound from the actual coefficients ([`minor_term_bounds`]), must stay within
+/// `max_terms`; otherwise `Err(TooLarge)` names the quantity and its bound.
+pub fn derive_within(
+    a: &PolyMatrix,
+    algorithm: Algorithm,
+    homogeneity: Option<&Homogeneity>,
+    max_terms: f64,
+) -> Result<Derivation> {
     let mut laps = Laps::start();
     let light = match homogeneity {
         Some(h) => a.try_map(|p| h.dehomogenise(p))?,
         None => a.clone(),
     };
     let set = homogeneity.map_or(String::new(), |h| format!(", {} = 1", h.eliminated()));
+    check_bounds(
+        &coefficient_term_bounds(&light)?,
+        |k| format!("a{k}"),
+        max_terms,
+    )?;
     let coefficients = characteristic_coefficients(&light)?;
+    check_bounds(
+        &minor_term_bounds(&coefficients),
+        |m| format!("Delta_{}", m + 1),
+        max_terms,
+    )?;
     laps.lap(format!("characteristic polynomial (Berkowitz{set})"));
     let wants_modular = match algorithm {
         Algorithm::Auto => modular_pays(a),

@@ -44,6 +44,16 @@ pub enum Error {
         /// Which quotient.
         what: String,
     },
+    /// A derivation would pass its term budget (checked before any expansion).
+    #[error("{what} may have up to {bound:.3e} terms (a bound computed before expanding it), more than the budget of {budget:.3e}")]
+    TooLarge {
+        /// The quantity with the largest bound (`a3`, `Delta_4`).
+        what: String,
+        /// Its bound.
+        bound: f64,
+        /// The budget.
+        budget: f64,
+    },
     /// A variable has no weight in a weighted-homogeneity rule.
     #[error("the variable `{0}` has no weight in the homogeneity rule")]
     UnweightedVariable(String),

@@ -17,6 +17,7 @@
 
 #![deny(missing_docs)]
 
+mod budget;
 mod charpoly;
 mod derivation;
 mod error;
@@ -27,8 +28,9 @@ mod modular;
 mod reduce;
 mod solve;
 
+pub use budget::{check_bounds, coefficient_term_bounds, minor_term_bounds};
 pub use charpoly::{characteristic_coefficients, LAMBDA};
-pub use derivation::{derive, Algorithm, Derivation};
+pub use derivation::{derive, derive_within, Algorithm, Derivation};
 pub use error::{Error, Result};
 pub use homogeneity::Homogeneity;
 pub use hopf::{
@@ -66,4 +68,14 @@ impl From<Derivation> for HurwitzAnalysis {
 /// Characteristic polynomial, Hurwitz minors and Liu's Hopf conditions of a square matrix.
 pub fn analyse(a: &hopf_poly::PolyMatrix, algorithm: Algorithm) -> Result<HurwitzAnalysis> {
     Ok(derive(a, algorithm, None)?.into())
+}
+
+/// [`analyse`] within a budget of `max_terms` terms per coefficient or minor, checked before
+/// each stage expands (see [`derive_within`]).
+pub fn analyse_within(
+    a: &hopf_poly::PolyMatrix,
+    algorithm: Algorithm,
+    max_terms: f64,
+) -> Result<HurwitzAnalysis> {
+    Ok(derive_within(a, algorithm, None, max_terms)?.into())
 }

@@ -8,7 +8,7 @@ use nalgebra::{Complex, DMatrix, Matrix4};
 use crate::bialternate::bialternate_determinant;
 use crate::eigen::numeric_matrix;
 use crate::error::{Error, Result};
-use crate::roots::{bisect, bracket_by_doubling, bracket_by_scan, brent, SearchRange};
+use crate::roots::{bisect, bracket_by_geometric_scan, bracket_by_scan, brent, SearchRange};
 
 /// Relative tolerance of every root search.
 pub const TOLERANCE: f64 = 1e-13;
@@ -144,9 +144,16 @@ pub fn eigen_scan(family: &LinearFamily, step: f64, range: SearchRange) -> Resul
     Ok(family.point(bisect(bracket, 1e-12, stable)?))
 }
 
-/// The strongest eigenvalue baseline: bracket by doubling, Brent on the largest real part.
+/// Points an octave of the baselines' geometric bracket: stable windows down to about 9 %
+/// relative width are found (a buckled panel's window can be that narrow).
+pub const SCAN_PER_OCTAVE: u32 = 8;
+
+/// The strongest eigenvalue baseline: a geometric bracket ([`SCAN_PER_OCTAVE`] points an
+/// octave), Brent on the largest real part.
 pub fn eigen_brent(family: &LinearFamily, range: SearchRange) -> Result<HopfPoint> {
-    let bracket = bracket_by_doubling(0.0, range, |mu| Ok::<_, Error>(family.abscissa(mu) < 0.0))?;
+    let bracket = bracket_by_geometric_scan(SCAN_PER_OCTAVE, range, |mu| {
+        Ok::<_, Error>(family.abscissa(mu) < 0.0)
+    })?;
     let mu = brent(
         |mu| Ok::<_, Error>(family.abscissa(mu)),
         bracket.lo,
@@ -156,11 +163,14 @@ pub fn eigen_brent(family: &LinearFamily, range: SearchRange) -> Result<HopfPoin
     Ok(family.point(mu))
 }
 
-/// The bialternate test function `det(2A (.) I)`, bracketed by doubling and refined by Brent.
+/// The bialternate test function `det(2A (.) I)`, bracketed like [`eigen_brent`] and refined
+/// by Brent.
 pub fn bialternate(family: &LinearFamily, range: SearchRange) -> Result<HopfPoint> {
     let f = |mu: f64| bialternate_determinant(&family.at(mu));
     let start = f(0.0).signum();
-    let bracket = bracket_by_doubling(0.0, range, |mu| Ok::<_, Error>(f(mu).signum() == start))?;
+    let bracket = bracket_by_geometric_scan(SCAN_PER_OCTAVE, range, |mu| {
+        Ok::<_, Error>(f(mu).signum() == start)
+    })?;
     let mu = brent(
         |mu| Ok::<_, Error>(f(mu)),
         bracket.lo,

@@ -1,4 +1,4 @@
-//! Scalar root finding: bracketing by doubling or by a fixed-step scan, bisection, Brent's
+//! Scalar root finding: bracketing by a geometric or a fixed-step scan, bisection, Brent's
 //! method, and every real root of a univariate polynomial in an interval.
 
 use nalgebra::DMatrix;
@@ -32,26 +32,6 @@ impl SearchRange<'_> {
     }
 }
 
-/// Doubles `x` from `from` (`from` first, then `max(1, 2 from)`, doubling) until the region
-/// `inside` has been entered and left again.
-pub fn bracket_by_doubling<E: From<Error>>(
-    from: f64,
-    range: SearchRange,
-    mut inside: impl FnMut(f64) -> Result<bool, E>,
-) -> Result<Bracket, E> {
-    let mut last_inside = if inside(from)? { Some(from) } else { None };
-    let mut x = (2.0 * from).max(1.0);
-    while x <= range.limit {
-        match (inside(x)?, last_inside) {
-            (true, _) => last_inside = Some(x),
-            (false, Some(lo)) => return Ok(Bracket { lo, hi: x }),
-            (false, None) => {}
-        }
-        x *= 2.0;
-    }
-    Err(range.exhausted().into())
-}
-
 /// Steps `x = 0, step, 2 step, ...` until the region has been entered and left.
 pub fn bracket_by_scan<E: From<Error>>(
     step: f64,
@@ -72,6 +52,28 @@ pub fn bracket_by_scan<E: From<Error>>(
         }
         k += 1;
     }
+}
+
+/// Steps through `0` and then `x_k = 2^(k / per_octave)` (`x_0 = 2^-20`), `per_octave` points an
+/// octave, until the region `inside` has been entered and left: a geometric scan that finds
+/// regions down to a relative width of about `2^(1 / per_octave) - 1`.
+pub fn bracket_by_geometric_scan<E: From<Error>>(
+    per_octave: u32,
+    range: SearchRange,
+    mut inside: impl FnMut(f64) -> Result<bool, E>,
+) -> Result<Bracket, E> {
+    let mut last_inside = if inside(0.0)? { Some(0.0) } else { None };
+    let ratio = 2f64.powf(1.0 / f64::from(per_octave.max(1)));
+    let mut x = 2f64.powi(-20);
+    while x <= range.limit {
+        match (inside(x)?, last_inside) {
+            (true, _) => last_inside = Some(x),
+            (false, Some(lo)) => return Ok(Bracket { lo, hi: x }),
+            (false, None) => {}
+        }
+        x *= ratio;
+    }
+    Err(range.exhausted().into())
 }
 
 /// Bisection on the bracket until its width is below `rel_tol * hi`.

@@ -1,0 +1,98 @@
+//! Size bounds before any expansion: an upper bound on the number of terms of every
+//! coefficient of `det(lambda I - A)` and every Hurwitz minor, from the entries alone, so that
+//! a derivation that would not fit in memory is refused with its estimate instead of aborting.
+
+use hopf_poly::{Poly, PolyMatrix};
+
+use crate::error::{Error, Result};
+use crate::hurwitz::hurwitz_entry;
+
+/// Upper bounds on the terms of `a0..an` of `det(lambda I - A)`, from the entries alone: for
+/// each `a_k` the smaller of the box bound `prod_v (k D_v + 1)` (`D_v` the largest degree of `v`
+/// in an entry) and the Leibniz bound `C(n, k) k! t^k` (`a_k` is a sum of `C(n, k)` principal
+/// minors; `t` the most terms of an entry of `lambda I - A`).
+///
+/// ```
+/// let a = hopf_poly::PolyMatrix::parse_text("x, y\nz, w", &[]).unwrap();
+/// let bounds = hopf_derive::coefficient_term_bounds(&a).unwrap();
+/// // det = x w - y z has 2 terms; the Leibniz bound 2! (1 + 1)^2 = 8 covers them.
+/// assert_eq!(bounds[2], 8.0);
+/// ```
+pub fn coefficient_term_bounds(a: &PolyMatrix) -> Result<Vec<f64>> {
+    let n = a.require_square()?;
+    let vars = a.vars().len();
+    let entries = a.entries();
+    let max_degree: Vec<usize> = (0..vars)
+        .map(|v| {
+            entries
+                .iter()
+                .map(|p| p.degree(v) as usize)
+                .max()
+                .unwrap_or(0)
+        })
+        .collect();
+    let t = entries.iter().map(|p| p.nterms()).max().unwrap_or(0) as f64 + 1.0;
+    Ok((0..=n)
+        .map(|k| {
+            let boxed: f64 = max_degree.iter().map(|&d| (k * d) as f64 + 1.0).product();
+            let leibniz = binomial(n, k) * factorial(k) * t.powi(k as i32);
+            boxed.min(leibniz).max(1.0)
+        })
+        .collect())
+}
+
+/// Upper bounds on the terms of `Delta_1..Delta_n` from the actual coefficients, each the
+/// smaller of two: a term of a determinant takes one entry from each row, so `Delta_m` has at
+/// most the product over its rows of the row's total number of terms; and its degree in each
+/// variable is at most the sum over its rows of the row's largest degree (a box bound).
+pub fn minor_term_bounds(coefficients: &[Poly]) -> Vec<f64> {
+    let n = coefficients.len() - 1;
+    let vars = coefficients[0].nvars();
+    let in_row = |r: usize, m: usize| (0..m).filter_map(move |c| hurwitz_entry(r, c, n));
+    (1..=n)
+        .map(|m| {
+            let products: f64 = (0..m)
+                .map(|r| {
+                    in_row(r, m)
+                        .map(|k| coefficients[k].nterms() as f64)
+                        .sum::<f64>()
+                        .max(1.0)
+                })
+                .product();
+            let boxed: f64 = (0..vars)
+                .map(|v| {
+                    let degree: u32 = (0..m)
+                        .map(|r| {
+                            in_row(r, m)
+                                .map(|k| coefficients[k].degree(v))
+                                .max()
+                                .unwrap_or(0)
+                        })
+                        .sum();
+                    f64::from(degree) + 1.0
+                })
+                .product();
+            products.min(boxed)
+        })
+        .collect()
+}
+
+/// `Err(TooLarge)` naming the first of `bounds` (labelled by `label`) above `max_terms`.
+pub fn check_bounds(bounds: &[f64], label: impl Fn(usize) -> String, max_terms: f64) -> Result<()> {
+    match bounds.iter().position(|&b| b > max_terms) {
+        Some(k) => Err(Error::TooLarge {
+            what: label(k),
+            bound: bounds[k],
+            budget: max_terms,
+        }),
+        None => Ok(()),
+    }
+}
+
+fn binomial(n: usize, k: usize) -> f64 {
+    (0..k).fold(1.0, |acc, i| acc * (n - i) as f64 / (i + 1) as f64)
+}
+
+fn factorial(k: usize) -> f64 {
+    (1..=k).fold(1.0, |acc, i| acc * i as f64)
+}
