@@ -463,3 +463,21 @@ fn symbolic_work_past_the_term_budget_is_refused_before_it_starts() {
         "larger than the 40x40",
     );
 }
+
+/// Powers fall under a work estimate: computed quickly, or refused with the estimate.
+#[test]
+fn large_powers_are_computed_or_refused_with_an_estimate() {
+    let small = scratch_file("pow2000.txt", "(1+x)^2000");
+    let run = hopf(&["hurwitz", small.to_str().unwrap(), "--format", "json"]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    for (name, text) in [
+        ("pow10000.txt", "(1+x)^10000"),
+        ("powhalf.txt", "(x+1/2)^3000"),
+    ] {
+        let file = scratch_file(name, text);
+        assert_input_error(
+            &hopf(&["hurwitz", file.to_str().unwrap()]),
+            "word operations",
+        );
+    }
+}

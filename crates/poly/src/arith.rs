@@ -12,6 +12,10 @@ use crate::poly::{Poly, MAX_EXPONENT};
 
 /// Most terms a power may be expected to produce before it is refused as too large.
 const MAX_POWER_TERMS: f64 = 5.0e6;
+/// Most machine-word operations a power may take (a few seconds here: `(1+x)^2000`, 2.6e8 by
+/// the estimate, takes 0.3 s): its last squaring multiplies about `(T/2)^2` pairs of
+/// coefficients of about `B/2` bits.
+const MAX_POWER_WORK: f64 = 5.0e9;
 /// Most bits a constant power may produce before it is refused as too large.
 const MAX_CONSTANT_BITS: u64 = 1 << 20;
 
@@ -108,6 +112,14 @@ impl Poly {
                 self.nterms()
             )));
         }
+        let (work, terms, bits) = estimated_power_work(self, e);
+        if self.nterms() > 1 && work > MAX_POWER_WORK {
+            return Err(Error::TooLarge(format!(
+                "a power ^{e} of a polynomial with {} terms: about {work:.1e} word operations \
+                 (about {terms:.0} terms of {bits:.0} bits), more than the {MAX_POWER_WORK:.0e} allowed",
+                self.nterms()
+            )));
+        }
         let mut result = self.one();
         let mut base = self.clone();
         let mut k = e;
@@ -140,6 +152,35 @@ fn constant_pow(c: &BigRational, e: u32) -> Result<BigRational> {
 
 /// An upper bound for the number of terms of `p^e`: monomials of bounded degree in each
 /// variable and in total.
+/// `(word operations, terms, coefficient bits)` of `p^e`: the coefficients grow by about
+/// `log2(sum |c|)` bits (and the denominators' bits) a power, and rational coefficients cost
+/// about 150 times more (gcds; `(x + 1/2)^1000` takes 9.8 s against 0.3 s for `(1 + x)^2000`).
+fn estimated_power_work(p: &Poly, e: u32) -> (f64, f64, f64) {
+    let terms = estimated_power_terms(p, e);
+    let norm: f64 = p
+        .coefficients()
+        .iter()
+        .map(|c| {
+            crate::transform::rational_to_f64(c)
+                .abs()
+                .max(f64::MIN_POSITIVE)
+        })
+        .sum();
+    let denominators: f64 = p
+        .coefficients()
+        .iter()
+        .map(|c| c.denom().bits().saturating_sub(1) as f64)
+        .sum();
+    let bits = f64::from(e) * (norm.log2().max(1.0) + denominators) + 64.0;
+    let rational = if denominators > 0.0 { 150.0 } else { 1.0 };
+    let words = bits / 128.0;
+    (
+        rational * (terms / 2.0).powi(2) * words * words,
+        terms,
+        bits,
+    )
+}
+
 fn estimated_power_terms(p: &Poly, e: u32) -> f64 {
     let degrees = p.degrees();
     let box_bound: f64 = degrees
