@@ -32,16 +32,17 @@ impl SearchRange<'_> {
     }
 }
 
-/// Steps `x = 0, step, 2 step, ...` until the region has been entered and left.
+/// Steps `x = 0, step, 2 step, ...` until the region has been entered and left; past
+/// `1000 step` the step grows with `x` (a tenth of a percent of it), so that a search to a far
+/// limit takes thousands of steps, not millions.
 pub fn bracket_by_scan<E: From<Error>>(
     step: f64,
     range: SearchRange,
     mut inside: impl FnMut(f64) -> Result<bool, E>,
 ) -> Result<Bracket, E> {
     let mut last_inside: Option<f64> = None;
-    let mut k = 0u64;
+    let mut x = 0.0;
     loop {
-        let x = k as f64 * step;
         if x > range.limit {
             return Err(range.exhausted().into());
         }
@@ -50,7 +51,7 @@ pub fn bracket_by_scan<E: From<Error>>(
             (false, Some(lo)) => return Ok(Bracket { lo, hi: x }),
             (false, None) => {}
         }
-        k += 1;
+        x += step.max(1e-3 * x);
     }
 }
 

@@ -34,7 +34,8 @@ pub enum Method {
     /// The algebraic criterion: the smallest `p1` where `Delta_(n-1) = 0` with Liu's other
     /// conditions, on the compiled minors; omega from `a_n Delta_(n-3) / Delta_(n-2)`.
     Hurwitz,
-    /// Eigenvalues on a scan of `p1` with step 1, then bisection to 1e-12 relative.
+    /// Eigenvalues on a scan of `p1` with step 1 (growing as 0.1 % of p1 beyond 1000), then
+    /// bisection to 1e-12 relative.
     Eigen,
     /// Eigenvalues, bracketing by doubling, Brent's method on the largest real part.
     EigenBrent,
@@ -185,7 +186,17 @@ impl FlutterSolver {
                     Method::Bialternate => bialternate(&family, RANGE),
                     _ => eigen_brent(&family, RANGE),
                 }
-                .map_err(|e| no_flutter(e, p2, r_t))?
+                .map_err(|e| match e {
+                    hopf_eval::Error::NoBoundary { .. } => Error::NoFlutter(format!(
+                        "at p2 = {}, R_T = {}: the {} scan found no stability boundary for p1 up to \
+                         {MAX_P1:e}; it resolves stable windows down to about 9 % relative width \
+                         (method hurwitz finds every one)",
+                        format_number(p2),
+                        format_number(r_t),
+                        method.name()
+                    )),
+                    other => no_flutter(other, p2, r_t),
+                })?
             }
         };
         Ok(FlutterPoint {

@@ -118,3 +118,70 @@ fn two_modes_refuse_r_t_at_the_bound() {
         "{e}"
     );
 }
+
+mod agreement {
+    use std::sync::{Mutex, OnceLock};
+
+    use hopf_panel::{FlutterSolver, Method};
+    use proptest::prelude::*;
+
+    const METHODS: [Method; 4] = [
+        Method::Hurwitz,
+        Method::Eigen,
+        Method::EigenBrent,
+        Method::Bialternate,
+    ];
+
+    /// One prepared solver per (modes, method), shared by the cases (derivation is the slow
+    /// part).
+    fn solvers() -> &'static Mutex<Vec<(usize, Method, FlutterSolver)>> {
+        static SOLVERS: OnceLock<Mutex<Vec<(usize, Method, FlutterSolver)>>> = OnceLock::new();
+        SOLVERS.get_or_init(|| {
+            let mut all = Vec::new();
+            for modes in 2..=4 {
+                for method in METHODS {
+                    all.push((modes, method, FlutterSolver::new(method, modes).unwrap()));
+                }
+            }
+            Mutex::new(all)
+        })
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(40))]
+
+        /// Over random (N, p2, R_T) where the criterion accepts the point: every method gives
+        /// Hurwitz's p1_cr to 1e-8 relative, or says plainly that it found none.
+        #[test]
+        fn every_method_agrees_with_hurwitz_or_says_it_cannot(
+            modes in 2usize..=4,
+            p2 in 1e-3f64..3.0,
+            r_t in -10.0f64..40.0,
+        ) {
+            let mut solvers = solvers().lock().unwrap();
+            let mut solve = |method: Method| {
+                let (_, _, s) = solvers
+                    .iter_mut()
+                    .find(|(n, m, _)| *n == modes && *m == method)
+                    .unwrap();
+                s.solve(p2, r_t)
+            };
+            let Ok(reference) = solve(Method::Hurwitz) else {
+                return Ok(());
+            };
+            for method in &METHODS[1..] {
+                match solve(*method) {
+                    Ok(point) => prop_assert!(
+                        (point.p1_cr / reference.p1_cr - 1.0).abs() < 1e-8,
+                        "N = {modes}, p2 = {p2}, R_T = {r_t}: {} gives {} against {}",
+                        method.name(), point.p1_cr, reference.p1_cr
+                    ),
+                    Err(e) => prop_assert!(
+                        e.to_string().contains("no flutter point"),
+                        "{}: {e}", method.name()
+                    ),
+                }
+            }
+        }
+    }
+}
