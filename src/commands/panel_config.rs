@@ -8,6 +8,7 @@ use hopf_panel::Error;
 
 use crate::commands::inputs::read_input_file;
 use crate::failure::Failure;
+use crate::range::shown;
 
 /// A configuration file, read and parsed (its values not yet checked).
 pub struct LoadedConfig {
@@ -53,11 +54,39 @@ fn failure(path: &Path, text: &str, e: Error) -> Failure {
         None => path.display().to_string(),
     };
     match e {
-        Error::Config { line, message } => Failure::Input(format!("{}: {message}", at(line))),
-        Error::OutOfRange { ref name, .. } => {
-            Failure::Input(format!("{}: {e}", at(line_of_key(text, name))))
+        Error::Config { line, message } => {
+            Failure::Input(format!("{}: {}", at(line), shorten_words(&message)))
+        }
+        Error::OutOfRange {
+            ref name,
+            ref allowed,
+            ..
+        } => {
+            let line = line_of_key(text, name);
+            let typed = line
+                .and_then(|l| typed_value(text, l))
+                .unwrap_or_else(|| e.to_string());
+            Failure::Input(format!(
+                "{}: {name} = {} is not allowed: it must be {allowed}",
+                at(line),
+                shown(&typed)
+            ))
         }
         Error::CriterionDoesNotApply(m) => Failure::Input(format!("{}: {m}", at(None))),
         other => Failure::NoResult(format!("{}: {other}", at(None))),
     }
+}
+
+/// The value on line `line` (1-based) of `text` as typed: after `=`, before a `#` comment.
+fn typed_value(text: &str, line: usize) -> Option<String> {
+    let l = text.lines().nth(line - 1)?;
+    let (_, value) = l.split_once('=')?;
+    let value = value.split('#').next().unwrap_or(value).trim();
+    (!value.is_empty()).then(|| value.to_string())
+}
+
+/// `message` with every word longer than 80 characters cut (a huge value in the file must not
+/// become a huge line on stderr).
+fn shorten_words(message: &str) -> String {
+    message.split(' ').map(shown).collect::<Vec<_>>().join(" ")
 }

@@ -481,3 +481,44 @@ fn large_powers_are_computed_or_refused_with_an_estimate() {
         );
     }
 }
+
+/// The paper's configuration with `key = value` on the key's line.
+fn paper_config_with(name: &str, key: &str, value: &str) -> PathBuf {
+    let text = std::fs::read_to_string("examples/paper.toml").unwrap();
+    let changed: Vec<String> = text
+        .lines()
+        .map(|l| {
+            if l.trim_start().starts_with(&format!("{key} =")) {
+                format!("{key} = {value}")
+            } else {
+                l.to_string()
+            }
+        })
+        .collect();
+    scratch_file(name, &changed.join("\n"))
+}
+
+#[test]
+fn configuration_messages_echo_values_as_typed_and_blame_the_right_key() {
+    let config = |name: &str, key: &str, value: &str| {
+        let file = paper_config_with(name, key, value);
+        hopf(&["flutter", "--config", file.to_str().unwrap()])
+    };
+    assert_input_error(
+        &config("tiny-mach.toml", "mach", "1.5e-999999"),
+        "flow.mach = 1.5e-999999 is not allowed",
+    );
+    // A derived value out of range is blamed on the key that causes it.
+    assert_input_error(
+        &config("thin.toml", "thickness", "1e-308"),
+        "geometry.thickness = 1e-308 is not allowed",
+    );
+    // A 10 MB value is not echoed whole.
+    let run = config(
+        "huge.toml",
+        "mach",
+        &format!("\"{}\"", "x".repeat(10_000_000)),
+    );
+    assert_eq!(run.code, 2);
+    assert!(run.stderr.len() < 400, "{} bytes", run.stderr.len());
+}

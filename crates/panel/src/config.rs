@@ -196,6 +196,24 @@ impl PanelConfig {
     }
 
     fn panel(&self) -> Result<Panel> {
+        let panel = self.panel_values()?;
+        // The derived scales must be usable numbers; an extreme thickness is what breaks them.
+        let d = panel.bending_stiffness();
+        let scale = panel.time_scale();
+        if !(d.is_finite() && d > 0.0 && scale.is_finite() && scale > 0.0) {
+            return Err(Error::OutOfRange {
+                name: "geometry.thickness".into(),
+                value: panel.thickness,
+                allowed: format!(
+                    "large enough that the bending stiffness E h^3 / (12 (1 - nu^2)) and the time scale \
+                     are finite and positive (here D = {d:e} N m)"
+                ),
+            });
+        }
+        Ok(panel)
+    }
+
+    fn panel_values(&self) -> Result<Panel> {
         let m = &self.material;
         let g = &self.geometry;
         let length = positive("geometry.length", g.length, "metres")?;
