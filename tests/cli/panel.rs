@@ -9,7 +9,7 @@ fn paper() -> String {
 }
 
 /// `hopf sweep` of `param` from `from` to `to` in `steps` steps into `dir`, with `extra` flags.
-fn sweep(
+pub fn sweep(
     config: &str,
     param: &str,
     range: (&str, &str, &str),

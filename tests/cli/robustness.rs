@@ -225,25 +225,15 @@ fn names_that_sympy_cannot_read_back_are_refused() {
     }
 }
 
+/// A 7-step sweep of the paper's panel in `thermal.delta_t` into `out`.
 fn sweep(out: &Path, extra: &[&str]) -> crate::common::Run {
-    let mut args = vec![
-        "sweep",
-        "--config",
+    crate::panel::sweep(
         "examples/paper.toml",
-        "--param",
         "thermal.delta_t",
-        "--from",
-        "0",
-        "--to",
-        "0.3",
-        "--steps",
-        "7",
-        "--out",
-    ];
-    let out = out.to_str().unwrap().to_string();
-    args.push(&out);
-    args.extend_from_slice(extra);
-    hopf(&args)
+        ("0", "0.3", "7"),
+        out,
+        extra,
+    )
 }
 
 #[test]
@@ -360,23 +350,13 @@ fn damaged_or_mismatched_shards_are_not_merged() {
     assert_input_error(&merge(&out), "is missing");
     // A shard of another sweep (other --to).
     let out = fresh("other");
-    let other = hopf(&[
-        "sweep",
-        "--config",
+    let other = crate::panel::sweep(
         "examples/paper.toml",
-        "--param",
         "thermal.delta_t",
-        "--from",
-        "0",
-        "--to",
-        "0.4",
-        "--steps",
-        "7",
-        "--shard",
-        "2/3",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+        ("0", "0.4", "7"),
+        &out,
+        &["--shard", "2/3"],
+    );
     assert_eq!(other.code, 0);
     assert_input_error(&merge(&out), "its --to differs");
     // A shard without its record.
