@@ -199,14 +199,28 @@ impl PanelConfig {
         let panel = self.panel_values()?;
         // The derived scales must be usable numbers; an extreme thickness is what breaks them.
         let d = panel.bending_stiffness();
-        let scale = panel.time_scale();
-        if !(d.is_finite() && d > 0.0 && scale.is_finite() && scale > 0.0) {
+        if !(d.is_finite() && d > 0.0) {
             return Err(Error::OutOfRange {
                 name: "geometry.thickness".into(),
                 value: panel.thickness,
                 allowed: format!(
-                    "large enough that the bending stiffness E h^3 / (12 (1 - nu^2)) and the time scale \
-                     are finite and positive (here D = {d:e} N m)"
+                    "large enough that the bending stiffness E h^3 / (12 (1 - nu^2)) is a positive \
+                     number (here D = {d:e} N m)"
+                ),
+            });
+        }
+        let scale = panel.time_scale();
+        if !(scale.is_finite() && scale > 0.0) {
+            let (name, value) = if panel.length.powi(4).is_finite() {
+                ("material.density", panel.density)
+            } else {
+                ("geometry.length", panel.length)
+            };
+            return Err(Error::OutOfRange {
+                name: name.into(),
+                value,
+                allowed: format!(
+                    "such that the time scale sqrt(rho h L^4 / D) is a positive number (here {scale:e} s)"
                 ),
             });
         }

@@ -128,8 +128,27 @@ fn unknown_keys_and_wrong_types_name_the_key_and_line() {
 
 /// The documented range of each numeric key, checked here independently of the code under test
 /// (`None`: the key cannot be set on the paper's file without a conflict).
+/// Whether the derived scales of the paper's panel with `key = v` are usable numbers: the
+/// bending stiffness `D = E h^3 / (12 (1 - nu^2))` and the time scale `sqrt(rho h L^4 / D)`,
+/// computed here from the example's values (E = 78.55 GPa, nu = 0.3, rho = 2710, L = 0.5 m,
+/// h = 2 mm).
+fn scales_usable(key: &str, v: f64) -> bool {
+    let (mut e, mut nu, mut rho, mut l, mut h) = (78.55e9, 0.3, 2710.0, 0.5, 0.002);
+    match key {
+        "material.youngs_modulus" => e = v,
+        "material.poisson_ratio" => nu = v,
+        "material.density" => rho = v,
+        "geometry.length" => l = v,
+        "geometry.thickness" => h = v,
+        _ => return true,
+    }
+    let d = e * h * h * h / (12.0 * (1.0 - nu * nu));
+    let t = (rho * h * l * l * l * l / d).sqrt();
+    d.is_finite() && d > 0.0 && t.is_finite() && t > 0.0
+}
+
 fn allowed(key: &str, v: f64) -> Option<bool> {
-    let finite = v.is_finite();
+    let finite = v.is_finite() && scales_usable(key, v);
     Some(match key {
         "material.poisson_ratio" => finite && v > -1.0 && v < 0.5,
         // Thin plates only: thickness at most a tenth of the length (0.5 m and 2 mm here).
