@@ -9,6 +9,7 @@ mod output;
 mod plot;
 mod progress;
 mod range;
+mod threads;
 
 use std::process::ExitCode;
 
@@ -32,7 +33,7 @@ fn run(command: Command) -> Outcome {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     files::remove_temporaries_on_signal();
-    let result = output::configure_threads().and_then(|note| {
+    let result = threads::configure_threads().and_then(|note| {
         if let Some(note) = note {
             output::write_stderr(&note);
         }

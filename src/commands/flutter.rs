@@ -7,7 +7,7 @@ use hopf_eval::format_number;
 use hopf_panel::config::{Analysis, ResolvedPanel};
 use hopf_panel::grid::sweep;
 use hopf_panel::si_flutter::{PanelFlutter, PanelSolver};
-use hopf_panel::{criterion_r_t_bound, FlutterPoint, FlutterSolver, Method};
+use hopf_panel::{criterion_r_t_limit, FlutterPoint, FlutterSolver, Method};
 use serde_json::json;
 
 use crate::cli::{FlutterArgs, MethodArg, PointFormat};
@@ -32,9 +32,7 @@ pub fn method(m: MethodArg) -> Method {
 /// bound where the criterion stops applying.
 fn validate(modes: usize, p2: (&str, &[f64]), r_t: (&str, &[f64])) -> Result<(), Failure> {
     validate_values(p2, r_t)?;
-    if let Some(bound) = criterion_r_t_bound(modes) {
-        // Within 1e-9 of the bound, a3 = p2 (17 pi^4 - 5 pi^2 R_T) rounds to 0 in f64.
-        let bound = bound * (1.0 - 1e-9);
+    if let Some(bound) = criterion_r_t_limit(modes) {
         if let Some(k) = r_t.1.iter().position(|&x| x >= bound) {
             return Err(Failure::input(format!(
                 "{} is not allowed with 2 modes: R_T must be below 17 pi^2/5 (1 - 1e-9) = {bound:.10}, where \

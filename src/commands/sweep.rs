@@ -418,12 +418,15 @@ fn merge(dir: &Path) -> Outcome {
         )));
     }
     shards.sort_by_key(|s| s.0.index);
-    let first = read_provenance(dir, shards[0].0)?;
+    let records = shards
+        .iter()
+        .map(|(shard, _)| read_provenance(dir, *shard))
+        .collect::<Result<Vec<_>, _>>()?;
+    let first = &records[0];
     let mut header = String::new();
     let mut rows = Vec::new();
-    for (shard, path) in &shards {
-        let provenance = read_provenance(dir, *shard)?;
-        if let Some(what) = first.difference(&provenance) {
+    for ((shard, path), provenance) in shards.iter().zip(&records) {
+        if let Some(what) = first.difference(provenance) {
             return Err(Failure::input(format!(
                 "{}: shard {} of {count} came from another command than shard 1: its {what} differs; \
                  merge the shards of one sweep only",

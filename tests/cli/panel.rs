@@ -8,7 +8,28 @@ fn paper() -> String {
     std::fs::read_to_string("examples/paper.toml").unwrap()
 }
 
-/// `hopf sweep` of `param` from `from` to `to` in `steps` steps into `dir`, with `extra` flags.
+/// The arguments of `hopf sweep` of `param` from `from` to `to` in `steps` steps into `dir`,
+/// with `extra` flags.
+pub fn sweep_args(
+    config: &str,
+    param: &str,
+    (from, to, steps): (&str, &str, &str),
+    dir: &std::path::Path,
+    extra: &[&str],
+) -> Vec<String> {
+    let mut args: Vec<String> = [
+        "sweep", "--config", config, "--param", param, "--from", from, "--to", to, "--steps",
+        steps, "--out",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
+    args.push(dir.to_str().unwrap().to_string());
+    args.extend(extra.iter().map(|s| s.to_string()));
+    args
+}
+
+/// Runs [`sweep_args`].
 pub fn sweep(
     config: &str,
     param: &str,
@@ -16,23 +37,8 @@ pub fn sweep(
     dir: &std::path::Path,
     extra: &[&str],
 ) -> crate::common::Run {
-    let (from, to, steps) = range;
-    let mut args = vec![
-        "sweep",
-        "--config",
-        config,
-        "--param",
-        param,
-        "--from",
-        from,
-        "--to",
-        to,
-        "--steps",
-        steps,
-        "--out",
-        dir.to_str().unwrap(),
-    ];
-    args.extend_from_slice(extra);
+    let args = sweep_args(config, param, range, dir, extra);
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
     hopf(&args)
 }
 

@@ -257,21 +257,13 @@ fn output_files_are_all_or_nothing() {
 fn an_interrupted_sweep_leaves_no_temporary_file() {
     let out = scratch_dir("interrupted");
     let mut child = binary()
-        .args([
-            "sweep",
-            "--config",
+        .args(crate::panel::sweep_args(
             "examples/paper.toml",
-            "--param",
             "thermal.delta_t",
-            "--from",
-            "0",
-            "--to",
-            "0.3",
-            "--steps",
-            "1000000",
-            "--out",
-        ])
-        .arg(&out)
+            ("0", "0.3", "1000000"),
+            &out,
+            &[],
+        ))
         .stdout(Stdio::null())
         .stderr(Stdio::null())
         .spawn()
@@ -291,21 +283,13 @@ fn two_sweeps_into_one_directory_leave_one_consistent_set() {
     let out = scratch_dir("concurrent");
     let spawn = |param: &str, from: &str, to: &str| {
         binary()
-            .args([
-                "sweep",
-                "--config",
+            .args(crate::panel::sweep_args(
                 "examples/paper.toml",
-                "--param",
                 param,
-                "--from",
-                from,
-                "--to",
-                to,
-                "--steps",
-                "40",
-                "--out",
-            ])
-            .arg(&out)
+                (from, to, "40"),
+                &out,
+                &[],
+            ))
             .stdout(Stdio::null())
             .spawn()
             .unwrap()

@@ -62,6 +62,7 @@ impl Homogeneity {
         let target = vars
             .index_of(&self.eliminated)
             .ok_or_else(|| Error::UnweightedVariable(self.eliminated.clone()))?;
+        let weight = self.weight(&self.eliminated)?.max(1);
         let terms = p
             .terms()
             .map(|(c, e)| {
@@ -80,7 +81,6 @@ impl Homogeneity {
                 let rest = total
                     .checked_sub(used)
                     .ok_or(Error::NotHomogeneous { found: used, total })?;
-                let weight = self.weight(&self.eliminated)?.max(1);
                 if rest % weight != 0 {
                     return Err(Error::NotHomogeneous { found: used, total });
                 }

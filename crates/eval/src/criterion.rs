@@ -19,6 +19,8 @@ pub struct CompiledUnivariate {
     coefficients: Evaluator,
     even: bool,
     values: Vec<f64>,
+    /// `[0, others..]`, reused.
+    inputs: Vec<f64>,
 }
 
 impl CompiledUnivariate {
@@ -40,6 +42,7 @@ impl CompiledUnivariate {
             .collect();
         Ok(CompiledUnivariate {
             values: vec![0.0; outputs.len()],
+            inputs: Vec::with_capacity(inputs.len()),
             coefficients: Evaluator::new(&compile(&outputs, inputs, constants)?),
             even,
         })
@@ -48,9 +51,10 @@ impl CompiledUnivariate {
     /// The roots in `mu` in `(lo, hi)` where the sign changes, increasing, for the other
     /// inputs `others`.
     pub fn roots(&mut self, others: &[f64], lo: f64, hi: f64) -> Vec<f64> {
-        let mut inputs = vec![0.0];
-        inputs.extend_from_slice(others);
-        self.coefficients.evaluate(&inputs, &mut self.values);
+        self.inputs.clear();
+        self.inputs.push(0.0);
+        self.inputs.extend_from_slice(others);
+        self.coefficients.evaluate(&self.inputs, &mut self.values);
         if self.even {
             real_roots(&self.values, lo * lo, hi * hi, TOLERANCE)
                 .into_iter()
@@ -77,18 +81,22 @@ impl CompiledUnivariate {
 #[derive(Clone, Debug)]
 pub struct CriterionSolver {
     parameter: String,
-    n: usize,
-    /// The quantities Liu's conditions, `omega^2` and the parameter-free check read, compiled
-    /// in this order.
-    needed: Vec<Quantity>,
+    /// The quantities Liu's conditions and `omega^2` read, compiled in one tape.
     quantities: Evaluator,
     values: Vec<f64>,
+    /// Where in `values` Liu's positive quantities, and `omega^2`'s numerator factors and
+    /// denominator, stand.
+    positive_at: Vec<usize>,
+    numerator_at: Vec<usize>,
+    denominator_at: Option<usize>,
     zero: CompiledUnivariate,
     /// Necessary conditions that do not depend on `mu` (`a_1..a_n` and Liu's minors), with
     /// their own small tape.
     independent: Vec<Quantity>,
     independent_tape: Evaluator,
     independent_values: Vec<f64>,
+    /// `[mu, others..]`, reused by every evaluation.
+    inputs: Vec<f64>,
 }
 
 impl CriterionSolver {
@@ -117,6 +125,7 @@ impl CriterionSolver {
                 needed.push(*q);
             }
         }
+        let at = |q: &Quantity| needed.iter().position(|x| x == q).expect("listed");
         let outputs_of = |qs: &[Quantity]| -> Vec<Output> {
             qs.iter()
                 .map(|q| Output::poly(&q.label(), q.of(coefficients, minors).clone()))
@@ -126,10 +135,11 @@ impl CriterionSolver {
         let independent_outputs = outputs_of(&independent);
         Ok(CriterionSolver {
             parameter: parameter.to_string(),
-            n,
             values: vec![0.0; outputs.len()],
             quantities: Evaluator::new(&compile(&outputs, &inputs, constants)?),
-            needed,
+            positive_at: positive.iter().map(at).collect(),
+            numerator_at: numerator.iter().map(at).collect(),
+            denominator_at: denominator.as_ref().map(at),
             zero: CompiledUnivariate::new(
                 zero.of(coefficients, minors),
                 parameter,
@@ -139,32 +149,23 @@ impl CriterionSolver {
             independent_values: vec![0.0; independent.len()],
             independent_tape: Evaluator::new(&compile(&independent_outputs, &inputs, constants)?),
             independent,
+            inputs: Vec::with_capacity(inputs.len()),
         })
     }
 
-    /// The value of `q` (one of `needed`) from the last evaluation.
-    fn value(&self, q: Quantity) -> f64 {
-        let k = self
-            .needed
-            .iter()
-            .position(|&x| x == q)
-            .expect("only compiled quantities are read");
-        self.values[k]
-    }
-
-    fn evaluate(&mut self, mu: f64, others: &[f64]) {
-        let mut inputs = vec![mu];
-        inputs.extend_from_slice(others);
-        self.quantities.evaluate(&inputs, &mut self.values);
+    /// `[mu, others..]` in the reused buffer.
+    fn set_inputs(&mut self, mu: f64, others: &[f64]) {
+        self.inputs.clear();
+        self.inputs.push(mu);
+        self.inputs.extend_from_slice(others);
     }
 
     /// `Err(CriterionDoesNotApply)` if a necessary condition that does not depend on `mu`
     /// fails at `others`: then no `mu` gives a Hopf point.
     pub fn check_applies(&mut self, others: &[f64]) -> Result<()> {
-        let mut inputs = vec![0.0];
-        inputs.extend_from_slice(others);
+        self.set_inputs(0.0, others);
         self.independent_tape
-            .evaluate(&inputs, &mut self.independent_values);
+            .evaluate(&self.inputs, &mut self.independent_values);
         for (q, &value) in self.independent.iter().zip(&self.independent_values) {
             if value.is_nan() || value <= 0.0 {
                 return Err(Error::CriterionDoesNotApply {
@@ -177,20 +178,6 @@ impl CriterionSolver {
         Ok(())
     }
 
-    /// Whether Liu's positivity conditions hold at the last evaluation.
-    fn liu_positive(&self) -> bool {
-        let (_, positive) = liu_quantities(self.n).expect("n >= 2");
-        positive.into_iter().all(|q| self.value(q) > 0.0)
-    }
-
-    /// `omega` from the last evaluation.
-    fn omega(&self) -> f64 {
-        let (numerator, denominator) = omega_squared_quantities(self.n).expect("n >= 2");
-        let top: f64 = numerator.into_iter().map(|q| self.value(q)).product();
-        let bottom = denominator.map_or(1.0, |q| self.value(q));
-        (top / bottom).sqrt()
-    }
-
     /// Every Hopf point with `lo < mu <= hi`, increasing.
     pub fn hopf_points(&mut self, others: &[f64], lo: f64, hi: f64) -> Result<Vec<HopfPoint>> {
         self.check_applies(others)?;
@@ -201,12 +188,20 @@ impl CriterionSolver {
             .collect())
     }
 
-    /// The Hopf point at a root `mu` of `Delta_(n-1)`, if Liu's other conditions hold there.
+    /// The Hopf point at a root `mu` of `Delta_(n-1)`, if Liu's other conditions hold there;
+    /// `omega^2 = a_n Delta_(n-3) / Delta_(n-2)` from the same evaluation.
     fn hopf_point_at(&mut self, mu: f64, others: &[f64]) -> Option<HopfPoint> {
-        self.evaluate(mu, others);
-        self.liu_positive().then(|| HopfPoint {
+        self.set_inputs(mu, others);
+        self.quantities.evaluate(&self.inputs, &mut self.values);
+        let v = &self.values;
+        if !self.positive_at.iter().all(|&k| v[k] > 0.0) {
+            return None;
+        }
+        let top: f64 = self.numerator_at.iter().map(|&k| v[k]).product();
+        let bottom = self.denominator_at.map_or(1.0, |k| v[k]);
+        Some(HopfPoint {
             mu,
-            omega: self.omega(),
+            omega: (top / bottom).sqrt(),
         })
     }
 

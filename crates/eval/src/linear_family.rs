@@ -94,21 +94,19 @@ impl LinearFamily {
     /// The eigenvalues at `mu`; NaN where `A(mu)` has a non-finite entry (the eigenvalue
     /// iteration would not stop on it).
     pub fn eigenvalues(&self, mu: f64) -> Vec<Complex<f64>> {
-        let a = self.at(mu);
-        if !a.iter().all(|x| x.is_finite()) {
-            return vec![Complex::new(f64::NAN, f64::NAN); a.nrows()];
-        }
         match self {
-            LinearFamily::Four { a0, b } => (a0 + b * mu)
-                .complex_eigenvalues()
-                .iter()
-                .copied()
-                .collect(),
-            LinearFamily::Dynamic { a0, b } => (a0 + b * mu)
-                .complex_eigenvalues()
-                .iter()
-                .copied()
-                .collect(),
+            LinearFamily::Four { a0, b } => {
+                let a = a0 + b * mu;
+                eigenvalues_of_finite(a.iter(), 4, || {
+                    a.complex_eigenvalues().iter().copied().collect()
+                })
+            }
+            LinearFamily::Dynamic { a0, b } => {
+                let a = a0 + b * mu;
+                eigenvalues_of_finite(a.iter(), a.nrows(), || {
+                    a.complex_eigenvalues().iter().copied().collect()
+                })
+            }
         }
     }
 
@@ -134,6 +132,19 @@ impl LinearFamily {
             mu,
             omega: self.crossing_frequency(mu),
         }
+    }
+}
+
+/// `eigenvalues()` when every entry is finite, `n` NaNs otherwise.
+fn eigenvalues_of_finite<'a>(
+    mut entries: impl Iterator<Item = &'a f64>,
+    n: usize,
+    eigenvalues: impl FnOnce() -> Vec<Complex<f64>>,
+) -> Vec<Complex<f64>> {
+    if entries.all(|x| x.is_finite()) {
+        eigenvalues()
+    } else {
+        vec![Complex::new(f64::NAN, f64::NAN); n]
     }
 }
 

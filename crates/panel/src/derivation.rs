@@ -26,10 +26,18 @@ pub(crate) fn panel_homogeneity() -> Homogeneity {
 pub fn derive_panel(modes: usize, algorithm: Algorithm) -> Result<Derivation> {
     let started = Instant::now();
     let model = PanelModel::new(modes)?;
-    let jacobian = model.jacobian();
     let built = started.elapsed();
-    let mut d = derive(&jacobian, algorithm, Some(&panel_homogeneity()))?;
+    let mut d = derive_model(&model, algorithm)?;
     d.stages
         .insert(0, ("model: mode integrals and Jacobian".to_string(), built));
     Ok(d)
+}
+
+/// [`derive_panel`] for a model already built.
+pub(crate) fn derive_model(model: &PanelModel, algorithm: Algorithm) -> Result<Derivation> {
+    Ok(derive(
+        &model.jacobian(),
+        algorithm,
+        Some(&panel_homogeneity()),
+    )?)
 }

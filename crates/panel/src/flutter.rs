@@ -11,7 +11,7 @@ use hopf_eval::{
 };
 use hopf_poly::PolyMatrix;
 
-use crate::derivation::derive_panel;
+use crate::derivation::derive_model;
 use crate::error::{Error, Result};
 use crate::generated::panel_2mode;
 use crate::model::PanelModel;
@@ -76,6 +76,13 @@ pub fn criterion_r_t_bound(modes: usize) -> Option<f64> {
     (modes == 2).then(|| 17.0 * std::f64::consts::PI.powi(2) / 5.0)
 }
 
+/// The largest R_T accepted with `modes` modes: [`criterion_r_t_bound`] less a relative 1e-9,
+/// since closer to the bound `a3` rounds to 0 in floating point (at the last float below it the
+/// criterion would refuse a point the closed form still gives). `None`: no such bound.
+pub fn criterion_r_t_limit(modes: usize) -> Option<f64> {
+    criterion_r_t_bound(modes).map(|b| b * (1.0 - 1e-9))
+}
+
 /// The static boundary `det A = det K(p1) = 0`, compiled (it does not depend on p2).
 #[derive(Clone, Debug)]
 struct Divergence {
@@ -135,7 +142,7 @@ impl FlutterSolver {
             Method::ClosedForm if modes != 2 => return Err(Error::ClosedFormNeedsTwoModes(modes)),
             Method::ClosedForm => Route::ClosedForm,
             Method::Hurwitz => {
-                let d = derive_panel(modes, Algorithm::Modular)?;
+                let d = derive_model(&model, Algorithm::Modular)?;
                 Route::Hurwitz(Box::new(CriterionSolver::new(
                     &d.coefficients,
                     &d.minors,
@@ -163,7 +170,7 @@ impl FlutterSolver {
 
     /// The flutter point at `p2`, `R_T`.
     pub fn solve(&mut self, p2: f64, r_t: f64) -> Result<FlutterPoint> {
-        if let Some(bound) = criterion_r_t_bound(self.modes).filter(|&b| r_t >= b) {
+        if let Some(bound) = criterion_r_t_limit(self.modes).filter(|&b| r_t >= b) {
             return Err(Error::CriterionDoesNotApply(format!(
                 "R_T = {} is not below 17 pi^2/5 = {bound:.4}: there a3 = p2 (17 pi^4 - 5 pi^2 R_T) <= 0 \
                  for every p1, so the criterion does not apply to the 2-mode flat panel",

@@ -39,6 +39,8 @@ mod trig;
 pub use closed_form::TwoModeFlutter;
 pub use derivation::derive_panel;
 pub use error::{Error, Result};
-pub use flutter::{criterion_r_t_bound, FlutterPoint, FlutterSolver, Method, MAX_P1};
+pub use flutter::{
+    criterion_r_t_bound, criterion_r_t_limit, FlutterPoint, FlutterSolver, Method, MAX_P1,
+};
 pub use model::{PanelModel, PanelPoint, MAX_MODES, PANEL_PARAMETERS};
 pub use physical::{flutter_speed, Flow, Panel, PistonTheory};
