@@ -26,7 +26,7 @@ pub fn run(args: &DeriveArgs) -> Outcome {
     if args.algorithm == AlgorithmArg::Bareiss && args.modes > MAX_BAREISS_MODES {
         return Err(Failure::input(format!(
             "--algorithm bareiss with --modes {} is not allowed: the Bareiss oracle is offered up to \
-             {MAX_BAREISS_MODES} modes (15 s at 6 modes, growing about twentyfold a mode); the default \
+             {MAX_BAREISS_MODES} modes (12 s at 6 modes, growing about twentyfold a mode); the default \
              modular route gives the same polynomials",
             args.modes
         )));
