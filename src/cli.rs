@@ -50,6 +50,46 @@ pub enum Command {
     /// Characteristic polynomial and every Hurwitz minor of the N-mode panel Jacobian.
     #[command(after_help = "Example:\n  hopf derive --modes 3 --format json")]
     Derive(DeriveArgs),
+    #[command(
+        after_help = "Examples:\n  hopf model examples/models/brusselator.toml\n  hopf model examples/models/lorenz.toml --hopf r --from 1 --to 100 --format json\n  hopf model examples/models/brusselator.toml --hopf b --set a=1 --simulate\n  hopf model examples/models/selkov.toml --map a=0:0.14:400 --map b=0.05:1.2:400 --out out/selkov\n\nFILE is a TOML model (see examples/models/README.md) or an XPPAUT .ode file (the\nusual subset; its equilibrium comes from Newton's method started at `init`, so the exact\nanalysis and maps need a TOML model). Without --hopf or --map: the exact analysis\n(Jacobian at the equilibrium, characteristic polynomial, Hurwitz minors, Liu's conditions)."
+    )]
+    /// A user's ODE model: exact Hopf conditions at its equilibrium, Hopf points with alpha and
+    /// the first Lyapunov coefficient, or a two-parameter stability map.
+    Model(ModelArgs),
+}
+
+#[derive(Args, Debug)]
+pub struct ModelArgs {
+    /// The model file: TOML, or XPPAUT (.ode).
+    pub file: PathBuf,
+    /// Output format (text, latex or json; --hopf prints text or json).
+    #[arg(long, value_enum, default_value = "text")]
+    pub format: SymbolicFormat,
+    /// Find every Hopf point along this parameter.
+    #[arg(long, conflicts_with = "map")]
+    pub hopf: Option<String>,
+    /// A parameter value for --hopf and --map (overrides [values]); repeatable.
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
+    /// Lower end of the --hopf search (default -1e9).
+    #[arg(long, allow_hyphen_values = true, requires = "hopf")]
+    pub from: Option<f64>,
+    /// Upper end of the --hopf search (default 1e9).
+    #[arg(long, allow_hyphen_values = true, requires = "hopf")]
+    pub to: Option<f64>,
+    /// Also integrate just past each supercritical point and compare the limit cycle's amplitude
+    /// with the normal form's.
+    #[arg(long, requires = "hopf")]
+    pub simulate: bool,
+    /// A map axis NAME=LO:HI:N (N points, ends included); give it twice.
+    #[arg(long, value_name = "NAME=LO:HI:N", requires = "out")]
+    pub map: Vec<String>,
+    /// Directory for map.csv and map.svg.
+    #[arg(long, requires = "map")]
+    pub out: Option<PathBuf>,
+    /// Term budget per coefficient or minor of the exact analysis.
+    #[arg(long, default_value_t = 1_000_000, value_parser = clap::value_parser!(u64).range(1..))]
+    pub max_terms: u64,
 }
 
 /// Output formats of symbolic reports.
@@ -248,8 +288,11 @@ pub struct CodegenArgs {
     #[arg(long, value_enum)]
     pub lang: LanguageArg,
     /// Number of Galerkin modes N.
-    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u32).range(1..=8))]
+    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u32).range(1..=8), conflicts_with = "model")]
     pub modes: u32,
+    /// A model file (TOML) whose coefficients, minors and omega^2 to generate instead of the panel's.
+    #[arg(long)]
+    pub model: Option<PathBuf>,
     /// Which formulas.
     #[arg(long, value_enum, default_value = "all")]
     pub what: WhatArg,

@@ -5,6 +5,7 @@ mod cli;
 mod commands;
 mod failure;
 mod files;
+mod map_plot;
 mod output;
 mod plot;
 mod progress;
@@ -27,6 +28,7 @@ fn run(command: Command) -> Outcome {
         Command::Codegen(args) => commands::codegen::run(&args),
         Command::Converge(args) => commands::converge::run(&args),
         Command::Sweep(args) => commands::sweep::run(&args),
+        Command::Model(args) => commands::model::run(&args),
     }
 }
 

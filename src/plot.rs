@@ -54,15 +54,15 @@ pub struct Plot<'a> {
 
 /// How a legend entry is drawn.
 #[derive(Clone, Copy)]
-enum Swatch {
+pub enum Swatch {
     Line(RGBColor),
     Fill(RGBAColor),
 }
 
 /// Width of the SVG, of its plot panel and of the legend panel to its right (pixels).
-const WIDTH: u32 = 1120;
-const PLOT_WIDTH: u32 = 820;
-const HEIGHT: u32 = 540;
+pub const WIDTH: u32 = 1120;
+pub const PLOT_WIDTH: u32 = 820;
+pub const HEIGHT: u32 = 540;
 /// Characters per legend line before a label wraps.
 const LEGEND_CHARS: usize = 34;
 
@@ -191,7 +191,7 @@ pub fn line_plot_svg(plot: &Plot) -> Result<String, String> {
 }
 
 /// The legend entries, top to bottom, in the panel to the right of the plot.
-fn draw_legend<DB: DrawingBackend>(
+pub fn draw_legend<DB: DrawingBackend>(
     area: &DrawingArea<DB, plotters::coord::Shift>,
     entries: &[(String, Swatch)],
 ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {

@@ -60,7 +60,7 @@ const PYTHON_KEYWORDS: [&str; 35] = [
 const SYMPY_BUILTINS: [&str; 6] = ["E", "I", "S", "N", "O", "Q"];
 
 /// Refuses variable names that the JSON's SymPy strings could not carry back.
-fn check_names(file: &str, names: &[String]) -> Result<(), Failure> {
+pub(crate) fn check_names(file: &str, names: &[String]) -> Result<(), Failure> {
     for n in names {
         let why = if PYTHON_KEYWORDS.contains(&n.as_str()) {
             "it is a Python keyword"

@@ -39,8 +39,20 @@ pub fn render(
     }
 }
 
+/// The JSON report as a value, for callers that add keys.
+pub fn json_value(analysis: &HurwitzAnalysis, variables: &[String]) -> serde_json::Value {
+    serde_json::to_value(symbolic_json(analysis, variables)).expect("strings serialise")
+}
+
 fn json(analysis: &HurwitzAnalysis, variables: &[String]) -> String {
-    let doc = SymbolicJson {
+    let mut s = serde_json::to_string_pretty(&symbolic_json(analysis, variables))
+        .expect("strings serialise");
+    s.push('\n');
+    s
+}
+
+fn symbolic_json(analysis: &HurwitzAnalysis, variables: &[String]) -> SymbolicJson {
+    SymbolicJson {
         variables: variables.to_vec(),
         charpoly: analysis.coefficients.iter().map(Poly::to_sympy).collect(),
         hurwitz: analysis.minors.iter().map(Poly::to_sympy).collect(),
@@ -52,10 +64,7 @@ fn json(analysis: &HurwitzAnalysis, variables: &[String]) -> String {
                 .as_ref()
                 .map(|w| [w.numerator().to_sympy(), w.denominator().to_sympy()]),
         }),
-    };
-    let mut s = serde_json::to_string_pretty(&doc).expect("strings serialise");
-    s.push('\n');
-    s
+    }
 }
 
 /// `omega^2 = a4 * Delta_1 / Delta_2` in words for degree `n`.

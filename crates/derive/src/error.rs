@@ -6,6 +6,9 @@ pub enum Error {
     /// An error of the exact polynomial layer (parsing, arithmetic, a non-square matrix).
     #[error(transparent)]
     Poly(#[from] hopf_poly::Error),
+    /// A model file or its exact analysis is invalid.
+    #[error(transparent)]
+    Model(#[from] crate::model::ModelError),
     /// The matrix uses the name reserved for the characteristic polynomial's variable.
     #[error(
         "the matrix uses `{0}`, which is reserved for the characteristic polynomial's variable"

@@ -24,6 +24,7 @@ mod error;
 mod homogeneity;
 mod hopf;
 mod hurwitz;
+pub mod model;
 mod modular;
 mod reduce;
 mod solve;

@@ -6,6 +6,23 @@ pub enum Error {
     /// An error of the symbolic layer.
     #[error(transparent)]
     Derive(#[from] hopf_derive::Error),
+    /// The model's equilibrium does not exist at the point asked (a root's square is negative,
+    /// a denominator vanishes, Newton's method fails).
+    #[error("no equilibrium there: {0}")]
+    NoEquilibrium(String),
+    /// A denominator of the model vanishes or changes sign inside a map's range.
+    #[error("a denominator of the Jacobian at the equilibrium vanishes at ({x:e}, {y:e}) inside the map's range; choose a range where it keeps one sign")]
+    DenominatorVanishes {
+        /// The first parameter's value.
+        x: f64,
+        /// The second's.
+        y: f64,
+    },
+    /// The normal form predicts no limit cycle on the side simulated.
+    #[error(
+        "the normal form predicts no limit cycle there (l1 and alpha of the same sign or zero)"
+    )]
+    NoHopfCycle,
     /// An error of the exact polynomial layer.
     #[error(transparent)]
     Poly(#[from] hopf_poly::Error),

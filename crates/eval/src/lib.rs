@@ -19,6 +19,7 @@ mod error;
 pub mod fit;
 mod linear_family;
 mod lyapunov;
+pub mod model;
 pub mod roots;
 
 pub use criterion::{CompiledUnivariate, CriterionSolver};

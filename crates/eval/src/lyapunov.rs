@@ -1,14 +1,23 @@
-//! The first Lyapunov coefficient at a Hopf point of `x' = A x + C(x, x, x) / 6 + ...`
-//! (Kuznetsov's formula with vanishing quadratic terms) and the normal-form prediction of the
-//! limit-cycle amplitude.
+//! The first Lyapunov coefficient at a Hopf point of `x' = A x + B(x, x) / 2 + C(x, x, x) / 6 +
+//! ...` by Kuznetsov's formula, and the normal-form prediction of the limit-cycle amplitude.
+//!
+//! With `A q = i omega q`, `A^T p = -i omega p`, `<q, q> = 1`, `<p, q> = 1` (`<u, v> = conj(u)^T v`):
+//! `c1 = <p, C(q, q, conj q) + B(conj q, h20) - 2 B(q, A^-1 B(q, conj q))> / 2`,
+//! `h20 = (2 i omega I - A)^-1 B(q, q)`, the normal form is `z' = i omega z + c1 z |z|^2` and
+//! `l1 = Re(c1) / omega` (Kuznetsov, Elements of Applied Bifurcation Theory, 3rd ed., Eq. 3.20).
 
 use nalgebra::{Complex, DMatrix, DVector};
 
 use crate::error::{Error, Result};
 
-/// The symmetric trilinear form `C(x, y, z)` of a system's cubic terms: the third derivative of
-/// the right-hand side at the equilibrium, applied to three complex vectors.
+/// The symmetric multilinear forms of a system at its equilibrium: `B(x, y)`, the second
+/// derivative of the right-hand side, and `C(x, y, z)`, the third, applied to complex vectors.
 pub trait Trilinear {
+    /// `B(x, y)`; `None` where the system has no quadratic terms (the default).
+    fn bilinear(&self, _x: &[Complex<f64>], _y: &[Complex<f64>]) -> Option<Vec<Complex<f64>>> {
+        None
+    }
+
     /// `C(x, y, z)`.
     fn trilinear(
         &self,
@@ -27,10 +36,24 @@ pub struct HopfNormalForm {
     pub right: DVector<Complex<f64>>,
     /// Left eigenvector `p^*` (a row), `p^* A = i omega p^*`, normalised so that `p^* q = 1`.
     pub left: DVector<Complex<f64>>,
-    /// `c1 = <p, C(q, q, conj q)> / 2`.
+    /// `c1` of Kuznetsov's formula (the module's header).
     pub c1: Complex<f64>,
     /// `l1 = Re(c1) / omega`; negative means supercritical (a stable limit cycle).
     pub l1: f64,
+    /// The sum of the magnitudes of the real parts of `c1`'s terms: `l1` is zero to rounding
+    /// (a degenerate Hopf point) where `|Re c1|` is below about `1e-8` of it.
+    pub c1_scale: f64,
+}
+
+/// `m^-1 v` for a complex matrix, or `NoConvergence` where `m` is singular.
+fn solve(m: DMatrix<Complex<f64>>, v: Vec<Complex<f64>>) -> Result<Vec<Complex<f64>>> {
+    let x = m
+        .lu()
+        .solve(&DVector::from_vec(v))
+        .ok_or(Error::NoConvergence(
+            "a singular matrix in Kuznetsov's formula",
+        ))?;
+    Ok(x.iter().copied().collect())
 }
 
 /// A unit null vector of a square complex matrix (right singular vector of the smallest
@@ -48,8 +71,8 @@ fn null_vector(m: &DMatrix<Complex<f64>>) -> Result<DVector<Complex<f64>>> {
 }
 
 impl HopfNormalForm {
-    /// The normal form at a Hopf point of `x' = A x + cubic(x)`; the crossing pair is the one
-    /// whose real part is closest to zero.
+    /// The normal form at a Hopf point of `x' = A x + B(x, x) / 2 + C(x, x, x) / 6`; the
+    /// crossing pair is the one whose real part is closest to zero.
     pub fn at(a: &DMatrix<f64>, cubic: &impl Trilinear) -> Result<HopfNormalForm> {
         if !a.iter().all(|x| x.is_finite()) {
             return Err(Error::NoComplexPair);
@@ -76,16 +99,41 @@ impl HopfNormalForm {
         let left = left.map(|l| l / scale);
         let q: Vec<Complex<f64>> = right.iter().copied().collect();
         let q_conj: Vec<Complex<f64>> = q.iter().map(|z| z.conj()).collect();
-        let c = cubic.trilinear(&q, &q, &q_conj);
-        let g21: Complex<f64> = left.iter().zip(&c).map(|(l, x)| l * x).sum();
-        let c1 = g21 / 2.0;
+        let project =
+            |v: &[Complex<f64>]| -> Complex<f64> { left.iter().zip(v).map(|(l, x)| l * x).sum() };
+        let mut terms = vec![project(&cubic.trilinear(&q, &q, &q_conj))];
+        if let Some(b_q_qbar) = cubic.bilinear(&q, &q_conj) {
+            let complex_a = a.map(|x| Complex::new(x, 0.0));
+            let h11 = solve(complex_a.clone(), b_q_qbar)?;
+            let b_q_h11 = cubic.bilinear(&q, &h11).ok_or(Error::NoComplexPair)?;
+            terms.push(-2.0 * project(&b_q_h11));
+            let b_q_q = cubic.bilinear(&q, &q).ok_or(Error::NoComplexPair)?;
+            let two_i_omega = DMatrix::from_fn(n, n, |r, c| {
+                let diagonal = if r == c {
+                    Complex::new(0.0, 2.0 * omega)
+                } else {
+                    Complex::new(0.0, 0.0)
+                };
+                diagonal - complex_a[(r, c)]
+            });
+            let h20 = solve(two_i_omega, b_q_q)?;
+            let b_qbar_h20 = cubic.bilinear(&q_conj, &h20).ok_or(Error::NoComplexPair)?;
+            terms.push(project(&b_qbar_h20));
+        }
+        let c1: Complex<f64> = terms.iter().sum::<Complex<f64>>() / 2.0;
         Ok(HopfNormalForm {
             omega,
             right,
             left,
             c1,
             l1: c1.re / omega,
+            c1_scale: terms.iter().map(|t| t.re.abs()).sum::<f64>() / 2.0,
         })
+    }
+
+    /// Whether `l1` vanishes to rounding (its terms cancel to within `1e-8` of their size).
+    pub fn is_degenerate(&self) -> bool {
+        self.c1.re.abs() <= 1e-8 * self.c1_scale || !self.l1.is_finite()
     }
 
     /// Predicted amplitude of state component `k` on the limit cycle at `mu` past the Hopf point

@@ -254,7 +254,7 @@ pub(crate) trait Algebra: Sized {
     /// The value if it is a constant.
     fn as_constant(&self) -> Option<BigRational>;
     /// `self + rhs`.
-    fn plus(self, rhs: Self) -> Self;
+    fn plus(self, rhs: Self) -> Result<Self>;
     /// `-self`.
     fn negated(self) -> Self;
     /// `self * rhs`.
@@ -264,8 +264,8 @@ pub(crate) trait Algebra: Sized {
     /// `self ^ e`.
     fn power(self, e: u32) -> Result<Self>;
     /// The sum of `items` (all over one variable map), `first` first.
-    fn sum(first: Self, rest: Vec<Self>) -> Self {
-        rest.into_iter().fold(first, Self::plus)
+    fn sum(first: Self, rest: Vec<Self>) -> Result<Self> {
+        rest.into_iter().try_fold(first, Self::plus)
     }
 }
 
@@ -281,16 +281,16 @@ impl Algebra for Poly {
     }
     /// One sort of all the terms: linear-logarithmic in their number, where adding them one by
     /// one would copy the growing sum each time.
-    fn sum(first: Poly, rest: Vec<Poly>) -> Poly {
+    fn sum(first: Poly, rest: Vec<Poly>) -> Result<Poly> {
         if rest.iter().any(|p| !p.vars().same_as(first.vars())) {
-            return rest.into_iter().fold(first, |a, b| &a + &b);
+            return Ok(rest.into_iter().fold(first, |a, b| &a + &b));
         }
         let vars = first.vars().clone();
         let terms = std::iter::once(&first)
             .chain(&rest)
             .flat_map(|p| p.terms().map(|(c, e)| (c.clone(), e.to_vec())))
             .collect();
-        Poly::from_terms(&vars, terms)
+        Ok(Poly::from_terms(&vars, terms))
     }
     fn var_map(&self) -> &VarMap {
         self.vars()
@@ -298,8 +298,8 @@ impl Algebra for Poly {
     fn as_constant(&self) -> Option<BigRational> {
         self.constant_value()
     }
-    fn plus(self, rhs: Poly) -> Poly {
-        &self + &rhs
+    fn plus(self, rhs: Poly) -> Result<Poly> {
+        Ok(&self + &rhs)
     }
     fn negated(self) -> Poly {
         -self
@@ -327,6 +327,8 @@ struct Parser {
     pos: usize,
     vars: VarMap,
     depth: usize,
+    /// Whether names outside the starting map are refused (a closed vocabulary).
+    closed: bool,
 }
 
 impl Parser {
@@ -378,7 +380,7 @@ impl Parser {
                     self.advance();
                     rest.push(self.term::<T>()?.negated());
                 }
-                _ => return Ok(T::sum(first, rest)),
+                _ => return T::sum(first, rest).map_err(|e| self.locate(e)),
             }
         }
     }
@@ -457,6 +459,26 @@ impl Parser {
             }
             Token::Ident(name) => {
                 self.advance();
+                if self.peek().token == Token::LParen {
+                    return Err(error_at(
+                        t.line,
+                        t.column,
+                        format!(
+                            "`{name}(` is a function call; only polynomials and rational functions \
+                             are allowed (+ - * / and integer powers; write `{name}*(...)` for a product)"
+                        ),
+                    ));
+                }
+                if self.closed && self.vars.index_of(&name).is_none() {
+                    return Err(error_at(
+                        t.line,
+                        t.column,
+                        format!(
+                            "unknown name `{name}`; the known names are {}",
+                            known_names(&self.vars)
+                        ),
+                    ));
+                }
                 let p = T::variable(&self.vars, &name);
                 self.vars = p.var_map().clone();
                 Ok(p)
@@ -533,10 +555,21 @@ impl Poly {
     /// Like `parse_in`, with positions in errors counted from `line`, `column` (for text cut out
     /// of a larger file).
     pub fn parse_at(text: &str, vars: &VarMap, line: usize, column: usize) -> Result<Poly> {
-        let (p, vars): (Poly, VarMap) = parse_algebra(text, vars, line, column)?;
+        let (p, vars): (Poly, VarMap) = parse_algebra(text, vars, (line, column), false)?;
         Ok(p.with_vars(&vars)
             .expect("the parser's map holds every name read"))
     }
+}
+
+/// The names of `vars` for a message, at most twelve.
+fn known_names(vars: &VarMap) -> String {
+    let names = vars.names();
+    if names.is_empty() {
+        return "none".into();
+    }
+    let shown: Vec<&str> = names.iter().take(12).map(String::as_str).collect();
+    let more = if names.len() > 12 { ", ..." } else { "" };
+    format!("{}{more}", shown.join(", "))
 }
 
 /// `vars` followed by the identifiers of `tokens` it lacks, in order of first appearance.
@@ -563,18 +596,23 @@ fn with_names_of(vars: &VarMap, tokens: &[Spanned]) -> VarMap {
 pub(crate) fn parse_algebra<T: Algebra>(
     text: &str,
     vars: &VarMap,
-    line: usize,
-    column: usize,
+    (line, column): (usize, usize),
+    closed: bool,
 ) -> Result<(T, VarMap)> {
     {
         let tokens = Lexer::new(text, line, column).tokens()?;
         // Every name is in the map before parsing, so no partial result is ever re-mapped.
-        let vars = with_names_of(vars, &tokens);
+        let vars = if closed {
+            vars.clone()
+        } else {
+            with_names_of(vars, &tokens)
+        };
         let mut parser = Parser {
             tokens,
             pos: 0,
             vars,
             depth: 0,
+            closed,
         };
         if parser.peek().token == Token::End {
             return Err(parser.unexpected("an expression"));

@@ -4,7 +4,7 @@
 use std::fmt;
 
 use num_rational::BigRational;
-use num_traits::One;
+use num_traits::{One, Zero};
 
 use crate::error::{Error, Result};
 use crate::parse::{parse_algebra, Algebra};
@@ -44,8 +44,77 @@ impl RationalFunction {
 
     /// Reads text: `+ - * / ^`, parentheses, numbers, identifiers; any non-zero divisor.
     pub fn parse(text: &str) -> Result<RationalFunction> {
-        let (f, vars): (RationalFunction, VarMap) = parse_algebra(text, &VarMap::empty(), 1, 1)?;
+        let (f, vars): (RationalFunction, VarMap) =
+            parse_algebra(text, &VarMap::empty(), (1, 1), false)?;
         f.with_vars(&vars)
+    }
+
+    /// Reads text in a closed vocabulary: every name must be one of `vars` (otherwise a
+    /// `Parse` error at the name, listing the known ones); positions count from `line`,
+    /// `column`. The result is over `vars`.
+    ///
+    /// ```
+    /// use hopf_poly::{RationalFunction, VarMap};
+    /// let vars = VarMap::new(&["x", "a"]);
+    /// let f = RationalFunction::parse_over("a/(1 + x)", &vars, 1, 1).unwrap();
+    /// assert_eq!(f.to_string(), "(a) / (x + 1)");
+    /// assert!(RationalFunction::parse_over("a*q", &vars, 1, 1).is_err());
+    /// assert!(RationalFunction::parse_over("exp(x)", &vars, 1, 1).is_err());
+    /// ```
+    pub fn parse_over(
+        text: &str,
+        vars: &VarMap,
+        line: usize,
+        column: usize,
+    ) -> Result<RationalFunction> {
+        let (f, _): (RationalFunction, VarMap) = parse_algebra(text, vars, (line, column), true)?;
+        f.with_vars(vars)
+    }
+
+    /// The polynomial this function is, if its denominator is a constant.
+    pub fn as_polynomial(&self) -> Option<Poly> {
+        let c = self.denominator.constant_value()?;
+        Some(self.numerator.scale(&c.recip()))
+    }
+
+    /// The partial derivative by the variable called `name` (zero if absent):
+    /// `(n' d - n d') / d^2`, with `d^2` kept as `d` where `d` is constant.
+    pub fn derivative_by(&self, name: &str) -> Result<RationalFunction> {
+        let (n, d) = (&self.numerator, &self.denominator);
+        if d.is_constant() {
+            return RationalFunction::new(n.derivative_by(name), d.clone());
+        }
+        let top =
+            &n.derivative_by(name).checked_mul(d)? - &n.checked_mul(&d.derivative_by(name))?;
+        RationalFunction::new(top, d.checked_mul(d)?)
+    }
+
+    /// The same function with every `candidate` factor that divides both numerator and
+    /// denominator cancelled (as often as it divides), the rational content cancelled, and the
+    /// denominator made primitive with a positive leading coefficient. Without a multivariate
+    /// gcd this is what keeps quotients small: the candidates are the factors the caller knows
+    /// (the divisors written in the input, the variables).
+    pub fn cancel(&self, candidates: &[Poly]) -> Result<RationalFunction> {
+        let mut n = self.numerator.clone();
+        let mut d = self.denominator.clone();
+        if n.is_zero() {
+            return Ok(RationalFunction::from_poly(n.zero()));
+        }
+        for c in candidates.iter().filter(|c| !c.is_constant()) {
+            let c = c.with_vars(d.vars())?;
+            while let (Ok(qn), Ok(qd)) = (n.div_exact(&c), d.div_exact(&c)) {
+                n = qn;
+                d = qd;
+            }
+        }
+        let content = d.content();
+        let lead = d.coefficient(0).clone();
+        let unit = if lead < BigRational::zero() {
+            -content
+        } else {
+            content
+        };
+        RationalFunction::new(n.div_scalar(&unit)?, d.div_scalar(&unit)?)
     }
 
     /// The numerator.
@@ -181,8 +250,8 @@ impl Algebra for RationalFunction {
         let d = self.denominator.constant_value()?;
         Some(n / d)
     }
-    fn plus(self, rhs: RationalFunction) -> RationalFunction {
-        self.add(&rhs).expect("sum of valid fractions")
+    fn plus(self, rhs: RationalFunction) -> Result<RationalFunction> {
+        self.add(&rhs)
     }
     fn negated(self) -> RationalFunction {
         self.neg()

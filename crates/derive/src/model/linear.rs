@@ -1,0 +1,246 @@
+//! The exact side of a model at its equilibrium: the equilibrium check modulo the `[roots]`
+//! relations, the Jacobian there with its denominators cleared, and its Hurwitz analysis.
+
+use hopf_poly::{Poly, PolyMatrix, RationalFunction};
+
+use super::error::ModelError;
+use super::{algebra_error, Model};
+use crate::derivation::{derive_within, Algorithm};
+use crate::hopf::hopf_conditions;
+use crate::reduce::{reduce, SquareRule};
+use crate::HurwitzAnalysis;
+
+/// The Jacobian at the equilibrium, over the parameters and root symbols.
+#[derive(Clone, Debug)]
+pub struct Linearisation {
+    /// `J_ij = d f_i / d x_j` at the equilibrium, reduced modulo the root relations, with known
+    /// factors cancelled and denominators free of root symbols.
+    pub jacobian: Vec<Vec<RationalFunction>>,
+    /// The product `D` of the distinct non-constant denominators of `J` (1 if none); each is
+    /// primitive with a positive leading coefficient.
+    pub denominator: Poly,
+    /// The distinct factors whose product is `denominator`.
+    pub denominator_factors: Vec<Poly>,
+    /// `D J`, a polynomial matrix: its eigenvalues are `D` times those of `J`.
+    pub cleared: PolyMatrix,
+}
+
+/// Everything `hopf model` prints: the linearisation and the Hurwitz analysis of `D J`.
+#[derive(Clone, Debug)]
+pub struct ModelAnalysis {
+    /// The Jacobian and its cleared form.
+    pub linearisation: Linearisation,
+    /// Coefficients, minors and Liu's conditions of `det(lambda I - D J)`, reduced modulo the
+    /// root relations. Where `D > 0` they have the signs of those of `J`:
+    /// `a_k(D J) = D^k a_k(J)`, `Delta_k(D J) = D^(k(k+1)/2) Delta_k(J)`.
+    pub hurwitz: HurwitzAnalysis,
+}
+
+/// The non-constant primitive factors of `p` that are easy to see: each variable of its
+/// monomial content, and what is left if it is not constant.
+fn visible_factors(p: &Poly, out: &mut Vec<Poly>) {
+    if p.is_zero() || p.is_constant() {
+        return;
+    }
+    let mut rest = p.primitive_part();
+    for v in 0..p.nvars() {
+        let lowest = (0..p.nterms())
+            .map(|i| p.exponents(i)[v])
+            .min()
+            .unwrap_or(0);
+        if lowest > 0 {
+            let x = p.var(v);
+            for _ in 0..lowest {
+                rest = rest.div_exact(&x).unwrap_or(rest);
+            }
+            push_new(out, x);
+        }
+    }
+    if !rest.is_constant() {
+        push_new(out, rest.primitive_part());
+    }
+}
+
+fn push_new(out: &mut Vec<Poly>, p: Poly) {
+    if !out.iter().any(|q| q == &p || q == &-&p) {
+        out.push(p);
+    }
+}
+
+/// `f` at the equilibrium `x = e`, reduced modulo the relations, its denominator freed of root
+/// symbols (multiplied by its conjugate), known factors cancelled.
+fn at_equilibrium(
+    model: &Model,
+    f: &RationalFunction,
+    place: &str,
+) -> Result<RationalFunction, ModelError> {
+    let equilibrium = model.exact_equilibrium()?;
+    let mut g = f.clone();
+    for (state, value) in model.states.iter().zip(equilibrium) {
+        g = g.substitute_by(state, value).map_err(|e| match e {
+            hopf_poly::Error::DivisionByZero => vanishing(place, f.denominator()),
+            other => algebra_error(place, other),
+        })?;
+        g = model.cancel(&g)?;
+    }
+    let rules = model.rules();
+    let (n, d) = rationalise(&g, &rules).map_err(|e| algebra_error(place, e))?;
+    if d.is_zero() {
+        return Err(vanishing(place, f.denominator()));
+    }
+    let g = RationalFunction::new(n, d).map_err(|e| algebra_error(place, e))?;
+    model.cancel(&g)
+}
+
+fn vanishing(place: &str, denominator: &Poly) -> ModelError {
+    ModelError::VanishingDenominator {
+        place: place.to_string(),
+        denominator: denominator.to_string(),
+    }
+}
+
+/// The numerator and denominator of `f` reduced modulo the relations, the denominator free of
+/// their symbols: each symbol's conjugate (`s -> -s`) multiplies both.
+fn rationalise(
+    f: &RationalFunction,
+    rules: &[SquareRule],
+) -> Result<(Poly, Poly), hopf_poly::Error> {
+    let lift = |e: crate::Error| match e {
+        crate::Error::Poly(p) => p,
+        other => hopf_poly::Error::TooLarge(other.to_string()),
+    };
+    let mut n = reduce(f.numerator(), rules).map_err(lift)?;
+    let mut d = reduce(f.denominator(), rules).map_err(lift)?;
+    for rule in rules {
+        if d.degree_in(&rule.variable) == 0 {
+            continue;
+        }
+        let conjugate = d.substitute_by(&rule.variable, &-d.var_named(&rule.variable))?;
+        n = reduce(&n.checked_mul(&conjugate)?, rules).map_err(lift)?;
+        d = reduce(&d.checked_mul(&conjugate)?, rules).map_err(lift)?;
+    }
+    Ok((n, d))
+}
+
+/// The factors the model knows: the visible factors of every denominator written in it, of
+/// each equation's denominator at the equilibrium, and every variable.
+pub(super) fn known_factors(model: &Model) -> Result<Vec<Poly>, ModelError> {
+    let mut out = Vec::new();
+    let vars = model.vars();
+    for v in 0..vars.len() {
+        push_new(&mut out, Poly::var_in(vars, v));
+    }
+    for f in &model.equations {
+        visible_factors(f.denominator(), &mut out);
+    }
+    if let super::Equilibrium::Exact(e) = &model.equilibrium {
+        for f in e {
+            visible_factors(f.denominator(), &mut out);
+            visible_factors(f.numerator(), &mut out);
+        }
+    }
+    Ok(out)
+}
+
+/// Checks that every right-hand side vanishes at the exact equilibrium modulo the relations,
+/// and that no denominator vanishes there.
+pub(super) fn check_equilibrium(model: &Model) -> Result<(), ModelError> {
+    for (state, f) in model.states.iter().zip(&model.equations) {
+        let place = format!("the equation for {state}");
+        let value = at_equilibrium(model, f, &place)?;
+        if !value.is_zero() {
+            return Err(ModelError::NotAnEquilibrium {
+                state: state.clone(),
+                remainder: value.to_string(),
+            });
+        }
+    }
+    Ok(())
+}
+
+impl Model {
+    /// The Jacobian at the exact equilibrium, cleared of denominators.
+    pub fn linearise(&self) -> Result<Linearisation, ModelError> {
+        let params = self.parameter_vars();
+        let mut jacobian = Vec::with_capacity(self.states.len());
+        for (i, f) in self.equations.iter().enumerate() {
+            let mut row = Vec::with_capacity(self.states.len());
+            for state in &self.states {
+                let place = format!("d({})/d{state}", self.states[i]);
+                let d = f
+                    .derivative_by(state)
+                    .map_err(|e| algebra_error(&place, e))?;
+                let entry = at_equilibrium(self, &d, &place)?;
+                row.push(shrink(&entry, &params).map_err(|e| algebra_error(&place, e))?);
+            }
+            jacobian.push(row);
+        }
+        let mut factors: Vec<Poly> = Vec::new();
+        let mut denominator = Poly::constant_in(&params, hopf_poly::rational(1));
+        for d in jacobian.iter().flatten().map(RationalFunction::denominator) {
+            if d.is_constant() || denominator.div_exact(d).is_ok() {
+                continue;
+            }
+            denominator = denominator
+                .checked_mul(d)
+                .map_err(|e| algebra_error("the common denominator", e))?;
+            factors.push(d.clone());
+        }
+        let rows = jacobian
+            .iter()
+            .map(|row| {
+                row.iter()
+                    .map(|e| {
+                        let scale = denominator
+                            .div_exact(e.denominator())
+                            .map_err(|err| algebra_error("the common denominator", err))?;
+                        e.numerator()
+                            .checked_mul(&scale)
+                            .map_err(|err| algebra_error("the cleared Jacobian", err))
+                    })
+                    .collect::<Result<Vec<_>, _>>()
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        let cleared =
+            PolyMatrix::from_rows(rows).map_err(|e| algebra_error("the cleared Jacobian", e))?;
+        Ok(Linearisation {
+            jacobian,
+            denominator,
+            denominator_factors: factors,
+            cleared,
+        })
+    }
+
+    /// The linearisation and the Hurwitz analysis of `D J` (coefficients and minors reduced
+    /// modulo the relations), within `max_terms` terms per quantity.
+    pub fn analyse(&self, max_terms: f64) -> Result<ModelAnalysis, crate::Error> {
+        let linearisation = self.linearise()?;
+        let derivation = derive_within(&linearisation.cleared, Algorithm::Auto, None, max_terms)?;
+        let rules = self.rules();
+        let reduce_all = |ps: &[Poly]| -> Result<Vec<Poly>, crate::Error> {
+            ps.iter().map(|p| reduce(p, &rules)).collect()
+        };
+        let coefficients = reduce_all(&derivation.coefficients)?;
+        let minors = reduce_all(&derivation.minors)?;
+        Ok(ModelAnalysis {
+            linearisation,
+            hurwitz: HurwitzAnalysis {
+                hopf: hopf_conditions(&coefficients, &minors),
+                route: derivation.route,
+                coefficients,
+                minors,
+            },
+        })
+    }
+}
+
+/// `f` (free of states) over the parameter map.
+fn shrink(
+    f: &RationalFunction,
+    params: &hopf_poly::VarMap,
+) -> Result<RationalFunction, hopf_poly::Error> {
+    RationalFunction::new(
+        f.numerator().with_vars(params)?,
+        f.denominator().with_vars(params)?,
+    )
+}

@@ -1,0 +1,317 @@
+//! Users' ODE models `x' = f(x, p)`: read from TOML or XPPAUT files, checked exactly (names,
+//! equations, the equilibrium modulo the `[roots]` relations), linearised at the equilibrium
+//! and analysed by the generic Hurwitz machinery.
+
+mod error;
+mod linear;
+mod source;
+mod taylor;
+mod toml_file;
+mod xpp;
+
+use hopf_poly::{Poly, RationalFunction, VarMap};
+
+pub use error::ModelError;
+pub use linear::{Linearisation, ModelAnalysis};
+pub use taylor::{TaylorTerms, TensorEntry};
+
+use crate::reduce::SquareRule;
+use source::{Located, Named, RawModel};
+
+/// The name of the circle constant, usable in every expression without being declared.
+pub const PI_NAME: &str = "pi";
+
+/// A symbol `name > 0` with `name^2 = square` (a polynomial in the parameters).
+#[derive(Clone, Debug)]
+pub struct RootSymbol {
+    /// The symbol.
+    pub name: String,
+    /// What its square equals.
+    pub square: Poly,
+}
+
+/// How the model's equilibrium is known.
+#[derive(Clone, Debug)]
+pub enum Equilibrium {
+    /// Exact expressions in the parameters and root symbols, one per state (checked).
+    Exact(Vec<RationalFunction>),
+    /// Only a starting point for Newton's method (XPPAUT `init`), one value per state.
+    Numeric(Vec<f64>),
+}
+
+/// An ODE model `x' = f(x, p)` whose right-hand sides are rational functions.
+///
+/// ```
+/// use hopf_derive::model::Model;
+/// let m = Model::from_toml(r#"
+/// [model]
+/// name = "Brusselator"
+/// states = ["x", "y"]
+/// parameters = ["a", "b"]
+/// [equations]
+/// x = "a - (b + 1)*x + x^2*y"
+/// y = "b*x - x^2*y"
+/// [equilibrium]
+/// x = "a"
+/// y = "b/a"
+/// "#).unwrap();
+/// let analysis = m.analyse(f64::INFINITY).unwrap();
+/// assert_eq!(analysis.hurwitz.coefficients[1].to_plain(), "a^2 - b + 1");
+/// ```
+#[derive(Clone, Debug)]
+pub struct Model {
+    /// The model's name.
+    pub name: String,
+    /// The state variables, in order.
+    pub states: Vec<String>,
+    /// The parameters, in order.
+    pub parameters: Vec<String>,
+    /// The `[roots]` symbols.
+    pub roots: Vec<RootSymbol>,
+    /// `f_i`, one per state, over [`Model::vars`].
+    pub equations: Vec<RationalFunction>,
+    /// The equilibrium.
+    pub equilibrium: Equilibrium,
+    /// Default parameter values (`[values]`, XPPAUT `par`), by name.
+    pub values: Vec<(String, f64)>,
+    vars: VarMap,
+    /// Factors known to the model (divisors written in it, variables): what
+    /// [`RationalFunction::cancel`] tries.
+    factors: Vec<Poly>,
+}
+
+impl Model {
+    /// Reads a TOML model file (see `examples/models/README.md` for the format).
+    pub fn from_toml(text: &str) -> Result<Model, ModelError> {
+        Model::build(toml_file::read(text)?)
+    }
+
+    /// Reads the usual subset of an XPPAUT `.ode` file: `x' = ...`, `dx/dt = ...`, `par`,
+    /// `init`, `number`, `#` comments and `done`. Its equilibrium is numeric (from `init`).
+    pub fn from_xpp(text: &str) -> Result<Model, ModelError> {
+        Model::build(xpp::read(text)?)
+    }
+
+    /// Every variable of the expressions: states, parameters, root symbols, then `pi` if used.
+    pub fn vars(&self) -> &VarMap {
+        &self.vars
+    }
+
+    /// The parameters and root symbols (and `pi` if used): the variables of the linearisation.
+    pub fn parameter_vars(&self) -> VarMap {
+        VarMap::new(&self.vars.names()[self.states.len()..])
+    }
+
+    /// Whether `pi` occurs in the model.
+    pub fn uses_pi(&self) -> bool {
+        self.vars.index_of(PI_NAME).is_some()
+    }
+
+    /// The relations `s^2 = square` of the root symbols.
+    pub fn rules(&self) -> Vec<SquareRule> {
+        let params = self.parameter_vars();
+        self.roots
+            .iter()
+            .map(|r| {
+                // A root's square uses parameters only (checked when read).
+                let square = r
+                    .square
+                    .with_vars(&params)
+                    .unwrap_or_else(|_| r.square.clone());
+                SquareRule::new(&r.name, square)
+            })
+            .collect()
+    }
+
+    /// The exact equilibrium, or why there is none.
+    pub fn exact_equilibrium(&self) -> Result<&[RationalFunction], ModelError> {
+        match &self.equilibrium {
+            Equilibrium::Exact(e) => Ok(e),
+            Equilibrium::Numeric(_) => Err(ModelError::NeedsExactEquilibrium(
+                "this model gives only a starting point (XPPAUT `init`); write it as a TOML model \
+                 with an [equilibrium] table"
+                    .into(),
+            )),
+        }
+    }
+
+    /// The index of parameter `name`, or an error naming the parameters (`place` says where the
+    /// name came from).
+    pub fn parameter_index(&self, name: &str, place: &str) -> Result<usize, ModelError> {
+        self.parameters
+            .iter()
+            .position(|p| p == name)
+            .ok_or_else(|| ModelError::UnknownParameter {
+                name: name.to_string(),
+                place: if self.states.iter().any(|s| s == name) {
+                    format!("{place}; it is a state")
+                } else {
+                    place.to_string()
+                },
+                parameters: self.parameters.join(", "),
+            })
+    }
+
+    /// `f` with the known factors cancelled.
+    fn cancel(&self, f: &RationalFunction) -> Result<RationalFunction, ModelError> {
+        f.cancel(&self.factors)
+            .map_err(|e| algebra_error("a quotient", e))
+    }
+
+    fn build(raw: RawModel) -> Result<Model, ModelError> {
+        source::check_names(&raw)?;
+        let pi_used = raw.expressions().any(|e| mentions(&e.text, PI_NAME));
+        let mut names: Vec<String> = raw.states.iter().map(|n| n.name.clone()).collect();
+        names.extend(raw.parameters.iter().map(|n| n.name.clone()));
+        names.extend(raw.roots.iter().map(|(n, _)| n.name.clone()));
+        if pi_used {
+            names.push(PI_NAME.into());
+        }
+        let vars = VarMap::new(&names);
+        let states: Vec<String> = raw.states.iter().map(|n| n.name.clone()).collect();
+        let parameters: Vec<String> = raw.parameters.iter().map(|n| n.name.clone()).collect();
+        let roots = raw
+            .roots
+            .iter()
+            .map(|(n, e)| read_root(n, e, &vars, &states, &raw))
+            .collect::<Result<Vec<_>, _>>()?;
+        let equations = source::ordered(&raw.equations, &raw.states, "[equations]")?
+            .into_iter()
+            .map(|(state, e)| parse(e, &vars, &format!("the equation for {state}")))
+            .collect::<Result<Vec<_>, _>>()?;
+        let equilibrium = match &raw.equilibrium {
+            Some(entries) => Equilibrium::Exact(
+                source::ordered(entries, &raw.states, "[equilibrium]")?
+                    .into_iter()
+                    .map(|(state, e)| read_equilibrium(state, e, &vars, &states))
+                    .collect::<Result<Vec<_>, _>>()?,
+            ),
+            None => Equilibrium::Numeric(source::initial_point(&raw)?),
+        };
+        let values = source::values(&raw)?;
+        let mut model = Model {
+            name: raw.name.clone(),
+            states,
+            parameters,
+            roots,
+            equations,
+            equilibrium,
+            values,
+            factors: Vec::new(),
+            vars,
+        };
+        model.factors = linear::known_factors(&model)?;
+        if let Equilibrium::Exact(_) = model.equilibrium {
+            linear::check_equilibrium(&model)?;
+        }
+        Ok(model)
+    }
+}
+
+/// Whether `text` contains the identifier `name` as a whole word.
+fn mentions(text: &str, name: &str) -> bool {
+    text.split(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
+        .any(|w| w == name)
+}
+
+/// An arithmetic failure (a too-large power, a division by zero) as a model error.
+fn algebra_error(place: &str, e: hopf_poly::Error) -> ModelError {
+    ModelError::Expression {
+        place: place.to_string(),
+        line: 0,
+        column: 0,
+        message: e.to_string(),
+    }
+}
+
+/// Parses `e` in the model's closed vocabulary, locating errors in the file.
+fn parse(e: &Located, vars: &VarMap, place: &str) -> Result<RationalFunction, ModelError> {
+    RationalFunction::parse_over(&e.text, vars, e.line, e.column).map_err(|err| match err {
+        hopf_poly::Error::Parse {
+            line,
+            column,
+            message,
+        } => ModelError::Expression {
+            place: place.to_string(),
+            line,
+            column,
+            message,
+        },
+        other => ModelError::Expression {
+            place: place.to_string(),
+            line: e.line,
+            column: e.column,
+            message: other.to_string(),
+        },
+    })
+}
+
+/// The first of `states` that `f` uses, if any.
+fn state_used<'a>(f: &RationalFunction, states: &'a [String]) -> Option<&'a str> {
+    states
+        .iter()
+        .find(|s| f.numerator().degree_in(s) > 0 || f.denominator().degree_in(s) > 0)
+        .map(String::as_str)
+}
+
+fn read_equilibrium(
+    state: &str,
+    e: &Located,
+    vars: &VarMap,
+    states: &[String],
+) -> Result<RationalFunction, ModelError> {
+    let place = format!("the equilibrium value of {state}");
+    let f = parse(e, vars, &place)?;
+    if let Some(s) = state_used(&f, states) {
+        return Err(ModelError::Expression {
+            place,
+            line: e.line,
+            column: e.column,
+            message: format!(
+                "it uses the state `{s}`; an equilibrium value is an expression in the parameters and root symbols only"
+            ),
+        });
+    }
+    Ok(f)
+}
+
+fn read_root(
+    n: &Named,
+    e: &Located,
+    vars: &VarMap,
+    states: &[String],
+    raw: &RawModel,
+) -> Result<RootSymbol, ModelError> {
+    let place = format!("the square of the root symbol {}", n.name);
+    let f = parse(e, vars, &place)?;
+    let located = |message: String| ModelError::Expression {
+        place: place.clone(),
+        line: e.line,
+        column: e.column,
+        message,
+    };
+    if let Some(s) = state_used(&f, states) {
+        return Err(located(format!(
+            "it uses the state `{s}`; a root's square is a polynomial in the parameters"
+        )));
+    }
+    let square = f.as_polynomial().ok_or_else(|| {
+        located(
+            "it has a denominator; a root's square must be a polynomial in the parameters".into(),
+        )
+    })?;
+    if let Some((other, _)) = raw
+        .roots
+        .iter()
+        .find(|(r, _)| square.degree_in(&r.name) > 0)
+    {
+        return Err(located(format!(
+            "it uses the root symbol `{}`; a root's square is a polynomial in the parameters only",
+            other.name
+        )));
+    }
+    Ok(RootSymbol {
+        name: n.name.clone(),
+        square,
+    })
+}

@@ -1,0 +1,20 @@
+//! Users' models in numbers: the compiled model, the criterion's quantities, Hopf points with
+//! `alpha` and `l1`, simulation near onset, and two-parameter stability maps.
+
+mod compiled;
+mod hopf_points;
+mod integrate;
+mod map;
+mod quantities;
+
+pub use compiled::{CompiledModel, ModelForms};
+pub use hopf_points::{HopfKind, HopfSearch, ModelHopfPoint, ModelHopfSolver};
+pub use integrate::{integrate, onset_check, OnsetCheck, Samples};
+pub use map::{
+    check_denominators, classify, eigen_map, stability_map, MapAxis, MapEvaluator, MapPoint,
+    PointStatus, StabilityMap,
+};
+pub use quantities::{
+    numeric_charpoly, numeric_minors, numeric_quantities, CompiledQuantities, Quantities,
+    ZERO_TOLERANCE,
+};

@@ -1,0 +1,317 @@
+//! End-to-end tests of `hopf model` and `hopf codegen --model`: the panel written as a model
+//! file against `hopf derive` and `hopf paper`, the JSON shapes, maps, and every bad input.
+
+use crate::common::{assert_input_error, hopf, scratch_file};
+use hopf_poly::{Poly, VarMap};
+
+fn json(args: &[&str]) -> serde_json::Value {
+    let run = hopf(args);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    serde_json::from_str(&run.stdout).expect("valid JSON")
+}
+
+fn polys(doc: &serde_json::Value, key: &str) -> Vec<Poly> {
+    let vars = VarMap::new(&["pi", "p1", "p2", "R_T"]);
+    doc[key]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| Poly::parse_in(v.as_str().unwrap(), &vars).unwrap())
+        .collect()
+}
+
+#[test]
+fn the_panel_model_file_gives_what_derive_gives() {
+    let model = json(&[
+        "model",
+        "examples/models/panel-2mode.toml",
+        "--format",
+        "json",
+    ]);
+    let derived = json(&["derive", "--modes", "2", "--format", "json"]);
+    assert_eq!(polys(&model, "charpoly"), polys(&derived, "charpoly"));
+    assert_eq!(polys(&model, "hurwitz"), polys(&derived, "hurwitz"));
+    for key in ["variables", "jacobian", "charpoly", "hurwitz", "hopf"] {
+        assert!(model.get(key).is_some(), "{key}");
+    }
+    assert_eq!(model["jacobian"].as_array().unwrap().len(), 4);
+}
+
+/// The value of check `id` in the paper report's JSON (`ours`).
+fn paper_value(report: &serde_json::Value, id: &str) -> f64 {
+    let check = report["checks"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["id"] == id)
+        .unwrap_or_else(|| panic!("check {id}"));
+    match &check["ours"] {
+        serde_json::Value::Number(n) => n.as_f64().unwrap(),
+        serde_json::Value::String(s) => s.parse().unwrap(),
+        other => panic!("{id}: {other}"),
+    }
+}
+
+#[test]
+fn the_panel_model_file_reproduces_the_papers_hopf_point() {
+    let report = json(&["paper", "--format", "json"]);
+    // The report's inputs: p2 = a1/2 and the fitted R_T.
+    let p2 = paper_value(&report, "eq24.a1") / 2.0;
+    let r_t = paper_value(&report, "fit.R_T");
+    let (p2, r_t) = (format!("p2={p2:e}"), format!("R_T={r_t:e}"));
+    let doc = json(&[
+        "model",
+        "examples/models/panel-2mode.toml",
+        "--hopf",
+        "p1",
+        "--set",
+        &p2,
+        "--set",
+        &r_t,
+        "--from",
+        "0",
+        "--to",
+        "2000",
+        "--format",
+        "json",
+    ]);
+    let points = doc["points"].as_array().unwrap();
+    assert_eq!(points.len(), 1);
+    let p = &points[0];
+    let close = |key: &str, id: &str, rel: f64| {
+        let ours = p[key].as_f64().unwrap();
+        let paper = paper_value(&report, id);
+        assert!(
+            (ours - paper).abs() <= rel * paper.abs(),
+            "{key}: {ours} vs {paper}"
+        );
+    };
+    close("value", "sec42.p1_cr", 1e-10);
+    close("omega", "eq27.omega", 1e-10);
+    // The report's alpha' is Re(W B V) exactly; ours differences the Jacobian (h = 1e-6 p1).
+    close("alpha", "eq32.alpha_prime", 1e-7);
+    close("l1", "lyapunov.l1", 1e-7);
+    assert_eq!(p["kind"], "supercritical");
+    for key in [
+        "parameter",
+        "value",
+        "omega",
+        "alpha",
+        "l1",
+        "kind",
+        "equilibrium",
+    ] {
+        assert!(p.get(key).is_some(), "{key}");
+    }
+}
+
+#[test]
+fn text_analysis_states_the_cleared_denominator_and_its_assumption() {
+    let run = hopf(&["model", "examples/models/rosenzweig-macarthur.toml"]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    assert!(
+        run.stdout.contains("Denominators cleared"),
+        "{}",
+        run.stdout
+    );
+    assert!(run.stdout.contains("Assumed: "), "{}", run.stdout);
+    let latex = hopf(&["model", "examples/models/lorenz.toml", "--format", "latex"]);
+    assert!(latex.stdout.contains("\\begin{pmatrix}") && latex.stdout.contains("s > 0"));
+}
+
+#[test]
+fn hopf_points_come_in_increasing_order_and_none_exits_1() {
+    let doc = json(&[
+        "model",
+        "examples/models/selkov.toml",
+        "--hopf",
+        "b",
+        "--from",
+        "0",
+        "--to",
+        "3",
+        "--format",
+        "json",
+    ]);
+    let values: Vec<f64> = doc["points"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| p["value"].as_f64().unwrap())
+        .collect();
+    assert_eq!(values.len(), 2);
+    assert!(values[0] < values[1]);
+    let run = hopf(&[
+        "model",
+        "examples/models/brusselator.toml",
+        "--hopf",
+        "b",
+        "--from",
+        "3",
+        "--to",
+        "4",
+    ]);
+    assert_eq!(run.code, 1, "{}", run.stderr);
+    assert!(run.stdout.is_empty() && run.stderr.contains("no Hopf point"));
+}
+
+#[test]
+fn simulate_prints_both_amplitudes() {
+    let run = hopf(&[
+        "model",
+        "examples/models/brusselator.toml",
+        "--hopf",
+        "b",
+        "--from",
+        "0",
+        "--to",
+        "10",
+        "--simulate",
+    ]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    assert!(
+        run.stdout.contains("simulated at b = 2.01") && run.stdout.contains("normal form"),
+        "{}",
+        run.stdout
+    );
+}
+
+#[test]
+fn a_map_writes_csv_and_svg_whose_counts_match_the_summary() {
+    let out = std::env::temp_dir().join(format!("hopf-map-{}", std::process::id()));
+    let out_s = out.to_str().unwrap();
+    let run = hopf(&[
+        "model",
+        "examples/models/brusselator.toml",
+        "--map",
+        "a=0.2:3:41",
+        "--map",
+        "b=0.1:8:31",
+        "--out",
+        out_s,
+    ]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let csv = std::fs::read_to_string(out.join("map.csv")).unwrap();
+    let mut lines = csv.lines();
+    assert_eq!(
+        lines.next(),
+        Some("a,b,unstable_roots,status,hopf_side,fold_side")
+    );
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    assert_eq!(rows.len(), 41 * 31);
+    for r in &rows {
+        let (a, b): (f64, f64) = (r[0].parse().unwrap(), r[1].parse().unwrap());
+        // Closed form: stable iff b < 1 + a^2 (the determinant a^2 is positive).
+        let expected = if b < 1.0 + a * a { "0" } else { "2" };
+        if (b - 1.0 - a * a).abs() > 1e-9 {
+            assert_eq!(r[2], expected, "at a = {a}, b = {b}");
+        }
+    }
+    let svg = std::fs::read_to_string(out.join("map.svg")).unwrap();
+    assert!(svg.contains("<svg") && svg.contains("Hopf curve"));
+    std::fs::remove_dir_all(&out).ok();
+}
+
+#[test]
+fn codegen_writes_the_models_formulas() {
+    let run = hopf(&[
+        "codegen",
+        "--lang",
+        "c",
+        "--model",
+        "examples/models/lorenz.toml",
+    ]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    for name in [
+        "charpoly_a3",
+        "hurwitz_delta2",
+        "hopf_omega_squared_numerator",
+    ] {
+        assert!(run.stdout.contains(name), "{name}");
+    }
+    assert!(
+        !run.stdout.contains("double s,") && !run.stdout.contains("double s)"),
+        "the reduced formulas do not take s"
+    );
+}
+
+#[test]
+fn bad_model_inputs_exit_2_with_one_line_and_write_nothing() {
+    let head = "[model]\nstates = [\"x\", \"y\"]\nparameters = [\"a\"]\n";
+    let good = format!("{head}[equations]\nx = \"y\"\ny = \"a*y - x - y^3\"\n[equilibrium]\nx = \"0\"\ny = \"0\"\n[values]\na = 0\n");
+    let cases: Vec<(String, &str)> = vec![
+        (format!("{head}[equations]\nx = \"y\"\ny = \"-x + q\"\n"), "unknown name `q`"),
+        ("[model]\nstates = [\"x\"]\nparameters = [\"x\"]\n[equations]\nx = \"-x\"\n".into(), "declared twice"),
+        (format!("{head}[equations]\nx = \"y\"\n"), "has no [equations] entry"),
+        (format!("{head}[equations]\nx = \"y\"\ny = \"-x\"\nz = \"0\"\n"), "is not a state"),
+        (format!("{head}[equations]\nx = \"y\"\ny = \"a - x\"\n[equilibrium]\nx = \"0\"\ny = \"0\"\n"), "the equilibrium is not one"),
+        ("[model]\nstates = [\"lambda\"]\n[equations]\nlambda = \"-lambda\"\n".into(), "reserved"),
+        (format!("{head}[equations]\nx = \"y\"\ny = \"(x\"\n"), "line 6, column"),
+        (format!("{head}[equations]\nx = \"y\"\ny = \"sin(x)\"\n"), "`sin(` is a function call"),
+    ];
+    for (k, (text, needle)) in cases.iter().enumerate() {
+        let path = scratch_file(&format!("bad-model-{k}.toml"), text);
+        assert_input_error(&hopf(&["model", path.to_str().unwrap()]), needle);
+    }
+    let path = scratch_file("good-model.toml", &good);
+    let p = path.to_str().unwrap();
+    assert_input_error(
+        &hopf(&["model", p, "--hopf", "a", "--set", "b=1"]),
+        "`b` (--set) is not a parameter",
+    );
+    assert_input_error(
+        &hopf(&["model", p, "--hopf", "c"]),
+        "`c` (--hopf) is not a parameter",
+    );
+    assert_input_error(&hopf(&["model", p, "--hopf", "x"]), "it is a state");
+    assert_input_error(
+        &hopf(&["model", p, "--hopf", "a", "--set", "a=zz"]),
+        "not a finite number",
+    );
+    assert_input_error(
+        &hopf(&["model", p, "--hopf", "a", "--from", "2", "--to", "1"]),
+        "from < to",
+    );
+    // The van der Pol-like model's Hopf point at a = 0 is found and classified.
+    let run = hopf(&[
+        "model", p, "--hopf", "a", "--from", "-1", "--to", "1", "--format", "json",
+    ]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let out = std::env::temp_dir().join(format!("hopf-bad-map-{}", std::process::id()));
+    let o = out.to_str().unwrap();
+    assert_input_error(
+        &hopf(&["model", p, "--map", "a=0:1:5", "--out", o]),
+        "exactly two",
+    );
+    assert_input_error(
+        &hopf(&[
+            "model", p, "--map", "a=0:1:5", "--map", "a=0:1:5", "--out", o,
+        ]),
+        "twice",
+    );
+    assert_input_error(
+        &hopf(&[
+            "model", p, "--map", "a=1:0:5", "--map", "a=0:1:5", "--out", o,
+        ]),
+        "LO must be below HI",
+    );
+    // Rosenzweig-MacArthur's denominator K a e (e - m h) vanishes at m = e/h = 1.
+    assert_input_error(
+        &hopf(&[
+            "model",
+            "examples/models/rosenzweig-macarthur.toml",
+            "--map",
+            "K=1:5:20",
+            "--map",
+            "m=0.5:1.5:21",
+            "--out",
+            o,
+        ]),
+        "vanishes",
+    );
+    assert!(!out.exists(), "nothing written");
+    let xpp = hopf(&["model", "examples/models/brusselator.ode"]);
+    assert_input_error(&xpp, "needs an exact equilibrium");
+    let unsupported = scratch_file("bad.ode", "x' = -x\ntable t data.tab\n");
+    assert_input_error(&hopf(&["model", unsupported.to_str().unwrap()]), "line 2:");
+}
