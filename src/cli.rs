@@ -85,8 +85,14 @@ pub struct ModelArgs {
     #[arg(long, value_name = "NAME=LO:HI:N", requires = "out")]
     pub map: Vec<String>,
     /// Directory for map.csv and map.svg.
-    #[arg(long, requires = "map")]
+    #[arg(long)]
     pub out: Option<PathBuf>,
+    /// Compute only every N-th row of the map, from row I (I/N), into DIR/map.shard-I-of-N.csv.
+    #[arg(long, requires = "map")]
+    pub shard: Option<String>,
+    /// Merge the shards in --out into map.csv and map.svg.
+    #[arg(long, requires = "out", conflicts_with_all = ["map", "hopf", "shard"])]
+    pub merge: bool,
     /// Term budget per coefficient or minor of the exact analysis.
     #[arg(long, default_value_t = 1_000_000, value_parser = clap::value_parser!(u64).range(1..))]
     pub max_terms: u64,

@@ -10,6 +10,7 @@ mod output;
 mod plot;
 mod progress;
 mod range;
+mod shard;
 mod threads;
 
 use std::process::ExitCode;

@@ -8,8 +8,8 @@ use std::time::Instant;
 use hopf_derive::model::{Model, ModelAnalysis};
 use hopf_eval::format_number;
 use hopf_eval::model::{
-    check_denominators, onset_check, stability_map, CompiledQuantities, HopfKind, HopfSearch,
-    MapAxis, MapEvaluator, ModelHopfPoint, ModelHopfSolver, OnsetCheck, PointStatus, StabilityMap,
+    onset_check, stability_map, HopfKind, HopfSearch, MapAxis, MapEvaluator, ModelHopfPoint,
+    ModelHopfSolver, OnsetCheck, PointStatus, StabilityMap,
 };
 use serde_json::{json, Value};
 
@@ -22,6 +22,11 @@ use crate::files::write_all;
 use crate::map_plot::map_svg;
 use crate::progress::progress_bar;
 use crate::range::shown;
+use crate::shard::{
+    list_shards, parse_shard, read_provenance, read_shard_text, shard_file, sidecar_file,
+};
+use hopf_eval::model::MapPoint;
+use hopf_eval::Shard;
 
 /// The most grid points a map takes (10^7: a CSV of about 300 MB).
 const MAX_MAP_POINTS: usize = 10_000_000;
@@ -34,6 +39,14 @@ pub fn run(args: &ModelArgs) -> Outcome {
     }
     if !args.map.is_empty() {
         return map(args, &name, &model);
+    }
+    if args.merge {
+        return merge(args, &name, &model);
+    }
+    if args.out.is_some() {
+        return Err(Failure::input(
+            "--out names the directory of a map; use it with --map or --merge",
+        ));
     }
     if !args.set.is_empty() {
         return Err(Failure::input(
@@ -472,61 +485,250 @@ fn map(args: &ModelArgs, name: &str, model: &Model) -> Outcome {
         .map_err(|e| Failure::input(format!("{name}: {e}")))?;
     let values = parameter_values(model, &args.set, &[x.parameter, y.parameter])?;
     let analysis = exact(name, model, args.max_terms)?;
-    let evaluator =
-        map_evaluator(model, &analysis).map_err(|e| Failure::input(format!("{name}: {e}")))?;
-    check_denominators(&evaluator, &values, &x, &y)
+    let evaluator = MapEvaluator::for_model(model, &analysis)
         .map_err(|e| Failure::input(format!("{name}: {e}")))?;
+    let shard = parse_shard(args.shard.as_deref())?;
+    let rows: Vec<usize> = (0..y.count).filter(|&j| shard.takes(j)).collect();
     let started = Instant::now();
-    let bar = progress_bar(y.count as u64);
-    let rows: Vec<usize> = (0..y.count).collect();
+    let bar = progress_bar(rows.len() as u64);
     let result = stability_map(&evaluator, &values, &x, &y, &rows, &|| bar.inc(1));
     bar.finish_and_clear();
+    let result = result.map_err(|e| Failure::input(format!("{name}: {e}")))?;
     let seconds = started.elapsed().as_secs_f64();
-    let title = format!("{}: stability map", model.name);
-    let svg = map_svg(&result, &title, &x_name, &y_name).map_err(Failure::NoResult)?;
-    let csv = map_csv(&result, &x_name, &y_name);
     let out = args.out.as_ref().expect("clap requires --out with --map");
-    write_all(out, &[("map.csv", csv), ("map.svg", svg)]).map_err(Failure::input)?;
+    let others = others_text(model, &values, &[x.parameter, y.parameter]);
+    if shard == Shard::WHOLE {
+        let title = format!("{}: stability map", model.name);
+        let svg = map_svg(&result, &title, &x_name, &y_name).map_err(Failure::NoResult)?;
+        let csv = map_csv(&result, &x_name, &y_name, true);
+        write_all(out, &[("map.csv", csv), ("map.svg", svg)]).map_err(Failure::input)?;
+        return Ok(map_summary(
+            &result,
+            seconds,
+            &others,
+            &[out.join("map.csv"), out.join("map.svg")],
+        ));
+    }
+    let provenance = MapProvenance {
+        hopf: env!("CARGO_PKG_VERSION").to_string(),
+        model: name.to_string(),
+        x: args.map[0].clone(),
+        y: args.map[1].clone(),
+        set: args.set.clone(),
+        shard: format!("{}/{}", shard.index, shard.count),
+    };
+    let (csv_name, side_name) = (shard_file(PREFIX, shard), sidecar_file(PREFIX, shard));
+    let csv = map_csv(&result, &x_name, &y_name, shard.index == 1);
+    let sidecar = serde_json::to_string_pretty(&provenance).expect("plain values serialise") + "\n";
+    write_all(
+        out,
+        &[(csv_name.as_str(), csv), (side_name.as_str(), sidecar)],
+    )
+    .map_err(Failure::input)?;
     Ok(map_summary(
         &result,
-        out,
         seconds,
-        &others_text(model, &values, &[x.parameter, y.parameter]),
+        &others,
+        &[out.join(csv_name), out.join(side_name)],
     ))
 }
 
-/// The compiled pieces of a map.
-pub fn map_evaluator(
-    model: &Model,
-    analysis: &ModelAnalysis,
-) -> Result<MapEvaluator, hopf_eval::Error> {
-    let compiled = hopf_eval::model::CompiledModel::new(model)?;
-    let inputs: Vec<&str> = compiled.input_names().iter().map(String::as_str).collect();
-    let quantities = CompiledQuantities::new(analysis, &inputs)?;
-    MapEvaluator::new(compiled, quantities, model.states.len())
+/// The shard files' prefix: `map.shard-I-of-N.csv`.
+const PREFIX: &str = "map";
+
+/// What produced a map shard, in `map.shard-I-of-N.json`: a merge takes only shards of one
+/// command.
+#[derive(serde::Serialize, serde::Deserialize, PartialEq, Debug)]
+#[serde(deny_unknown_fields)]
+struct MapProvenance {
+    hopf: String,
+    model: String,
+    x: String,
+    y: String,
+    set: Vec<String>,
+    shard: String,
 }
 
-fn map_csv(map: &StabilityMap, x_name: &str, y_name: &str) -> String {
+impl MapProvenance {
+    /// The first field in which two shards' records differ, ignoring the shard itself.
+    fn difference(&self, other: &MapProvenance) -> Option<&'static str> {
+        [
+            ("hopf version", self.hopf == other.hopf),
+            ("model file", self.model == other.model),
+            ("first --map", self.x == other.x),
+            ("second --map", self.y == other.y),
+            ("--set values", self.set == other.set),
+        ]
+        .into_iter()
+        .find(|(_, same)| !same)
+        .map(|(what, _)| what)
+    }
+}
+
+/// `--merge`: the shards in `--out` into `map.csv` and `map.svg`, after checking that they
+/// come from one command on this model and hold every row once.
+fn merge(args: &ModelArgs, name: &str, model: &Model) -> Outcome {
+    let dir = args.out.as_ref().expect("clap requires --out with --merge");
+    let shards = list_shards(dir, PREFIX)?;
+    let count = shards.len();
+    let records = shards
+        .iter()
+        .map(|(shard, _)| read_provenance::<MapProvenance>(dir, PREFIX, *shard, "hopf model --map"))
+        .collect::<Result<Vec<_>, _>>()?;
+    let first = &records[0];
+    if first.model != name {
+        return Err(Failure::input(format!(
+            "{}: the shards are a map of {}, not of {name}",
+            dir.display(),
+            first.model
+        )));
+    }
+    let (x_name, x) = map_axis(model, &first.x)?;
+    let (y_name, y) = map_axis(model, &first.y)?;
+    let mut rows: Vec<Option<Vec<MapPoint>>> = vec![None; y.count];
+    for ((shard, path), record) in shards.iter().zip(&records) {
+        if let Some(what) = first.difference(record) {
+            return Err(Failure::input(format!(
+                "{}: shard {} of {count} came from another command than shard 1: its {what} differs; merge the shards of one map only",
+                path.display(),
+                shard.index
+            )));
+        }
+        let text = read_shard_text(path, *shard)?;
+        let mut lines = text.lines();
+        if shard.index == 1 {
+            lines.next();
+        }
+        let mut current: Option<(usize, Vec<MapPoint>)> = None;
+        for (k, line) in lines.enumerate() {
+            let bad = |why: &str| {
+                Failure::input(format!(
+                    "{}: line {}: {why}",
+                    path.display(),
+                    k + 1 + usize::from(shard.index == 1)
+                ))
+            };
+            let (i, j, point) = parse_map_line(line, &x, &y)
+                .ok_or_else(|| bad("not a map row written by hopf model --map"))?;
+            if !shard.takes(j) {
+                return Err(bad(&format!(
+                    "row {} does not belong in shard {} of {count}",
+                    j + 1,
+                    shard.index
+                )));
+            }
+            let (row_j, row) = current.get_or_insert_with(|| (j, Vec::with_capacity(x.count)));
+            if *row_j != j || row.len() != i {
+                return Err(bad("the rows are out of order or incomplete"));
+            }
+            row.push(point);
+            if row.len() == x.count {
+                let (j, row) = current.take().expect("a row");
+                if rows[j].replace(row).is_some() {
+                    return Err(bad(&format!("row {} occurs twice in the shards", j + 1)));
+                }
+            }
+        }
+        if current.is_some() {
+            return Err(Failure::input(format!(
+                "{}: shard {} of {count} ends inside a row",
+                path.display(),
+                shard.index
+            )));
+        }
+    }
+    if let Some(j) = rows.iter().position(Option::is_none) {
+        return Err(Failure::input(format!(
+            "{}: the shards lack row {} of {}; re-run the shard that takes it",
+            dir.display(),
+            j + 1,
+            y.count
+        )));
+    }
+    let result = StabilityMap {
+        rows: rows
+            .into_iter()
+            .enumerate()
+            .map(|(j, r)| (j, r.expect("checked")))
+            .collect(),
+        x,
+        y,
+    };
+    let title = format!("{}: stability map", model.name);
+    let svg = map_svg(&result, &title, &x_name, &y_name).map_err(Failure::NoResult)?;
+    let csv = map_csv(&result, &x_name, &y_name, true);
+    write_all(dir, &[("map.csv", csv), ("map.svg", svg)]).map_err(Failure::input)?;
+    Ok(format!(
+        "merged {count} shards ({} x {} points) into {} and {}\n",
+        result.x.count,
+        result.y.count,
+        dir.join("map.csv").display(),
+        dir.join("map.svg").display()
+    ))
+}
+
+/// One CSV row back into its grid indices and point.
+fn parse_map_line(line: &str, x: &MapAxis, y: &MapAxis) -> Option<(usize, usize, MapPoint)> {
+    let f: Vec<&str> = line.split(',').collect();
+    let [xs, ys, count, status, hopf_side, fold_side, liu] = f[..] else {
+        return None;
+    };
+    let index = |axis: &MapAxis, text: &str| -> Option<usize> {
+        let v: f64 = text.parse().ok()?;
+        let k = ((v - axis.lo) / (axis.hi - axis.lo) * (axis.count - 1) as f64).round();
+        (k >= 0.0 && (k as usize) < axis.count && format_number(axis.value(k as usize)) == text)
+            .then_some(k as usize)
+    };
+    let side = |t: &str| t.parse::<i8>().ok().filter(|s| (-1..=1).contains(s));
+    let point = MapPoint {
+        unstable_roots: if count.is_empty() {
+            None
+        } else {
+            Some(count.parse().ok()?)
+        },
+        status: PointStatus::from_name(status)?,
+        hopf_side: side(hopf_side)?,
+        fold_side: side(fold_side)?,
+        liu_positive: match liu {
+            "1" => true,
+            "0" => false,
+            _ => return None,
+        },
+    };
+    Some((index(x, xs)?, index(y, ys)?, point))
+}
+
+fn map_csv(map: &StabilityMap, x_name: &str, y_name: &str, header: bool) -> String {
     let mut rows = map.rows.clone();
     rows.sort_by_key(|(j, _)| *j);
-    let mut s = format!("{x_name},{y_name},unstable_roots,status,hopf_side,fold_side\n");
+    let mut s = if header {
+        format!("{x_name},{y_name},unstable_roots,status,hopf_side,fold_side,hopf_conditions\n")
+    } else {
+        String::new()
+    };
     for (j, row) in &rows {
         let yv = format_number(map.y.value(*j));
         for (i, p) in row.iter().enumerate() {
             let count = p.unstable_roots.map_or(String::new(), |k| k.to_string());
             s += &format!(
-                "{},{yv},{count},{},{},{}\n",
+                "{},{yv},{count},{},{},{},{}\n",
                 format_number(map.x.value(i)),
                 p.status.name(),
                 p.hopf_side,
-                p.fold_side
+                p.fold_side,
+                u8::from(p.liu_positive)
             );
         }
     }
     s
 }
 
-fn map_summary(map: &StabilityMap, out: &Path, seconds: f64, others: &str) -> String {
+fn map_summary(
+    map: &StabilityMap,
+    seconds: f64,
+    others: &str,
+    files: &[std::path::PathBuf],
+) -> String {
     let mut counts: Vec<(String, usize)> = Vec::new();
     for p in map.rows.iter().flat_map(|(_, r)| r) {
         let key = match (p.status, p.unstable_roots) {
@@ -541,11 +743,11 @@ fn map_summary(map: &StabilityMap, out: &Path, seconds: f64, others: &str) -> St
     counts.sort();
     let list: Vec<String> = counts.iter().map(|(k, n)| format!("{k}: {n}")).collect();
     format!(
-        "Stability map of {} x {} points{others} in {seconds:.2} s (compiled coefficients and minors, Routh's signs, no eigenvalues)\n  {}\nWrote {} and {}\n",
+        "Stability map of {} x {} points ({} rows computed){others} in {seconds:.2} s (compiled coefficients and minors, Routh's signs, no eigenvalues)\n  {}\nWrote {}\n",
         map.x.count,
         map.y.count,
+        map.rows.len(),
         list.join(", "),
-        out.join("map.csv").display(),
-        out.join("map.svg").display()
+        files.iter().map(|f| f.display().to_string()).collect::<Vec<_>>().join(" and ")
     )
 }

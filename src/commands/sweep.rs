@@ -6,6 +6,13 @@ use std::path::Path;
 use hopf_panel::config::numeric_key_unit;
 use hopf_panel::si_flutter::PanelSolver;
 use hopf_panel::sweep::{sweep_panel, sweep_values, Shard, SweepRow, SweepStatus};
+
+use crate::shard::{
+    list_shards, parse_shard, read_provenance, read_shard_text, shard_file, sidecar_file,
+};
+
+/// The shard files' prefix: `sweep.shard-I-of-N.csv`.
+const PREFIX: &str = "sweep";
 use hopf_panel::Method;
 
 use crate::cli::SweepArgs;
@@ -88,7 +95,7 @@ pub fn run(args: &SweepArgs) -> Outcome {
         write_all(&args.out, &[("sweep.csv", csv), ("sweep.svg", svg)]).map_err(Failure::Input)?;
         Ok(summary(&args.out, &rows, &["sweep.csv", "sweep.svg"]))
     } else {
-        let name = shard_file(shard);
+        let name = shard_file(PREFIX, shard);
         let provenance = Provenance {
             hopf: env!("CARGO_PKG_VERSION").to_string(),
             config: loaded.digest(),
@@ -101,7 +108,7 @@ pub fn run(args: &SweepArgs) -> Outcome {
         };
         let sidecar =
             serde_json::to_string_pretty(&provenance).expect("plain values serialise") + "\n";
-        let side = sidecar_file(shard);
+        let side = sidecar_file(PREFIX, shard);
         write_all(&args.out, &[(name.as_str(), csv), (side.as_str(), sidecar)])
             .map_err(Failure::Input)?;
         Ok(summary(&args.out, &rows, &[name.as_str(), side.as_str()]))
@@ -141,10 +148,6 @@ impl Provenance {
     }
 }
 
-fn sidecar_file(shard: Shard) -> String {
-    format!("sweep.shard-{}-of-{}.json", shard.index, shard.count)
-}
-
 /// The first step's reason when no step has a flutter point.
 fn no_flutter_anywhere(rows: &[SweepRow]) -> Option<&str> {
     let mut reasons = rows.iter().map(|r| match &r.status {
@@ -155,32 +158,6 @@ fn no_flutter_anywhere(rows: &[SweepRow]) -> Option<&str> {
     reasons.all(|r| r.is_some()).then_some(first)
 }
 
-/// `I/N` with 1 <= I <= N.
-fn parse_shard(text: Option<&str>) -> Result<Shard, Failure> {
-    let Some(text) = text else {
-        return Ok(Shard::WHOLE);
-    };
-    let bad = || {
-        Failure::input(format!(
-            "--shard {text} is not allowed: it must be I/N with whole numbers 1 <= I <= N, e.g. 3/8"
-        ))
-    };
-    let (i, n) = text.split_once('/').ok_or_else(bad)?;
-    let (index, count): (usize, usize) = (
-        i.trim().parse().map_err(|_| bad())?,
-        n.trim().parse().map_err(|_| bad())?,
-    );
-    if index == 0 || index > count {
-        return Err(bad());
-    }
-    Ok(Shard { index, count })
-}
-
-fn shard_file(shard: Shard) -> String {
-    format!("sweep.shard-{}-of-{}.csv", shard.index, shard.count)
-}
-
-/// One line per row (and the header first when `header`).
 fn rows_csv(key: &str, rows: &[SweepRow], header: bool) -> String {
     let mut csv = String::new();
     if header {
@@ -353,74 +330,12 @@ fn buckled_regions(rows: &[&PlotRow]) -> Vec<Shade> {
 }
 
 /// `--merge`: the shards of `dir` into one sorted `sweep.csv` and its `sweep.svg`.
-/// The provenance of `shard` in `dir`.
-fn read_provenance(dir: &Path, shard: Shard) -> Result<Provenance, Failure> {
-    let path = dir.join(sidecar_file(shard));
-    let text = std::fs::read_to_string(&path).map_err(|e| {
-        Failure::input(format!(
-            "{}: cannot read shard {} of {}'s record of what produced it: {e}",
-            path.display(),
-            shard.index,
-            shard.count
-        ))
-    })?;
-    serde_json::from_str(&text).map_err(|e| {
-        Failure::input(format!(
-            "{}: not a shard record written by hopf sweep: {e}",
-            path.display()
-        ))
-    })
-}
-
 fn merge(dir: &Path) -> Outcome {
-    let entries = std::fs::read_dir(dir).map_err(|e| {
-        Failure::input(format!(
-            "{}: cannot read the shards' directory: {e}",
-            dir.display()
-        ))
-    })?;
-    let mut shards: Vec<(Shard, std::path::PathBuf)> = Vec::new();
-    for entry in entries.flatten() {
-        let name = entry.file_name().to_string_lossy().to_string();
-        let Some(spec) = name
-            .strip_prefix("sweep.shard-")
-            .and_then(|s| s.strip_suffix(".csv"))
-        else {
-            continue;
-        };
-        if let Some((i, n)) = spec.split_once("-of-") {
-            if let (Ok(index), Ok(count)) = (i.parse(), n.parse()) {
-                shards.push((Shard { index, count }, entry.path()));
-            }
-        }
-    }
-    let count = shards.first().map(|s| s.0.count).ok_or_else(|| {
-        Failure::input(format!(
-            "{}: no sweep.shard-I-of-N.csv files to merge",
-            dir.display()
-        ))
-    })?;
-    if shards.iter().any(|s| s.0.count != count) {
-        return Err(Failure::input(format!(
-            "{}: the shards are of different sweeps (their N differ); merge one sweep at a time",
-            dir.display()
-        )));
-    }
-    let missing: Vec<String> = (1..=count)
-        .filter(|i| !shards.iter().any(|s| s.0.index == *i))
-        .map(|i| i.to_string())
-        .collect();
-    if !missing.is_empty() {
-        return Err(Failure::input(format!(
-            "{}: shards {} of {count} are missing",
-            dir.display(),
-            missing.join(", ")
-        )));
-    }
-    shards.sort_by_key(|s| s.0.index);
+    let shards = list_shards(dir, PREFIX)?;
+    let count = shards.len();
     let records = shards
         .iter()
-        .map(|(shard, _)| read_provenance(dir, *shard))
+        .map(|(shard, _)| read_provenance::<Provenance>(dir, PREFIX, *shard, "hopf sweep"))
         .collect::<Result<Vec<_>, _>>()?;
     let first = &records[0];
     let mut header = String::new();
@@ -434,15 +349,7 @@ fn merge(dir: &Path) -> Outcome {
                 shard.index
             )));
         }
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| Failure::input(format!("{}: cannot read: {e}", path.display())))?;
-        if !text.is_empty() && !text.ends_with('\n') {
-            return Err(Failure::input(format!(
-                "{}: shard {} of {count} is cut short: its last line is incomplete",
-                path.display(),
-                shard.index
-            )));
-        }
+        let text = read_shard_text(path, *shard)?;
         if shard.index == 1 {
             header = text.lines().next().unwrap_or_default().to_string();
         }

@@ -195,7 +195,7 @@ fn a_map_writes_csv_and_svg_whose_counts_match_the_summary() {
     let mut lines = csv.lines();
     assert_eq!(
         lines.next(),
-        Some("a,b,unstable_roots,status,hopf_side,fold_side")
+        Some("a,b,unstable_roots,status,hopf_side,fold_side,hopf_conditions")
     );
     let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
     assert_eq!(rows.len(), 41 * 31);
@@ -314,4 +314,48 @@ fn bad_model_inputs_exit_2_with_one_line_and_write_nothing() {
     assert_input_error(&xpp, "needs an exact equilibrium");
     let unsupported = scratch_file("bad.ode", "x' = -x\ntable t data.tab\n");
     assert_input_error(&hopf(&["model", unsupported.to_str().unwrap()]), "line 2:");
+}
+
+#[test]
+fn map_shards_merge_into_the_whole_map_and_refuse_gaps() {
+    let base = std::env::temp_dir().join(format!("hopf-map-shards-{}", std::process::id()));
+    let (shards, whole) = (base.join("shards"), base.join("whole"));
+    let (s, w) = (shards.to_str().unwrap(), whole.to_str().unwrap());
+    let model = "examples/models/lorenz.toml";
+    let axes = ["--map", "sigma=2:20:23", "--map", "r=0.5:60:17"];
+    for i in 1..=3 {
+        let shard = format!("{i}/3");
+        let mut args = vec!["model", model];
+        args.extend(axes);
+        args.extend(["--out", s, "--shard", &shard]);
+        let run = hopf(&args);
+        assert_eq!(run.code, 0, "{}", run.stderr);
+    }
+    let mut args = vec!["model", model];
+    args.extend(axes);
+    args.extend(["--out", w]);
+    assert_eq!(hopf(&args).code, 0);
+    let run = hopf(&["model", model, "--merge", "--out", s]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let merged = std::fs::read_to_string(shards.join("map.csv")).unwrap();
+    assert_eq!(
+        merged,
+        std::fs::read_to_string(whole.join("map.csv")).unwrap()
+    );
+    // r < 1: no equilibrium (s^2 = beta (r - 1) < 0) is reported, not counted.
+    assert!(merged.contains(",no_equilibrium,"));
+    std::fs::remove_file(shards.join("map.shard-2-of-3.csv")).unwrap();
+    assert_input_error(
+        &hopf(&["model", model, "--merge", "--out", s]),
+        "shards 2 of 3 are missing",
+    );
+    let other = hopf(&[
+        "model",
+        "examples/models/brusselator.toml",
+        "--merge",
+        "--out",
+        w,
+    ]);
+    assert_input_error(&other, "no map.shard-I-of-N.csv files");
+    std::fs::remove_dir_all(&base).ok();
 }

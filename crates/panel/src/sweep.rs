@@ -40,25 +40,7 @@ pub struct SweepRow {
     pub status: SweepStatus,
 }
 
-/// Which steps a shard takes: shard `index` (1-based) of `count` takes steps `index - 1`,
-/// `index - 1 + count`, ...
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Shard {
-    /// 1-based.
-    pub index: usize,
-    /// Number of shards.
-    pub count: usize,
-}
-
-impl Shard {
-    /// The whole sweep.
-    pub const WHOLE: Shard = Shard { index: 1, count: 1 };
-
-    /// Whether this shard computes `step`.
-    pub fn takes(self, step: usize) -> bool {
-        step % self.count == self.index - 1
-    }
-}
+pub use hopf_eval::Shard;
 
 /// `steps` values from `from` to `to`, both included (one step: `from`), each rounded to 13
 /// significant digits so that the decimal steps a user asks for (0.02, 0.04, ..) are the values

@@ -5,11 +5,13 @@
 //! [`ZERO_TOLERANCE`](super::quantities::ZERO_TOLERANCE) of its rounding scale is zero, and a
 //! point where a Routh entry is zero is reported as on a curve or degenerate, never counted.
 
-use hopf_derive::liu_quantities;
+use hopf_derive::model::{Model, ModelAnalysis};
+use hopf_derive::{liu_quantities, Quantity};
 use rayon::prelude::*;
 
 use super::compiled::CompiledModel;
-use super::quantities::{CompiledQuantities, Quantities};
+use super::quantities::{magnitudes, ZERO_TOLERANCE};
+use crate::compile::{compile, Evaluator, Output, PI};
 use crate::error::{Error, Result};
 
 /// One axis of a map: parameter index, ends (included) and number of points.
@@ -54,6 +56,21 @@ pub enum PointStatus {
 }
 
 impl PointStatus {
+    /// Every status.
+    pub const ALL: [PointStatus; 6] = [
+        PointStatus::Stable,
+        PointStatus::Unstable,
+        PointStatus::OnHopfCurve,
+        PointStatus::OnFoldCurve,
+        PointStatus::Degenerate,
+        PointStatus::NoEquilibrium,
+    ];
+
+    /// The status whose CSV word is `name`.
+    pub fn from_name(name: &str) -> Option<PointStatus> {
+        PointStatus::ALL.into_iter().find(|s| s.name() == name)
+    }
+
     /// The CSV word.
     pub fn name(self) -> &'static str {
         match self {
@@ -82,62 +99,144 @@ pub struct MapPoint {
     pub liu_positive: bool,
 }
 
-fn sign(v: f64, zero: bool) -> i8 {
-    if zero || !v.is_finite() {
-        0
-    } else if v > 0.0 {
-        1
-    } else {
-        -1
+/// One quantity of `J` whose sign a classification reads: where its `D J` value and rounding
+/// scale stand in a batch, and whether its weight in `D` is odd (its sign flips with `D`'s).
+#[derive(Clone, Copy, Debug)]
+struct Tracked {
+    value: usize,
+    scale: usize,
+    odd: bool,
+}
+
+/// The quantities a classification reads, fixed per degree: `Delta_1..Delta_(n-1)` and `a_n`
+/// (Liu's positive quantities are among them).
+#[derive(Clone, Debug)]
+struct Layout {
+    n: usize,
+    tracked: Vec<Tracked>,
+    /// Indices into `tracked` of Liu's positive quantities.
+    liu: Vec<usize>,
+    /// The point of every sign pattern (degree up to `MAX_TABLE_DEGREE`).
+    table: Option<Vec<MapPoint>>,
+}
+
+impl Layout {
+    fn new(n: usize, liu: &[Quantity]) -> Layout {
+        let mut tracked: Vec<Tracked> = (1..n)
+            .map(|k| Tracked {
+                value: k - 1,
+                scale: k - 1,
+                odd: (k * (k + 1) / 2) % 2 == 1,
+            })
+            .collect();
+        tracked.push(Tracked {
+            value: n - 1,
+            scale: n - 1,
+            odd: n % 2 == 1,
+        });
+        let liu = liu
+            .iter()
+            .map(|q| match q {
+                Quantity::Minor(k) => k - 1,
+                Quantity::Coefficient(_) => n - 1,
+            })
+            .collect();
+        let mut layout = Layout {
+            n,
+            tracked,
+            liu,
+            table: None,
+        };
+        layout.table = pattern_table(&layout);
+        layout
     }
 }
 
-/// Classifies one point from its quantities.
-pub fn classify(q: &Quantities, liu: &[hopf_derive::Quantity]) -> MapPoint {
-    let n = q.coefficients.len() - 1;
-    let last_zero = q.last_is_zero();
-    let hopf_zero = n >= 2 && q.minor_is_zero(n - 1);
-    let liu_positive = liu.iter().all(|c| *c.of(&q.coefficients, &q.minors) > 0.0);
+/// The sign of `J`'s quantity for every point of a batch, 0 where it is zero to rounding (or not
+/// finite): one tight loop per quantity.
+fn sign_codes(
+    values: &[f64],
+    bounds: &[f64],
+    m: usize,
+    layout: &Layout,
+    codes: &mut Vec<f64>,
+) -> bool {
+    let n = layout.n;
+    codes.clear();
+    codes.resize(layout.tracked.len() * m, 0.0);
+    let d = &values[n * m..(n + 1) * m];
+    let mut undecided = false;
+    for (t, q) in layout.tracked.iter().enumerate() {
+        let v = &values[q.value * m..(q.value + 1) * m];
+        let threshold = ZERO_TOLERANCE * bounds[q.scale];
+        let out = &mut codes[t * m..(t + 1) * m];
+        // In f64 lanes throughout, so that the loop vectorises: +1, -1, or 0 where undecided.
+        for ((o, &v), &d) in out.iter_mut().zip(v).zip(d) {
+            let sign = f64::from(u8::from(v > threshold)) - f64::from(u8::from(v < -threshold));
+            let flip = if q.odd {
+                1.0 - 2.0 * f64::from(u8::from(d < 0.0))
+            } else {
+                1.0
+            };
+            *o = sign * flip;
+            undecided |= sign == 0.0;
+        }
+    }
+    undecided
+}
+
+/// Re-decides point `j`'s undecided codes against its own rounding scales `scales` (the bound
+/// over the batch was too coarse for them).
+fn recheck(values: &[f64], scales: &[f64], m: usize, j: usize, layout: &Layout, codes: &mut [f64]) {
+    let n = layout.n;
+    let d = values[n * m + j];
+    for (t, q) in layout.tracked.iter().enumerate() {
+        let v = values[q.value * m + j];
+        if codes[t * m + j] == 0.0 && v.abs() > ZERO_TOLERANCE * scales[q.scale] {
+            let flip = if q.odd && d < 0.0 { -1.0 } else { 1.0 };
+            codes[t * m + j] = if v > 0.0 { flip } else { -flip };
+        }
+    }
+}
+
+/// The point with sign codes `codes` (`J`'s signs of `Delta_1..Delta_(n-1)`, `a_n`; 0 where
+/// zero to rounding). Routh's first column `1, Delta_1, Delta_2/Delta_1, .., a_n` has the
+/// signs `1, s_1, s_2 s_1, .., s_(n-1) s_(n-2), s_n`; its sign changes are the roots with
+/// positive real part. The first zero entry decides instead: `Delta_(n-1)` on the Hopf curve,
+/// `a_n` on the fold curve, another minor degenerate.
+fn classify_codes(codes: &[i8], layout: &Layout) -> MapPoint {
+    let n = layout.n;
+    let last = codes[n - 1];
     let mut point = MapPoint {
         unstable_roots: None,
         status: PointStatus::Degenerate,
-        hopf_side: if n >= 2 {
-            sign(q.minors[n - 2], hopf_zero)
-        } else {
-            0
-        },
-        fold_side: sign(q.coefficients[n], last_zero),
-        liu_positive,
+        hopf_side: if n >= 2 { codes[n - 2] } else { 0 },
+        fold_side: last,
+        liu_positive: layout.liu.iter().all(|&t| codes[t] > 0),
     };
-    if !q
-        .minors
-        .iter()
-        .chain(&q.coefficients)
-        .all(|v| v.is_finite())
-    {
-        return point;
+    let mut changes = 0u8;
+    let (mut entry, mut previous) = (1i8, 1i8);
+    for (t, &s) in codes[..n - 1].iter().enumerate() {
+        if s == 0 {
+            if t + 2 == n {
+                point.status = if last == 0 {
+                    PointStatus::OnFoldCurve
+                } else {
+                    PointStatus::OnHopfCurve
+                };
+            }
+            return point;
+        }
+        let e = s * previous;
+        changes += u8::from(e != entry);
+        entry = e;
+        previous = s;
     }
-    let inner_zero = (1..n.saturating_sub(1)).any(|k| q.minor_is_zero(k));
-    if inner_zero {
-        return point;
-    }
-    if last_zero {
+    if last == 0 {
         point.status = PointStatus::OnFoldCurve;
         return point;
     }
-    if hopf_zero {
-        point.status = PointStatus::OnHopfCurve;
-        return point;
-    }
-    // Routh's first column: 1, Delta_1, Delta_2/Delta_1, ..., a_n.
-    let mut signs = vec![1.0f64];
-    let mut previous = 1.0;
-    for k in 1..n {
-        signs.push(q.minors[k - 1].signum() * previous);
-        previous = q.minors[k - 1].signum();
-    }
-    signs.push(q.coefficients[n].signum());
-    let changes = signs.windows(2).filter(|w| w[0] != w[1]).count() as u8;
+    changes += u8::from(last != entry);
     point.unstable_roots = Some(changes);
     point.status = if changes == 0 {
         PointStatus::Stable
@@ -145,6 +244,24 @@ pub fn classify(q: &Quantities, liu: &[hopf_derive::Quantity]) -> MapPoint {
         PointStatus::Unstable
     };
     point
+}
+
+/// Largest degree whose every sign pattern (`3^n`) is tabulated.
+const MAX_TABLE_DEGREE: usize = 10;
+
+/// Every sign pattern's point, indexed by `sum (code_t + 1) 3^t`.
+fn pattern_table(layout: &Layout) -> Option<Vec<MapPoint>> {
+    let n = layout.n;
+    (n <= MAX_TABLE_DEGREE).then(|| {
+        (0..3usize.pow(n as u32))
+            .map(|index| {
+                let codes: Vec<i8> = (0..n)
+                    .map(|t| ((index / 3usize.pow(t as u32)) % 3) as i8 - 1)
+                    .collect();
+                classify_codes(&codes, layout)
+            })
+            .collect()
+    })
 }
 
 /// A stability map: `rows[j][i]` is the point `(x_i, y_j)`.
@@ -158,53 +275,237 @@ pub struct StabilityMap {
     pub rows: Vec<(usize, Vec<MapPoint>)>,
 }
 
+/// Reused buffers of a batch.
+#[derive(Clone, Debug, Default)]
+struct Buffers {
+    inputs: Vec<f64>,
+    abs_inputs: Vec<f64>,
+    values: Vec<f64>,
+    scales: Vec<f64>,
+    squares: Vec<f64>,
+    missing: Vec<bool>,
+    codes: Vec<f64>,
+    index: Vec<f64>,
+    point_codes: Vec<i8>,
+}
+
 /// The compiled pieces a map needs, cloned per worker thread.
 #[derive(Clone, Debug)]
 pub struct MapEvaluator {
     model: CompiledModel,
-    quantities: CompiledQuantities,
-    liu: Vec<hopf_derive::Quantity>,
-    q: Quantities,
+    /// `Delta_1..Delta_(n-1)`, `a_n` and `D` of `D J`.
+    values: Evaluator,
+    /// The rounding scales of `Delta_1..Delta_(n-1)` and `a_n`.
+    scales: Evaluator,
+    roots: Option<Evaluator>,
+    root_count: usize,
+    /// Where the parameters start in the input vector.
+    offset: usize,
+    inputs: usize,
+    layout: Layout,
+    buffers: Buffers,
+}
+
+/// A batch's points and where `D` is zero or of each sign.
+struct Batch {
+    points: Vec<MapPoint>,
+    /// Index of a point with `D = 0`, and whether positive and negative `D` occur.
+    zero: Option<usize>,
+    positive: Option<usize>,
+    negative: Option<usize>,
 }
 
 impl MapEvaluator {
-    /// From a compiled model and its compiled quantities.
-    pub fn new(model: CompiledModel, quantities: CompiledQuantities, n: usize) -> Result<Self> {
+    /// The evaluator of `model` with its exact `analysis`.
+    pub fn for_model(model: &Model, analysis: &ModelAnalysis) -> Result<MapEvaluator> {
+        let compiled = CompiledModel::new(model)?;
+        let owned: Vec<String> = compiled.input_names().to_vec();
+        let names: Vec<&str> = owned.iter().map(String::as_str).collect();
+        let h = &analysis.hurwitz;
+        let n = h.coefficients.len() - 1;
+        let mut tracked: Vec<(String, &hopf_poly::Poly)> = (1..n)
+            .map(|k| (format!("Delta_{k}"), &h.minors[k - 1]))
+            .collect();
+        tracked.push((format!("a{n}"), &h.coefficients[n]));
+        let mut values: Vec<Output> = tracked
+            .iter()
+            .map(|(name, p)| Output::poly(name, (*p).clone()))
+            .collect();
+        values.push(Output::poly(
+            "D",
+            analysis.linearisation.denominator.clone(),
+        ));
+        let scales: Vec<Output> = tracked
+            .iter()
+            .map(|(name, p)| Output::poly(&format!("abs_{name}"), magnitudes(p)))
+            .collect();
+        let roots = if model.roots.is_empty() {
+            None
+        } else {
+            let outputs: Vec<Output> = model
+                .roots
+                .iter()
+                .map(|r| Output::poly(&r.name, r.square.clone()))
+                .collect();
+            Some(Evaluator::new(&compile(&outputs, &names, &[PI])?))
+        };
         let (_, liu) = liu_quantities(n).ok_or(Error::NoComplexPair)?;
         Ok(MapEvaluator {
-            model,
-            quantities,
-            liu,
-            q: Quantities::default(),
+            offset: model.states.len(),
+            inputs: names.len(),
+            root_count: model.roots.len(),
+            model: compiled,
+            values: Evaluator::new(&compile(&values, &names, &[PI])?),
+            scales: Evaluator::new(&compile(&scales, &names, &[PI])?),
+            roots,
+            layout: Layout::new(n, &liu),
+            buffers: Buffers::default(),
         })
+    }
+
+    /// Classifies the points whose parameters are `base`, except parameter `varying.0`, which
+    /// takes the values `varying.1` (one point each).
+    fn batch(&mut self, base: &[f64], varying: (usize, &[f64])) -> Batch {
+        let m = varying.1.len();
+        let parameters = self.inputs - self.offset - self.root_count;
+        let b = &mut self.buffers;
+        b.inputs.clear();
+        b.inputs.resize(self.inputs * m, 0.0);
+        for (p, &value) in base.iter().enumerate().take(parameters) {
+            let row = &mut b.inputs[(self.offset + p) * m..(self.offset + p + 1) * m];
+            if p == varying.0 {
+                row.copy_from_slice(varying.1);
+            } else {
+                row.fill(value);
+            }
+        }
+        b.missing.clear();
+        b.missing.resize(m, false);
+        if let Some(roots) = &mut self.roots {
+            b.squares.resize(self.root_count * m, 0.0);
+            roots.evaluate_batch(&b.inputs, &mut b.squares);
+            let first = self.offset + parameters;
+            for r in 0..self.root_count {
+                for j in 0..m {
+                    let s2 = b.squares[r * m + j];
+                    if s2.is_nan() || s2 < 0.0 {
+                        b.missing[j] = true;
+                    }
+                    b.inputs[(first + r) * m + j] = s2.max(0.0).sqrt();
+                }
+            }
+        }
+        let n = self.layout.n;
+        b.values.resize((n + 1) * m, 0.0);
+        b.scales.resize(n, 0.0);
+        self.values.evaluate_batch(&b.inputs, &mut b.values);
+        // The scales are polynomials with non-negative coefficients at the inputs' magnitudes,
+        // so at the largest magnitude of each input over the batch they bound every point's.
+        // Only the varying parameter and the root symbols change along a batch.
+        b.abs_inputs.clear();
+        b.abs_inputs.resize(self.inputs, 0.0);
+        for (p, value) in base.iter().enumerate().take(parameters) {
+            b.abs_inputs[self.offset + p] = if p == varying.0 {
+                varying
+                    .1
+                    .iter()
+                    .fold(0.0f64, |a, v| if v.abs() > a { v.abs() } else { a })
+            } else {
+                value.abs()
+            };
+        }
+        for r in self.offset + parameters..self.inputs {
+            b.abs_inputs[r] =
+                b.inputs[r * m..(r + 1) * m]
+                    .iter()
+                    .fold(0.0f64, |a, v| if *v > a { *v } else { a });
+        }
+        self.scales.evaluate(&b.abs_inputs, &mut b.scales);
+        if sign_codes(&b.values, &b.scales, m, &self.layout, &mut b.codes) {
+            for j in 0..m {
+                if (0..n).any(|t| b.codes[t * m + j] == 0.0) {
+                    b.abs_inputs.clear();
+                    b.abs_inputs
+                        .extend((0..self.inputs).map(|i| b.inputs[i * m + j].abs()));
+                    self.scales.evaluate(&b.abs_inputs, &mut b.scales);
+                    recheck(&b.values, &b.scales, m, j, &self.layout, &mut b.codes);
+                }
+            }
+        }
+        let d = &b.values[n * m..(n + 1) * m];
+        let mut batch = Batch {
+            points: Vec::with_capacity(m),
+            zero: None,
+            positive: None,
+            negative: None,
+        };
+        b.index.clear();
+        b.index.resize(m, 0.0);
+        for t in 0..n {
+            let weight = 3f64.powi(t as i32);
+            for (i, &c) in b.index.iter_mut().zip(&b.codes[t * m..(t + 1) * m]) {
+                *i += (c + 1.0) * weight;
+            }
+        }
+        let no_equilibrium = MapPoint {
+            unstable_roots: None,
+            status: PointStatus::NoEquilibrium,
+            hopf_side: 0,
+            fold_side: 0,
+            liu_positive: false,
+        };
+        match &self.layout.table {
+            Some(table) => {
+                batch
+                    .points
+                    .extend(b.index.iter().zip(&b.missing).map(|(&i, &gone)| {
+                        if gone {
+                            no_equilibrium
+                        } else {
+                            table[i as usize]
+                        }
+                    }))
+            }
+            None => {
+                for j in 0..m {
+                    b.point_codes.clear();
+                    b.point_codes
+                        .extend((0..n).map(|t| b.codes[t * m + j] as i8));
+                    batch.points.push(if b.missing[j] {
+                        no_equilibrium
+                    } else {
+                        classify_codes(&b.point_codes, &self.layout)
+                    });
+                }
+            }
+        }
+        // One vectorisable pass for the signs of D; the positions only where one occurs.
+        let (mut zero, mut positive, mut negative) = (false, false, false);
+        for (&dj, &gone) in d.iter().zip(&b.missing) {
+            positive |= !gone & (dj > 0.0);
+            negative |= !gone & (dj < 0.0);
+            // Zero, NaN and infinities: neither strictly between -inf and 0 nor 0 and inf.
+            zero |=
+                !gone & !((dj > 0.0 && dj < f64::INFINITY) || (dj < 0.0 && dj > f64::NEG_INFINITY));
+        }
+        let present = |j: &usize| !b.missing[*j];
+        if zero {
+            batch.zero = (0..m)
+                .filter(present)
+                .find(|&j| d[j] == 0.0 || !d[j].is_finite());
+        }
+        if positive {
+            batch.positive = (0..m).filter(present).find(|&j| d[j] > 0.0);
+        }
+        if negative {
+            batch.negative = (0..m).filter(present).find(|&j| d[j] < 0.0);
+        }
+        batch
     }
 
     /// The point at parameter values `values`.
     pub fn point(&mut self, values: &[f64]) -> MapPoint {
-        match self.model.parameter_point(values) {
-            Ok(x) => {
-                self.quantities.evaluate(&x, &mut self.q);
-                classify(&self.q, &self.liu)
-            }
-            Err(_) => MapPoint {
-                unstable_roots: None,
-                status: PointStatus::NoEquilibrium,
-                hopf_side: 0,
-                fold_side: 0,
-                liu_positive: false,
-            },
-        }
-    }
-
-    /// The common denominator at `values` (NaN where the equilibrium does not exist).
-    pub fn denominator(&mut self, values: &[f64]) -> f64 {
-        match self.model.parameter_point(values) {
-            Ok(x) => {
-                self.quantities.evaluate(&x, &mut self.q);
-                self.q.denominator
-            }
-            Err(_) => f64::NAN,
-        }
+        self.batch(values, (0, &values[..1])).points[0]
     }
 
     /// Roots with positive real part at `values` by the eigenvalues of the numeric Jacobian
@@ -221,40 +522,9 @@ impl MapEvaluator {
     }
 }
 
-/// Checks that the denominators keep one sign over the grid: `Err(DenominatorVanishes)` names
-/// the first grid point where one is zero or changes sign from its neighbour.
-pub fn check_denominators(
-    evaluator: &MapEvaluator,
-    base: &[f64],
-    x: &MapAxis,
-    y: &MapAxis,
-) -> Result<()> {
-    let bad: Option<(f64, f64)> = (0..y.count).into_par_iter().find_map_any(|j| {
-        let mut e = evaluator.clone();
-        let mut values = base.to_vec();
-        values[y.parameter] = y.value(j);
-        let mut previous = f64::NAN;
-        for i in 0..x.count {
-            values[x.parameter] = x.value(i);
-            let d = e.denominator(&values);
-            let crossed = d.is_finite() && previous.is_finite() && d.signum() != previous.signum();
-            if d == 0.0 || crossed || d.is_infinite() {
-                return Some((x.value(i), y.value(j)));
-            }
-            if d.is_finite() {
-                previous = d;
-            }
-        }
-        None
-    });
-    match bad {
-        Some((a, b)) => Err(Error::DenominatorVanishes { x: a, y: b }),
-        None => Ok(()),
-    }
-}
-
 /// The map over the rows `rows` (all rows, or a shard's), in parallel, calling `progress` after
-/// each row.
+/// each row. `Err(DenominatorVanishes)` where `D` is zero at a grid point or takes both signs
+/// over the rows (then, being a polynomial, it vanishes between them).
 pub fn stability_map(
     evaluator: &MapEvaluator,
     base: &[f64],
@@ -262,29 +532,41 @@ pub fn stability_map(
     y: &MapAxis,
     rows: &[usize],
     progress: &(dyn Fn() + Sync),
-) -> StabilityMap {
-    let computed: Vec<(usize, Vec<MapPoint>)> = rows
+) -> Result<StabilityMap> {
+    let xs: Vec<f64> = (0..x.count).map(|i| x.value(i)).collect();
+    let computed: Vec<(usize, Batch)> = rows
         .par_iter()
         .map_init(
             || (evaluator.clone(), base.to_vec()),
             |(e, values), &j| {
                 values[y.parameter] = y.value(j);
-                let row = (0..x.count)
-                    .map(|i| {
-                        values[x.parameter] = x.value(i);
-                        e.point(values)
-                    })
-                    .collect();
+                let batch = e.batch(values, (x.parameter, &xs));
                 progress();
-                (j, row)
+                (j, batch)
             },
         )
         .collect();
-    StabilityMap {
+    let at = |j: usize, i: usize| Error::DenominatorVanishes {
+        x: x.value(i),
+        y: y.value(j),
+    };
+    if let Some((j, b)) = computed.iter().find(|(_, b)| b.zero.is_some()) {
+        return Err(at(*j, b.zero.expect("found")));
+    }
+    let positive = computed
+        .iter()
+        .find_map(|(j, b)| b.positive.map(|i| (*j, i)));
+    let negative = computed
+        .iter()
+        .find_map(|(j, b)| b.negative.map(|i| (*j, i)));
+    if let (Some(_), Some((j, i))) = (positive, negative) {
+        return Err(at(j, i));
+    }
+    Ok(StabilityMap {
         x: x.clone(),
         y: y.clone(),
-        rows: computed,
-    }
+        rows: computed.into_iter().map(|(j, b)| (j, b.points)).collect(),
+    })
 }
 
 /// The eigenvalue map of the same grid (the baseline the bench compares with).

@@ -11,8 +11,7 @@ pub use compiled::{CompiledModel, ModelForms};
 pub use hopf_points::{HopfKind, HopfSearch, ModelHopfPoint, ModelHopfSolver};
 pub use integrate::{integrate, onset_check, OnsetCheck, Samples};
 pub use map::{
-    check_denominators, classify, eigen_map, stability_map, MapAxis, MapEvaluator, MapPoint,
-    PointStatus, StabilityMap,
+    eigen_map, stability_map, MapAxis, MapEvaluator, MapPoint, PointStatus, StabilityMap,
 };
 pub use quantities::{
     numeric_charpoly, numeric_minors, numeric_quantities, CompiledQuantities, Quantities,

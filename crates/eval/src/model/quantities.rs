@@ -45,7 +45,7 @@ impl Quantities {
 }
 
 /// `p` with every coefficient replaced by its magnitude: at `|x|` it bounds the terms' sum.
-fn magnitudes(p: &Poly) -> Poly {
+pub(crate) fn magnitudes(p: &Poly) -> Poly {
     let terms = p
         .terms()
         .map(|(c, e)| (num_traits::Signed::abs(c), e.to_vec()))
@@ -53,12 +53,16 @@ fn magnitudes(p: &Poly) -> Poly {
     Poly::from_terms(p.vars(), terms)
 }
 
-/// The compiled exact quantities of a model.
+/// The compiled exact quantities of a model: `a_0..a_n`, `Delta_1..Delta_n` of `D J` and `D`
+/// (one tape), and the rounding scales of `Delta_1..Delta_n` and `a_n` (a second tape, at the
+/// inputs' magnitudes).
 #[derive(Clone, Debug)]
 pub struct CompiledQuantities {
     n: usize,
-    evaluator: Evaluator,
-    values: Vec<f64>,
+    values: Evaluator,
+    scales: Evaluator,
+    value_buffer: Vec<f64>,
+    scale_buffer: Vec<f64>,
     absolute: Vec<f64>,
 }
 
@@ -67,52 +71,54 @@ impl CompiledQuantities {
     pub fn new(analysis: &ModelAnalysis, inputs: &[&str]) -> Result<CompiledQuantities> {
         let h = &analysis.hurwitz;
         let n = h.coefficients.len() - 1;
-        let mut outputs: Vec<Output> = Vec::new();
+        let mut values: Vec<Output> = Vec::new();
         for (k, a) in h.coefficients.iter().enumerate() {
-            outputs.push(Output::poly(&format!("a{k}"), a.clone()));
+            values.push(Output::poly(&format!("a{k}"), a.clone()));
         }
         for (k, d) in h.minors.iter().enumerate() {
-            outputs.push(Output::poly(&format!("Delta_{}", k + 1), d.clone()));
+            values.push(Output::poly(&format!("Delta_{}", k + 1), d.clone()));
         }
-        outputs.push(Output::poly(
+        values.push(Output::poly(
             "D",
             analysis.linearisation.denominator.clone(),
         ));
-        for (k, d) in h.minors.iter().enumerate() {
-            outputs.push(Output::poly(&format!("abs_Delta_{}", k + 1), magnitudes(d)));
-        }
-        outputs.push(Output::poly("abs_an", magnitudes(&h.coefficients[n])));
-        let evaluator = Evaluator::new(&compile(&outputs, inputs, &[PI])?);
+        let mut scales: Vec<Output> = h
+            .minors
+            .iter()
+            .enumerate()
+            .map(|(k, d)| Output::poly(&format!("abs_Delta_{}", k + 1), magnitudes(d)))
+            .collect();
+        scales.push(Output::poly("abs_an", magnitudes(&h.coefficients[n])));
         Ok(CompiledQuantities {
             n,
-            values: vec![0.0; outputs.len()],
+            value_buffer: vec![0.0; values.len()],
+            scale_buffer: vec![0.0; scales.len()],
             absolute: vec![0.0; inputs.len()],
-            evaluator,
+            values: Evaluator::new(&compile(&values, inputs, &[PI])?),
+            scales: Evaluator::new(&compile(&scales, inputs, &[PI])?),
         })
     }
 
     /// The quantities of `J` at the full input vector `x`, into `q` (reused).
     pub fn evaluate(&mut self, x: &[f64], q: &mut Quantities) {
         let n = self.n;
-        self.evaluator.evaluate(x, &mut self.values);
-        let d = self.values[2 * n + 1];
-        let v = &self.values;
+        self.values.evaluate(x, &mut self.value_buffer);
+        for (a, b) in self.absolute.iter_mut().zip(x) {
+            *a = b.abs();
+        }
+        self.scales.evaluate(&self.absolute, &mut self.scale_buffer);
+        let (v, w) = (&self.value_buffer, &self.scale_buffer);
+        let d = v[2 * n + 1];
         q.coefficients.clear();
         q.coefficients
             .extend((0..=n).map(|k| v[k] / d.powi(k as i32)));
         q.minors.clear();
         q.minors
             .extend((1..=n).map(|k| v[n + k] / d.powi((k * (k + 1) / 2) as i32)));
-        for (a, b) in self.absolute.iter_mut().zip(x) {
-            *a = b.abs();
-        }
-        self.evaluator.evaluate(&self.absolute, &mut self.values);
-        let v = &self.values;
-        let scale = |k: usize, w: usize| v[k] / d.abs().powi(w as i32);
         q.minor_scales.clear();
         q.minor_scales
-            .extend((1..=n).map(|k| scale(2 * n + 1 + k, k * (k + 1) / 2)));
-        q.last_scale = scale(3 * n + 2, n);
+            .extend((1..=n).map(|k| w[k - 1] / d.abs().powi((k * (k + 1) / 2) as i32)));
+        q.last_scale = w[n] / d.abs().powi(n as i32);
         q.denominator = d;
     }
 }

@@ -5,8 +5,8 @@
 
 use hopf_derive::model::Model;
 use hopf_eval::model::{
-    integrate, onset_check, CompiledModel, CompiledQuantities, HopfKind, HopfSearch, MapAxis,
-    MapEvaluator, ModelHopfPoint, ModelHopfSolver, PointStatus,
+    integrate, onset_check, HopfKind, HopfSearch, MapAxis, MapEvaluator, ModelHopfPoint,
+    ModelHopfSolver, PointStatus,
 };
 
 fn example(name: &str) -> Model {
@@ -209,11 +209,7 @@ fn the_lorenz_cycle_is_unstable_below_r_h() {
 }
 
 fn evaluator(m: &Model) -> MapEvaluator {
-    let analysis = m.analyse(1e6).unwrap();
-    let compiled = CompiledModel::new(m).unwrap();
-    let names: Vec<&str> = compiled.input_names().iter().map(String::as_str).collect();
-    let q = CompiledQuantities::new(&analysis, &names).unwrap();
-    MapEvaluator::new(compiled, q, m.states.len()).unwrap()
+    MapEvaluator::for_model(m, &m.analyse(1e6).unwrap()).unwrap()
 }
 
 #[test]
