@@ -71,7 +71,7 @@ pub fn run(args: &ConvergeArgs) -> Outcome {
 fn table(rows: &[ConvergenceRow], reference: Option<f64>, args: &ConvergeArgs) -> String {
     let mut out = format!(
         "Flutter point against the number of Galerkin modes (p2 = {}, R_T = {})\n\
-         {:>3}  {:>14}  {:>12}  {:>12}  {:>14}  {:>13}  {:>12}\n",
+         {:>3}  {:>14}  {:>12}  {:>12}  {:>14}  {:>13}  {:>12}  {:>12}\n",
         args.p2,
         args.rt,
         "N",
@@ -80,7 +80,8 @@ fn table(rows: &[ConvergenceRow], reference: Option<f64>, args: &ConvergeArgs) -
         "eigen check",
         "change vs N-1",
         "vs largest N",
-        "p1_div"
+        "p1_div",
+        "l1"
     );
     let mut previous: Option<f64> = None;
     for r in rows {
@@ -95,9 +96,10 @@ fn table(rows: &[ConvergenceRow], reference: Option<f64>, args: &ConvergeArgs) -
         });
         let check = r.cross_check().map_or("—".into(), |c| format!("{c:.1e}"));
         let p1_div = h.p1_div.map_or("—".into(), |p| format!("{p:.6}"));
+        let l1 = r.l1.map_or("—".into(), |l| format!("{l:.5e}"));
         out += &format!(
-            "{:>3}  {:>14.6}  {:>12.6}  {:>12}  {:>14}  {:>13}  {:>12}\n",
-            r.modes, h.p1_cr, h.omega, check, change, error, p1_div
+            "{:>3}  {:>14.6}  {:>12.6}  {:>12}  {:>14}  {:>13}  {:>12}  {:>12}\n",
+            r.modes, h.p1_cr, h.omega, check, change, error, p1_div, l1
         );
         previous = Some(h.p1_cr);
     }
@@ -115,16 +117,17 @@ fn table(rows: &[ConvergenceRow], reference: Option<f64>, args: &ConvergeArgs) -
 }
 
 fn csv(rows: &[ConvergenceRow]) -> String {
-    let mut out = String::from("modes,p1_cr,omega,p1_div,p1_cr_eigen,omega_eigen\n");
+    let mut out = String::from("modes,p1_cr,omega,p1_div,p1_cr_eigen,omega_eigen,l1\n");
     for r in rows {
         out += &format!(
-            "{},{},{},{},{},{}\n",
+            "{},{},{},{},{},{},{}\n",
             r.modes,
             optional(r.hurwitz.map(|p| p.p1_cr)),
             optional(r.hurwitz.map(|p| p.omega)),
             optional(r.hurwitz.and_then(|p| p.p1_div)),
             optional(r.eigen.map(|p| p.p1_cr)),
-            optional(r.eigen.map(|p| p.omega))
+            optional(r.eigen.map(|p| p.omega)),
+            optional(r.l1)
         );
     }
     out

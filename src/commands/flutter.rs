@@ -4,9 +4,12 @@
 use std::path::Path;
 
 use hopf_eval::format_number;
+use hopf_panel::buckled::{buckled_branch, BuckledBranch, BuckledLoss};
 use hopf_panel::config::{Analysis, ResolvedPanel};
+use hopf_panel::dynamics::PanelDynamics;
 use hopf_panel::grid::sweep;
 use hopf_panel::si_flutter::{PanelFlutter, PanelSolver};
+use hopf_panel::PanelModel;
 use hopf_panel::{criterion_r_t_limit, FlutterPoint, FlutterSolver, Method};
 use serde_json::json;
 
@@ -75,7 +78,8 @@ pub fn run(args: &FlutterArgs) -> Outcome {
         let point = solver
             .solve(p2[0], r_t[0])
             .map_err(|e| Failure::NoResult(e.to_string()))?;
-        return Ok(single(args, m, p2[0], r_t[0], point));
+        let beyond = Beyond::at(args.modes as usize, p2[0], r_t[0], &point)?;
+        return Ok(single(args, m, p2[0], r_t[0], point, &beyond));
     }
     let grid: Vec<(f64, f64)> = p2
         .iter()
@@ -224,12 +228,107 @@ fn panel_text(f: &PanelFlutter, panel: &ResolvedPanel, m: Method, path: &Path) -
     out
 }
 
-fn single(args: &FlutterArgs, m: Method, p2: f64, r_t: f64, point: FlutterPoint) -> String {
+/// What a single flutter point says beyond the linear criterion: `l1` there, and the
+/// buckled branch for `R_T > pi^2`.
+struct Beyond {
+    l1: f64,
+    buckled: Option<BuckledBranch>,
+}
+
+impl Beyond {
+    fn at(modes: usize, p2: f64, r_t: f64, point: &FlutterPoint) -> Result<Beyond, Failure> {
+        let failed = |e: hopf_panel::Error| Failure::NoResult(e.to_string());
+        let d = PanelDynamics::new(&PanelModel::new(modes).map_err(failed)?).map_err(failed)?;
+        let l1 = d
+            .flutter_normal_form(point.p1_cr, p2, r_t)
+            .map_err(failed)?
+            .normal_form
+            .l1;
+        let buckled = buckled_branch(&d, p2, r_t, 2.0 * point.p1_cr).map_err(failed)?;
+        Ok(Beyond { l1, buckled })
+    }
+
+    fn kind(&self) -> &'static str {
+        if self.l1 < 0.0 {
+            "supercritical"
+        } else if self.l1 > 0.0 {
+            "subcritical"
+        } else {
+            "degenerate"
+        }
+    }
+
+    fn buckled_json(&self) -> serde_json::Value {
+        let Some(b) = &self.buckled else {
+            return serde_json::Value::Null;
+        };
+        let loss = match &b.loss {
+            None => serde_json::Value::Null,
+            Some(BuckledLoss::Hopf { p1, omega, l1 }) => {
+                json!({"kind": "hopf", "p1": p1, "omega": omega, "l1": l1})
+            }
+            Some(BuckledLoss::Fold { p1 }) => json!({"kind": "fold", "p1": p1}),
+            Some(BuckledLoss::MergesWithFlat { p1 }) => {
+                json!({"kind": "merges_with_flat", "p1": p1})
+            }
+        };
+        json!({
+            "q_at_p1_0": b.points[0].q,
+            "stable_at_p1_0": b.points[0].abscissa < 0.0,
+            "continued_to_p1": b.points.last().map(|p| p.p1),
+            "loss": loss,
+        })
+    }
+
+    fn buckled_text(&self) -> String {
+        let Some(b) = &self.buckled else {
+            return String::new();
+        };
+        let q = &b.points[0].q;
+        let mut out = format!(
+            "  Buckled equilibrium (R_T > pi^2): at p1 = 0, q1 = {:.10} (mode 1 alone; q1^2 = (R_T - pi^2)/(3 pi^2)), {}
+",
+            q[0],
+            if b.points[0].abscissa < 0.0 { "stable" } else { "unstable" }
+        );
+        out += &match &b.loss {
+            None => format!(
+                "    continued in p1 without losing stability up to p1 = {:.6}
+",
+                b.points.last().map_or(0.0, |p| p.p1)
+            ),
+            Some(BuckledLoss::Hopf { p1, omega, l1 }) => format!(
+                "    loses stability by a Hopf bifurcation of the buckled panel at p1 = {p1:.6}: omega = {omega:.6}, l1 = {l1:.6e} ({})
+",
+                if *l1 < 0.0 { "supercritical" } else { "subcritical" }
+            ),
+            Some(BuckledLoss::Fold { p1 }) => format!(
+                "    ends at a fold (a real eigenvalue through zero; the branch turns back) at p1 = {p1:.6}
+"
+            ),
+            Some(BuckledLoss::MergesWithFlat { p1 }) => format!(
+                "    merges with the flat state at p1 = {p1:.6} (det K = 0 there)
+"
+            ),
+        };
+        out
+    }
+}
+
+fn single(
+    args: &FlutterArgs,
+    m: Method,
+    p2: f64,
+    r_t: f64,
+    point: FlutterPoint,
+    beyond: &Beyond,
+) -> String {
     match args.format {
         PointFormat::Json => {
             let doc = json!({
                 "modes": args.modes, "p2": p2, "R_T": r_t,
                 "p1_cr": point.p1_cr, "omega": point.omega, "p1_div": point.p1_div,
+                "l1": beyond.l1, "kind": beyond.kind(), "buckled": beyond.buckled_json(),
                 "method": m.name(),
             });
             format!(
@@ -253,7 +352,12 @@ fn single(args: &FlutterArgs, m: Method, p2: f64, r_t: f64, point: FlutterPoint)
                      The flat panel is stable only in the window p1_div < p1 < p1_cr.\n"
                 );
             }
-            out
+            out += &format!(
+                "  l1 = {:.10e}   (first Lyapunov coefficient, Kuznetsov's normalisation: {})\n",
+                beyond.l1,
+                beyond.kind()
+            );
+            out + &beyond.buckled_text()
         }
     }
 }

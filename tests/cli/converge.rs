@@ -137,9 +137,15 @@ fn converge_csv_has_p1_div_for_a_buckled_panel() {
     let mut lines = csv.lines();
     assert_eq!(
         lines.next(),
-        Some("modes,p1_cr,omega,p1_div,p1_cr_eigen,omega_eigen")
+        Some("modes,p1_cr,omega,p1_div,p1_cr_eigen,omega_eigen,l1")
     );
     let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    // l1 for every N with a flutter point: a number (its sign is tested against simulation in
+    // the panel crate's tests).
+    assert!(rows[0][6].is_empty(), "one mode: no flutter, no l1");
+    for r in &rows[1..] {
+        assert!(r[6].parse::<f64>().unwrap().is_finite());
+    }
     let pi2 = std::f64::consts::PI.powi(2);
     let expected = 3.0 / 8.0 * (-(pi2 * pi2 - 15.0 * pi2) * (16.0 * pi2 * pi2 - 60.0 * pi2)).sqrt();
     let p1_div: f64 = rows[1][3].parse().unwrap();

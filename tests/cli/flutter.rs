@@ -162,3 +162,64 @@ fn json_and_text_give_p1_div() {
     assert!(text.stdout.contains("p1_div = 82.95"), "{}", text.stdout);
     assert!(text.stdout.contains("window"));
 }
+
+#[test]
+fn flutter_reports_l1_for_any_n_and_the_buckled_branch() {
+    let report: serde_json::Value =
+        serde_json::from_str(&crate::common::hopf(&["paper", "--format", "json"]).stdout).unwrap();
+    let ours = |id: &str| -> f64 {
+        let c = report["checks"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|c| c["id"] == id)
+            .unwrap();
+        match &c["ours"] {
+            serde_json::Value::Number(n) => n.as_f64().unwrap(),
+            serde_json::Value::String(s) => s.parse().unwrap(),
+            other => panic!("{other}"),
+        }
+    };
+    let (p2, r_t) = (
+        format!("{:e}", ours("eq24.a1") / 2.0),
+        format!("{:e}", ours("fit.R_T")),
+    );
+    let run = crate::common::hopf(&[
+        "flutter", "--modes", "2", "--p2", &p2, "--rt", &r_t, "--format", "json",
+    ]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let doc: serde_json::Value = serde_json::from_str(&run.stdout).unwrap();
+    let (l1, paper_l1) = (doc["l1"].as_f64().unwrap(), ours("lyapunov.l1"));
+    assert!(
+        (l1 - paper_l1).abs() < 1e-9 * paper_l1.abs(),
+        "{l1} vs {paper_l1}"
+    );
+    assert_eq!(doc["kind"], "supercritical");
+    assert!(doc["buckled"].is_null(), "R_T < pi^2: no buckled state");
+    for modes in ["3", "6"] {
+        let run = crate::common::hopf(&[
+            "flutter", "--modes", modes, "--p2", "0.1", "--rt", "25", "--format", "json",
+        ]);
+        let doc: serde_json::Value = serde_json::from_str(&run.stdout).unwrap();
+        assert!(doc["l1"].as_f64().unwrap().is_finite());
+        let b = &doc["buckled"];
+        let q1 = b["q_at_p1_0"][0].as_f64().unwrap();
+        let pi2 = std::f64::consts::PI.powi(2);
+        assert!((q1 - ((25.0 - pi2) / (3.0 * pi2)).sqrt()).abs() < 1e-12);
+        assert_eq!(b["loss"]["kind"], "merges_with_flat");
+        let (merge, p1_div) = (
+            b["loss"]["p1"].as_f64().unwrap(),
+            doc["p1_div"].as_f64().unwrap(),
+        );
+        assert!(
+            (merge - p1_div).abs() < 1e-8 * p1_div,
+            "{merge} vs {p1_div}"
+        );
+    }
+    let text = crate::common::hopf(&["flutter", "--modes", "4", "--p2", "0.1", "--rt", "25"]);
+    assert!(
+        text.stdout.contains("l1 = ") && text.stdout.contains("Buckled equilibrium"),
+        "{}",
+        text.stdout
+    );
+}

@@ -1,8 +1,10 @@
 //! The Galerkin convergence study: the flutter point for N = 1..M modes by the Hurwitz route,
 //! each cross-checked by eigenvalues; and flutter boundaries p1_cr(R_T) for several N.
 
+use crate::dynamics::PanelDynamics;
 use crate::error::Result;
 use crate::flutter::{FlutterPoint, FlutterSolver, Method};
+use crate::model::PanelModel;
 
 /// One row of the study.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -13,6 +15,9 @@ pub struct ConvergenceRow {
     pub hurwitz: Option<FlutterPoint>,
     /// The eigenvalue cross-check (eigen-Brent).
     pub eigen: Option<FlutterPoint>,
+    /// Kuznetsov's first Lyapunov coefficient at the Hurwitz flutter point (negative:
+    /// supercritical).
+    pub l1: Option<f64>,
 }
 
 impl ConvergenceRow {
@@ -41,10 +46,20 @@ pub fn convergence(
             let eigen = FlutterSolver::new(Method::EigenBrent, modes)?
                 .solve(p2, r_t)
                 .ok();
+            let l1 = match hurwitz {
+                Some(h) => Some(
+                    PanelDynamics::new(&PanelModel::new(modes)?)?
+                        .flutter_normal_form(h.p1_cr, p2, r_t)?
+                        .normal_form
+                        .l1,
+                ),
+                None => None,
+            };
             Ok(ConvergenceRow {
                 modes,
                 hurwitz,
                 eigen,
+                l1,
             })
         })
         .collect()

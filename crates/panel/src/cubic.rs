@@ -46,6 +46,20 @@ impl CubicForces {
         self.terms.len()
     }
 
+    /// The tangent `dF/dq` at `q` (N x N).
+    pub fn tangent(&self, q: &[f64]) -> nalgebra::DMatrix<f64> {
+        let n = self.modes();
+        let mut t = nalgebra::DMatrix::zeros(n, n);
+        for (i, list) in self.terms.iter().enumerate() {
+            for (c, [a, b, d]) in list {
+                t[(i, *a)] += c * q[*b] * q[*d];
+                t[(i, *b)] += c * q[*a] * q[*d];
+                t[(i, *d)] += c * q[*a] * q[*b];
+            }
+        }
+        t
+    }
+
     /// `F(q)` into `out`.
     pub fn evaluate(&self, q: &[f64], out: &mut [f64]) {
         for (o, list) in out.iter_mut().zip(&self.terms) {

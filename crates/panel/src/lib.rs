@@ -17,11 +17,13 @@
 #![deny(missing_docs)]
 
 pub mod atmosphere;
+pub mod buckled;
 mod closed_form;
 pub mod config;
 pub mod convergence;
 mod cubic;
 mod derivation;
+pub mod dynamics;
 mod error;
 mod flutter;
 pub mod formulas;

@@ -1,6 +1,7 @@
 //! Integration tests of `hopf-panel`, one binary: the atmosphere, configurations and the flutter solvers.
 
 mod atmosphere;
+mod buckled;
 mod compiled_formulas;
 mod config;
 mod flutter;

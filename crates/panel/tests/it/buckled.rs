@@ -1,0 +1,93 @@
+//! The post-buckled panel and l1 for N modes: the buckled equilibrium at p1 = 0 against its
+//! closed form, the branch's end against the flat panel's divergence point, l1 against the
+//! normal form's prediction of a simulated limit cycle.
+
+use hopf_panel::buckled::{buckled_branch, BuckledLoss};
+use hopf_panel::dynamics::PanelDynamics;
+use hopf_panel::{FlutterSolver, Method, PanelModel};
+
+fn dynamics(modes: usize) -> PanelDynamics {
+    PanelDynamics::new(&PanelModel::new(modes).unwrap()).unwrap()
+}
+
+#[test]
+fn the_buckled_state_at_p1_0_is_the_closed_form() {
+    let pi2 = std::f64::consts::PI.powi(2);
+    for (modes, r_t) in [(1, 12.0), (2, 15.0), (4, 25.0), (6, 35.0)] {
+        let b = buckled_branch(&dynamics(modes), 0.1, r_t, 300.0)
+            .unwrap()
+            .unwrap();
+        // Mode 1 alone: q1^2 = (R_T - pi^2) / (3 pi^2).
+        let q = &b.points[0].q;
+        assert!(
+            (q[0] - ((r_t - pi2) / (3.0 * pi2)).sqrt()).abs() < 1e-12,
+            "{q:?}"
+        );
+        assert!(q[1..].iter().all(|v| v.abs() < 1e-14));
+        assert!(b.points[0].abscissa < 0.0, "stable with damping");
+    }
+    assert!(
+        buckled_branch(&dynamics(2), 0.1, 9.0, 300.0)
+            .unwrap()
+            .is_none(),
+        "R_T < pi^2: flat"
+    );
+}
+
+#[test]
+fn the_branch_merges_with_the_flat_state_at_p1_div() {
+    for (modes, r_t) in [(2, 15.0), (4, 25.0)] {
+        let flat = FlutterSolver::new(Method::Hurwitz, modes)
+            .unwrap()
+            .solve(0.1, r_t)
+            .unwrap();
+        let p1_div = flat.p1_div.expect("a divergence point");
+        let b = buckled_branch(&dynamics(modes), 0.1, r_t, 2.0 * flat.p1_cr)
+            .unwrap()
+            .unwrap();
+        match b.loss {
+            Some(BuckledLoss::MergesWithFlat { p1 }) => {
+                assert!((p1 - p1_div).abs() < 1e-9 * p1_div, "{p1} vs {p1_div}")
+            }
+            other => panic!("N = {modes}: {other:?}"),
+        }
+        // Every point before the end is an equilibrium (residual at rounding level).
+        for p in &b.points {
+            let (r, _) = dynamics(modes).static_residual(&p.q, p.p1, r_t).unwrap();
+            assert!(r.iter().all(|v| v.abs() < 1e-9), "{r:?}");
+        }
+    }
+}
+
+#[test]
+fn l1_for_n_modes_predicts_the_simulated_amplitude() {
+    use hopf_panel::simulate::simulate;
+    for modes in [2, 4] {
+        // The paper's aerodynamic damping and thermal load (Sec. 4.2), where the other modes decay
+        // faster than the cycle grows, so the normal form holds at 0.5 % past the point.
+        let (p2, r_t) = (1.25624, 7.0761);
+        let flat = FlutterSolver::new(Method::Hurwitz, modes)
+            .unwrap()
+            .solve(p2, r_t)
+            .unwrap();
+        let d = dynamics(modes);
+        let f = d.flutter_normal_form(flat.p1_cr, p2, r_t).unwrap();
+        assert!(f.normal_form.l1 < 0.0, "supercritical");
+        let p1 = 1.005 * flat.p1_cr;
+        let predicted = f
+            .normal_form
+            .amplitude(f.alpha_prime, p1 - flat.p1_cr, 0)
+            .unwrap();
+        let mut x0 = nalgebra::DVector::zeros(2 * modes);
+        x0[0] = predicted;
+        let a = d.flat_jacobian(p1, p2, r_t).unwrap();
+        let growth = f.alpha_prime * (p1 - flat.p1_cr);
+        let t_end = (40.0 / growth).max(100.0);
+        let run = simulate(&a, d.cubic(), x0, t_end, 0.01).unwrap();
+        let simulated = run.peak(0, t_end - 5.0, t_end);
+        assert!(
+            (simulated - predicted).abs() < 0.02 * predicted,
+            "N = {modes}: {simulated} vs {predicted}"
+        );
+    }
+}
