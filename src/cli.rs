@@ -53,9 +53,37 @@ pub enum Command {
     #[command(
         after_help = "Examples:\n  hopf model examples/models/brusselator.toml\n  hopf model examples/models/lorenz.toml --hopf r --from 1 --to 100 --format json\n  hopf model examples/models/brusselator.toml --hopf b --set a=1 --simulate\n  hopf model examples/models/selkov.toml --map a=0:0.14:400 --map b=0.05:1.2:400 --out out/selkov\n\nFILE is a TOML model (see examples/models/README.md) or an XPPAUT .ode file (the\nusual subset; its equilibrium comes from Newton's method started at `init`, so the exact\nanalysis and maps need a TOML model). Without --hopf or --map: the exact analysis\n(Jacobian at the equilibrium, characteristic polynomial, Hurwitz minors, Liu's conditions)."
     )]
+    /// Limit cycles of the nonlinear N-mode panel past the flutter point: each p1 integrated
+    /// until settled, its amplitude, peak deflection, period and kind of motion.
+    #[command(
+        after_help = "Example:\n  hopf lco --modes 4 --p2 1.25624 --rt 7.0761 --p1 200:400:41 --out out/lco\n\nSettling rule: chunks of 20 periods of the flutter mode; static when nothing moves,\nperiodic when the Poincare section (maxima of q1) closes with period k <= 4 and the range\nholds to 1e-4, non-periodic after 200 chunks. Near onset (p1_cr < p1 <= 1.1 p1_cr) the\nnormal form's q1 amplitude is printed beside the simulated one."
+    )]
+    Lco(LcoArgs),
     /// A user's ODE model: exact Hopf conditions at its equilibrium, Hopf points with alpha and
     /// the first Lyapunov coefficient, or a two-parameter stability map.
     Model(ModelArgs),
+}
+
+#[derive(Args, Debug)]
+pub struct LcoArgs {
+    /// Number of Galerkin modes N.
+    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u32).range(1..=8))]
+    pub modes: u32,
+    /// Aerodynamic damping p2 (dimensionless).
+    #[arg(long, allow_hyphen_values = true)]
+    pub p2: String,
+    /// Thermal load R_T (dimensionless).
+    #[arg(long, allow_hyphen_values = true)]
+    pub rt: String,
+    /// The p1 values: a number or a range start:stop:count.
+    #[arg(long, allow_hyphen_values = true)]
+    pub p1: String,
+    /// Directory for lco.csv and lco.svg (none written without it).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Output format on stdout.
+    #[arg(long, value_enum, default_value = "text")]
+    pub format: PointFormat,
 }
 
 #[derive(Args, Debug)]

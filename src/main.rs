@@ -30,6 +30,7 @@ fn run(command: Command) -> Outcome {
         Command::Converge(args) => commands::converge::run(&args),
         Command::Sweep(args) => commands::sweep::run(&args),
         Command::Model(args) => commands::model::run(&args),
+        Command::Lco(args) => commands::lco::run(&args),
     }
 }
 

@@ -6,6 +6,7 @@ pub mod derive;
 pub mod flutter;
 pub mod hurwitz;
 mod inputs;
+pub mod lco;
 pub mod model;
 pub mod panel_config;
 pub mod paper;

@@ -5,6 +5,7 @@ mod common;
 mod converge;
 mod flutter;
 mod hurwitz;
+mod lco;
 mod model;
 mod panel;
 mod paper;

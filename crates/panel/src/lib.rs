@@ -30,6 +30,7 @@ pub mod formulas;
 #[allow(missing_docs)]
 pub mod generated;
 pub mod grid;
+pub mod lco;
 mod model;
 pub mod nonlinear;
 mod physical;

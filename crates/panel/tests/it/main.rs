@@ -5,4 +5,5 @@ mod buckled;
 mod compiled_formulas;
 mod config;
 mod flutter;
+mod lco;
 mod model;

@@ -1,0 +1,227 @@
+//! Limit cycles of the nonlinear N-mode panel past the flat panel's Hopf point: for each `p1`,
+//! the panel is integrated until its motion has settled, and the motion is classified.
+//!
+//! **Settling rule.** The run starts from the flat state with `q1 = 1e-3` (or, where the flat
+//! panel is statically unstable, from the buckled state with `q1` displaced by `1e-3`) and goes
+//! in chunks of 20 reference periods (`2 pi / omega`, `omega` the largest imaginary part of the
+//! flat Jacobian's eigenvalues, at least 1). After each chunk:
+//! - **static**: every state's range over the chunk is below `1e-9 (1 + |mean|)`;
+//! - **periodic**: the Poincare section (the successive maxima of `q1`) closes with some period
+//!   `k <= 4` (`|max_i - max_(i+k)| <= 1e-4` of the range of `q1`) and the range changed by
+//!   less than `1e-4` of itself since the previous chunk;
+//! - otherwise the next chunk; after 200 chunks the motion is **non-periodic** (the section does
+//!   not close).
+
+use nalgebra::DVector;
+use rayon::prelude::*;
+
+use crate::buckled::buckled_branch;
+use crate::dynamics::PanelDynamics;
+use crate::error::Result;
+use crate::simulate::simulate;
+
+/// How the panel moves once settled.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MotionKind {
+    /// At rest (flat or buckled).
+    Static,
+    /// A limit cycle.
+    Periodic,
+    /// Neither within the settling budget.
+    NonPeriodic,
+}
+
+impl MotionKind {
+    /// `static`, `periodic`, `non-periodic`.
+    pub fn name(self) -> &'static str {
+        match self {
+            MotionKind::Static => "static",
+            MotionKind::Periodic => "periodic",
+            MotionKind::NonPeriodic => "non-periodic",
+        }
+    }
+}
+
+/// The settled motion at one `p1`.
+#[derive(Clone, Debug)]
+pub struct LcoPoint {
+    /// The aerodynamic pressure.
+    pub p1: f64,
+    /// The kind of motion.
+    pub kind: MotionKind,
+    /// Half the range of `q1` over the last chunk.
+    pub amplitude: f64,
+    /// The largest `|w/h|` at `x = 0.75` over the last chunk, `w = sum q_i sin(i pi x)`.
+    pub peak_deflection: f64,
+    /// The period (`k` times the mean interval between maxima of `q1`), for periodic motion.
+    pub period: Option<f64>,
+    /// The mean of `q1` over the last chunk (non-zero about a buckled state).
+    pub mean_q1: f64,
+    /// Simulated time until settled.
+    pub time: f64,
+}
+
+/// The flutter point's normal form, to print its prediction beside the amplitudes.
+#[derive(Clone, Copy, Debug)]
+pub struct Onset {
+    /// `p1_cr` of the flat panel.
+    pub p1_cr: f64,
+    /// `alpha'` there.
+    pub alpha_prime: f64,
+    /// `Re(c1)` there.
+    pub c1_re: f64,
+    /// `|q_1|` of the unit eigenvector.
+    pub q1: f64,
+}
+
+impl Onset {
+    /// The normal form's `q1` amplitude `2 |z| |q_1|` at `p1`, `|z|^2 = -alpha' (p1 - p1_cr) /
+    /// Re(c1)`, where a cycle exists.
+    pub fn predicted(&self, p1: f64) -> Option<f64> {
+        let z2 = -self.alpha_prime * (p1 - self.p1_cr) / self.c1_re;
+        (z2 > 0.0).then(|| 2.0 * z2.sqrt() * self.q1)
+    }
+}
+
+const CHUNK_PERIODS: f64 = 20.0;
+const MAX_CHUNKS: usize = 200;
+const CLOSE: f64 = 1e-4;
+
+/// The local maxima of `q1` in a sampled run, each refined by the parabola through its three
+/// samples (so that the sampling step does not blur the section).
+fn maxima(samples: &[f64]) -> Vec<(usize, f64)> {
+    samples
+        .windows(3)
+        .enumerate()
+        .filter(|(_, w)| w[1] > w[0] && w[1] >= w[2])
+        .map(|(i, w)| {
+            let curvature = w[0] - 2.0 * w[1] + w[2];
+            let peak = if curvature < 0.0 {
+                w[1] - (w[0] - w[2]).powi(2) / (8.0 * curvature)
+            } else {
+                w[1]
+            };
+            (i + 1, peak)
+        })
+        .collect()
+}
+
+/// The period `k <= 4` with which the maxima repeat, if any.
+fn section_period(m: &[(usize, f64)], range: f64) -> Option<usize> {
+    (1..=4).find(|&k| {
+        m.len() > 2 * k + 2
+            && m.windows(k + 1)
+                .all(|w| (w[0].1 - w[k].1).abs() <= CLOSE * range)
+    })
+}
+
+/// Integrates the panel at `p1` from `x0` until its motion settles.
+pub fn settle(d: &PanelDynamics, p1: f64, p2: f64, r_t: f64, x0: DVector<f64>) -> Result<LcoPoint> {
+    let n = d.modes();
+    let a = d.flat_jacobian(p1, p2, r_t)?;
+    // The reference frequency: that of the least damped oscillating pair (the flutter mode).
+    let eigen = a.complex_eigenvalues();
+    let omega = eigen
+        .iter()
+        .filter(|z| z.im.abs() > 1e-9)
+        .max_by(|x, y| x.re.total_cmp(&y.re))
+        .map_or(1.0, |z| z.im.abs().max(1.0));
+    let period = 2.0 * std::f64::consts::PI / omega;
+    let chunk = CHUNK_PERIODS * period;
+    let dt = period / 100.0;
+    let weights: Vec<f64> = (1..=n)
+        .map(|i| (i as f64 * std::f64::consts::PI * 0.75).sin())
+        .collect();
+    let mut x = x0;
+    let mut previous_range = f64::NAN;
+    for k in 1..=MAX_CHUNKS {
+        let run = simulate(&a, d.cubic(), x.clone(), chunk, dt)?;
+        let q1: Vec<f64> = run.states.iter().map(|s| s[0]).collect();
+        let (lo, hi) = q1
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| {
+                (l.min(*v), h.max(*v))
+            });
+        let range = hi - lo;
+        let mean = q1.iter().sum::<f64>() / q1.len() as f64;
+        let peak = run
+            .states
+            .iter()
+            .map(|s| (0..n).map(|i| s[i] * weights[i]).sum::<f64>().abs())
+            .fold(0.0, f64::max);
+        let still = (0..2 * n).all(|i| {
+            let (l, h) = run
+                .states
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), s| {
+                    (l.min(s[i]), h.max(s[i]))
+                });
+            h - l <= 1e-9 * (1.0 + run.states[0][i].abs())
+        });
+        let done = |kind: MotionKind, period: Option<f64>| LcoPoint {
+            p1,
+            kind,
+            amplitude: range / 2.0,
+            peak_deflection: peak,
+            period,
+            mean_q1: mean,
+            time: k as f64 * chunk,
+        };
+        if still {
+            return Ok(done(MotionKind::Static, None));
+        }
+        let m = maxima(&q1);
+        if let Some(p) = section_period(&m, range) {
+            if (range - previous_range).abs() <= CLOSE * range {
+                let spacing = (m[m.len() - 1].0 - m[0].0) as f64 * dt / (m.len() - 1) as f64;
+                return Ok(done(MotionKind::Periodic, Some(p as f64 * spacing)));
+            }
+        }
+        previous_range = range;
+        x = run.states.last().cloned().unwrap_or(x);
+        if k == MAX_CHUNKS {
+            return Ok(done(MotionKind::NonPeriodic, None));
+        }
+    }
+    unreachable!("the loop returns at its last chunk")
+}
+
+/// The settled motion at each of `p1s` (in parallel), calling `progress` after each.
+pub fn lco_sweep(
+    d: &PanelDynamics,
+    p2: f64,
+    r_t: f64,
+    p1s: &[f64],
+    progress: &(dyn Fn() + Sync),
+) -> Result<Vec<LcoPoint>> {
+    let p1_max = p1s.iter().copied().fold(0.0, f64::max);
+    let branch = buckled_branch(d, p2, r_t, p1_max.max(1.0))?;
+    p1s.par_iter()
+        .map(|&p1| {
+            let n = d.modes();
+            let mut x0 = DVector::zeros(2 * n);
+            // Where the flat panel is statically unstable, start beside the buckled state.
+            let (_, tangent) = d.static_residual(&vec![0.0; n], p1, r_t)?;
+            // A negative real eigenvalue of K(p1): a static (divergence) instability.
+            let statically_unstable = tangent
+                .complex_eigenvalues()
+                .iter()
+                .any(|z| z.re < 0.0 && z.im.abs() <= 1e-9 * (1.0 + z.re.abs()));
+            if let (true, Some(b)) = (statically_unstable, &branch) {
+                if let Some(point) = b
+                    .points
+                    .iter()
+                    .min_by(|u, v| (u.p1 - p1).abs().total_cmp(&(v.p1 - p1).abs()))
+                {
+                    for (i, q) in point.q.iter().enumerate() {
+                        x0[i] = *q;
+                    }
+                }
+            }
+            x0[0] += 1e-3;
+            let point = settle(d, p1, p2, r_t, x0);
+            progress();
+            point
+        })
+        .collect()
+}

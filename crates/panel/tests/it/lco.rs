@@ -1,0 +1,49 @@
+//! Limit cycles of the N-mode panel: the settled amplitude against the normal form near onset
+//! (N = 2 and N = 4), the kinds of motion on either side of the flutter point.
+
+use hopf_panel::dynamics::PanelDynamics;
+use hopf_panel::lco::{lco_sweep, MotionKind, Onset};
+use hopf_panel::{FlutterSolver, Method, PanelModel};
+
+#[test]
+fn settled_amplitudes_follow_the_normal_form_near_onset() {
+    // The paper's p2 and R_T (Sec. 4.2).
+    let (p2, r_t) = (1.25624, 7.0761);
+    for modes in [2, 4] {
+        let d = PanelDynamics::new(&PanelModel::new(modes).unwrap()).unwrap();
+        let flat = FlutterSolver::new(Method::Hurwitz, modes)
+            .unwrap()
+            .solve(p2, r_t)
+            .unwrap();
+        let nf = d.flutter_normal_form(flat.p1_cr, p2, r_t).unwrap();
+        let onset = Onset {
+            p1_cr: flat.p1_cr,
+            alpha_prime: nf.alpha_prime,
+            c1_re: nf.normal_form.c1.re,
+            q1: nf.normal_form.right[0].norm(),
+        };
+        let p1s = [0.98 * flat.p1_cr, 1.005 * flat.p1_cr];
+        let points = lco_sweep(&d, p2, r_t, &p1s, &|| {}).unwrap();
+        assert_eq!(
+            points[0].kind,
+            MotionKind::Static,
+            "N = {modes}: stable below p1_cr"
+        );
+        let cycle = &points[1];
+        assert_eq!(cycle.kind, MotionKind::Periodic, "N = {modes}");
+        let predicted = onset.predicted(p1s[1]).unwrap();
+        assert!(
+            (cycle.amplitude - predicted).abs() < 0.02 * predicted,
+            "N = {modes}: {} vs {predicted}",
+            cycle.amplitude
+        );
+        let period = cycle.period.unwrap();
+        let linear = 2.0 * std::f64::consts::PI / flat.omega;
+        assert!(
+            (period - linear).abs() < 0.01 * linear,
+            "{period} vs {linear}"
+        );
+        // About the flat state: the mean over a chunk (not a whole number of periods) is small.
+        assert!(cycle.peak_deflection > 0.0 && cycle.mean_q1.abs() < 0.05 * cycle.amplitude);
+    }
+}
