@@ -59,9 +59,40 @@ pub enum Command {
         after_help = "Example:\n  hopf lco --modes 4 --p2 1.25624 --rt 7.0761 --p1 200:400:41 --out out/lco\n\nSettling rule: chunks of 20 periods of the flutter mode; static when nothing moves,\nperiodic when the Poincare section (maxima of q1) closes with period k <= 4 and the range\nholds to 1e-4, non-periodic after 200 chunks. Near onset (p1_cr < p1 <= 1.1 p1_cr) the\nnormal form's q1 amplitude is printed beside the simulated one."
     )]
     Lco(LcoArgs),
+    /// The stability chart of the heated panel in the (p1, R_T) plane: flat and stable,
+    /// buckled and static, limit-cycle flutter, non-periodic motion.
+    #[command(
+        after_help = "Example:\n  hopf regions --modes 2 --p2 0.1 --p1 0:400:81 --rt 0:60:61 --out out/regions\n  hopf regions --modes 6 --p2 0.1 --p1 0:400:81 --rt 0:60:61 --out out/r6 --shard 2/4\n  hopf regions --merge --out out/r6\n\nEach cell is decided by the exact criterion (the flat panel's Routh-Hurwitz conditions) where\nit holds, by the continued buckled branch where that is stable, and by simulation elsewhere\n(see `hopf lco --help` for the settling rule). Writes DIR/regions.csv and DIR/regions.svg."
+    )]
+    Regions(RegionsArgs),
     /// A user's ODE model: exact Hopf conditions at its equilibrium, Hopf points with alpha and
     /// the first Lyapunov coefficient, or a two-parameter stability map.
     Model(ModelArgs),
+}
+
+#[derive(Args, Debug)]
+pub struct RegionsArgs {
+    /// Number of Galerkin modes N.
+    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u32).range(1..=8))]
+    pub modes: u32,
+    /// Aerodynamic damping p2 (dimensionless).
+    #[arg(long, allow_hyphen_values = true, required_unless_present = "merge")]
+    pub p2: Option<String>,
+    /// The p1 values, start:stop:count.
+    #[arg(long, allow_hyphen_values = true, required_unless_present = "merge")]
+    pub p1: Option<String>,
+    /// The R_T values, start:stop:count.
+    #[arg(long, allow_hyphen_values = true, required_unless_present = "merge")]
+    pub rt: Option<String>,
+    /// Directory for regions.csv and regions.svg.
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Compute only every N-th R_T row, from row I (I/N).
+    #[arg(long, conflicts_with = "merge")]
+    pub shard: Option<String>,
+    /// Merge the shards in --out into regions.csv and regions.svg.
+    #[arg(long, conflicts_with_all = ["p2", "p1", "rt"])]
+    pub merge: bool,
 }
 
 #[derive(Args, Debug)]

@@ -31,6 +31,7 @@ fn run(command: Command) -> Outcome {
         Command::Sweep(args) => commands::sweep::run(&args),
         Command::Model(args) => commands::model::run(&args),
         Command::Lco(args) => commands::lco::run(&args),
+        Command::Regions(args) => commands::regions::run(&args),
     }
 }
 

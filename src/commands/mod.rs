@@ -10,5 +10,6 @@ pub mod lco;
 pub mod model;
 pub mod panel_config;
 pub mod paper;
+pub mod regions;
 pub mod sweep;
 mod symbolic_report;

@@ -9,4 +9,5 @@ mod lco;
 mod model;
 mod panel;
 mod paper;
+mod regions;
 mod robustness;

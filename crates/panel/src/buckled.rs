@@ -54,6 +54,11 @@ pub struct BuckledBranch {
     pub loss: Option<BuckledLoss>,
 }
 
+/// The static equilibrium at `p1` nearest `q` (Newton's method).
+pub fn refine(d: &PanelDynamics, q: &[f64], p1: f64, r_t: f64) -> Result<Vec<f64>> {
+    newton(d, q, p1, r_t)
+}
+
 /// Newton's method on the static equations at `p1` from `q`.
 fn newton(d: &PanelDynamics, q: &[f64], p1: f64, r_t: f64) -> Result<Vec<f64>> {
     let mut q = q.to_vec();

@@ -11,6 +11,8 @@
 //!   less than `1e-4` of itself since the previous chunk;
 //! - otherwise the next chunk; after 200 chunks the motion is **non-periodic** (the section does
 //!   not close).
+//!
+//! Dopri5 runs at relative tolerance `1e-10`, sampled 100 times a reference period.
 
 use nalgebra::DVector;
 use rayon::prelude::*;
@@ -18,7 +20,7 @@ use rayon::prelude::*;
 use crate::buckled::buckled_branch;
 use crate::dynamics::PanelDynamics;
 use crate::error::Result;
-use crate::simulate::simulate;
+use crate::simulate::simulate_to;
 
 /// How the panel moves once settled.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -85,6 +87,10 @@ impl Onset {
 
 const CHUNK_PERIODS: f64 = 20.0;
 const MAX_CHUNKS: usize = 200;
+/// Samples a reference period (the maxima are refined by parabolas).
+const SAMPLES_PER_PERIOD: f64 = 100.0;
+/// Dopri5's relative tolerance.
+const TOLERANCE: f64 = 1e-10;
 const CLOSE: f64 = 1e-4;
 
 /// The local maxima of `q1` in a sampled run, each refined by the parabola through its three
@@ -128,14 +134,14 @@ pub fn settle(d: &PanelDynamics, p1: f64, p2: f64, r_t: f64, x0: DVector<f64>) -
         .map_or(1.0, |z| z.im.abs().max(1.0));
     let period = 2.0 * std::f64::consts::PI / omega;
     let chunk = CHUNK_PERIODS * period;
-    let dt = period / 100.0;
+    let dt = period / SAMPLES_PER_PERIOD;
     let weights: Vec<f64> = (1..=n)
         .map(|i| (i as f64 * std::f64::consts::PI * 0.75).sin())
         .collect();
     let mut x = x0;
     let mut previous_range = f64::NAN;
     for k in 1..=MAX_CHUNKS {
-        let run = simulate(&a, d.cubic(), x.clone(), chunk, dt)?;
+        let run = simulate_to(&a, d.cubic(), x.clone(), chunk, dt, TOLERANCE)?;
         let q1: Vec<f64> = run.states.iter().map(|s| s[0]).collect();
         let (lo, hi) = q1
             .iter()

@@ -34,6 +34,7 @@ pub mod lco;
 mod model;
 pub mod nonlinear;
 mod physical;
+pub mod regions;
 pub mod si_flutter;
 pub mod simulate;
 pub mod sweep;

@@ -45,14 +45,26 @@ impl Trajectory {
     }
 }
 
-/// Integrates from `x0` over `[0, t_end]` with relative/absolute tolerance 1e-10, sampling
-/// every `dt`.
+/// Integrates from `x0` over `[0, t_end]` with relative tolerance 1e-10 (absolute 1e-12),
+/// sampling every `dt`.
 pub fn simulate(
     a: &DMatrix<f64>,
     cubic: &CubicForces,
     x0: DVector<f64>,
     t_end: f64,
     dt: f64,
+) -> Result<Trajectory> {
+    simulate_to(a, cubic, x0, t_end, dt, 1e-10)
+}
+
+/// [`simulate`] with relative tolerance `rtol` (absolute `rtol / 100`).
+pub fn simulate_to(
+    a: &DMatrix<f64>,
+    cubic: &CubicForces,
+    x0: DVector<f64>,
+    t_end: f64,
+    dt: f64,
+    rtol: f64,
 ) -> Result<Trajectory> {
     let system = PanelOde {
         a: a.clone(),
@@ -64,8 +76,8 @@ pub fn simulate(
         t_end,
         dt,
         x0,
-        1e-10,
-        1e-12,
+        rtol,
+        rtol / 100.0,
         0.9,
         0.04,
         0.2,

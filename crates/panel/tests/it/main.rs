@@ -7,3 +7,4 @@ mod config;
 mod flutter;
 mod lco;
 mod model;
+mod regions;
