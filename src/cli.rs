@@ -216,7 +216,7 @@ pub enum AlgorithmArg {
 #[derive(Args, Debug)]
 pub struct DeriveArgs {
     /// Number of Galerkin modes N (the Jacobian is 2N x 2N).
-    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u32).range(1..=8))]
+    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u32).range(1..=10))]
     pub modes: u32,
     /// Output format.
     #[arg(long, value_enum, default_value = "text")]

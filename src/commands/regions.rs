@@ -178,11 +178,12 @@ fn summary(cells: &[(usize, Vec<RegionCell>)], dir: &Path, files: &[&str]) -> St
     format!("{}\nWrote {}\n", parts.join(", "), written.join(" and "))
 }
 
-const COLOURS: [(Region, RGBColor); 4] = [
+const COLOURS: [(Region, RGBColor); 5] = [
     (Region::FlatStable, RGBColor(199, 233, 192)),
     (Region::BuckledStatic, RGBColor(198, 219, 239)),
     (Region::LimitCycle, RGBColor(252, 146, 114)),
     (Region::NonPeriodic, RGBColor(117, 107, 177)),
+    (Region::Undecided, RGBColor(90, 90, 90)),
 ];
 
 fn region_colour(r: Region) -> RGBColor {

@@ -91,6 +91,8 @@ const MAX_CHUNKS: usize = 200;
 const SAMPLES_PER_PERIOD: f64 = 100.0;
 /// Dopri5's relative tolerance.
 const TOLERANCE: f64 = 1e-10;
+/// The most Dopri5 steps a chunk may take (a chunk of a settled motion needs a few thousand).
+const MAX_CHUNK_STEPS: u32 = 1_000_000;
 const CLOSE: f64 = 1e-4;
 
 /// The local maxima of `q1` in a sampled run, each refined by the parabola through its three
@@ -141,7 +143,14 @@ pub fn settle(d: &PanelDynamics, p1: f64, p2: f64, r_t: f64, x0: DVector<f64>) -
     let mut x = x0;
     let mut previous_range = f64::NAN;
     for k in 1..=MAX_CHUNKS {
-        let run = simulate_to(&a, d.cubic(), x.clone(), chunk, dt, TOLERANCE)?;
+        let run = simulate_to(
+            &a,
+            d.cubic(),
+            x.clone(),
+            (chunk, dt),
+            TOLERANCE,
+            MAX_CHUNK_STEPS,
+        )?;
         let q1: Vec<f64> = run.states.iter().map(|s| s[0]).collect();
         let (lo, hi) = q1
             .iter()

@@ -46,5 +46,5 @@ pub use error::{Error, Result};
 pub use flutter::{
     criterion_r_t_bound, criterion_r_t_limit, FlutterPoint, FlutterSolver, Method, MAX_P1,
 };
-pub use model::{PanelModel, PanelPoint, MAX_MODES, PANEL_PARAMETERS};
+pub use model::{PanelModel, PanelPoint, MAX_MODEL_MODES, MAX_MODES, PANEL_PARAMETERS};
 pub use physical::{flutter_speed, Flow, Panel, PistonTheory};

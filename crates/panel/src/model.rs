@@ -13,6 +13,10 @@ pub const PANEL_PARAMETERS: [&str; 4] = ["pi", "p1", "p2", "R_T"];
 /// The largest number of Galerkin modes (the same for every command and method).
 pub const MAX_MODES: usize = 8;
 
+/// The most modes the exact model and its derivation (`hopf derive`) take: the numeric solvers
+/// stop at [`MAX_MODES`].
+pub const MAX_MODEL_MODES: usize = 10;
+
 /// The point `(p1, p2, R_T)` in the panel's dimensionless parameters.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PanelPoint {
@@ -60,12 +64,12 @@ fn force_vars(n: usize) -> VarMap {
 }
 
 impl PanelModel {
-    /// The model with `1 <= modes <= MAX_MODES` Galerkin modes.
+    /// The model with `1 <= modes <= MAX_MODEL_MODES` Galerkin modes.
     pub fn new(modes: usize) -> Result<PanelModel> {
-        if !(1..=MAX_MODES).contains(&modes) {
+        if !(1..=MAX_MODEL_MODES).contains(&modes) {
             return Err(Error::Modes {
                 modes,
-                max: MAX_MODES,
+                max: MAX_MODEL_MODES,
             });
         }
         let vars = VarMap::new(&PANEL_PARAMETERS);

@@ -9,7 +9,8 @@
 //! 3. **Simulation** ([`settle`]), from beside the buckled state where the flat one is
 //!    statically unstable, else from the flat state: at rest is buckled and static (a deflected
 //!    rest state the continuation did not reach), a closing Poincare section is limit-cycle
-//!    flutter, a section that does not close within the budget is non-periodic motion.
+//!    flutter, a section that does not close within the budget is non-periodic motion; a cell
+//!    whose integration fails (too fast to follow within the step budget) is `undecided`.
 
 use hopf_derive::Algorithm;
 use hopf_eval::compile::{compile, Evaluator, Output, PI};
@@ -33,15 +34,19 @@ pub enum Region {
     LimitCycle,
     /// Neither at rest nor periodic.
     NonPeriodic,
+    /// Not decided: the simulation failed (the motion became too fast to follow within the
+    /// step budget). Reported, not guessed.
+    Undecided,
 }
 
 impl Region {
     /// Every region.
-    pub const ALL: [Region; 4] = [
+    pub const ALL: [Region; 5] = [
         Region::FlatStable,
         Region::BuckledStatic,
         Region::LimitCycle,
         Region::NonPeriodic,
+        Region::Undecided,
     ];
 
     /// The CSV word.
@@ -51,6 +56,7 @@ impl Region {
             Region::BuckledStatic => "buckled-static",
             Region::LimitCycle => "limit-cycle",
             Region::NonPeriodic => "non-periodic",
+            Region::Undecided => "undecided",
         }
     }
 
@@ -201,7 +207,13 @@ impl RegionRow<'_> {
             }
         }
         x0[0] += 1e-3;
-        let motion = settle(self.dynamics, p1, self.p2, self.r_t, x0)?;
+        let Ok(motion) = settle(self.dynamics, p1, self.p2, self.r_t, x0) else {
+            return Ok(RegionCell {
+                region: Region::Undecided,
+                amplitude: f64::NAN,
+                decided_by: DecidedBy::Simulation,
+            });
+        };
         let region = match motion.kind {
             MotionKind::Static => Region::BuckledStatic,
             MotionKind::Periodic => Region::LimitCycle,

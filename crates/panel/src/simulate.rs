@@ -54,17 +54,19 @@ pub fn simulate(
     t_end: f64,
     dt: f64,
 ) -> Result<Trajectory> {
-    simulate_to(a, cubic, x0, t_end, dt, 1e-10)
+    simulate_to(a, cubic, x0, (t_end, dt), 1e-10, 10_000_000)
 }
 
-/// [`simulate`] with relative tolerance `rtol` (absolute `rtol / 100`).
+/// [`simulate`] over `(t_end, dt)` with relative tolerance `rtol` (absolute `rtol / 100`) and
+/// at most `max_steps` steps (`Err(Integration)` beyond: the motion has become too fast to
+/// follow).
 pub fn simulate_to(
     a: &DMatrix<f64>,
     cubic: &CubicForces,
     x0: DVector<f64>,
-    t_end: f64,
-    dt: f64,
+    (t_end, dt): (f64, f64),
     rtol: f64,
+    max_steps: u32,
 ) -> Result<Trajectory> {
     let system = PanelOde {
         a: a.clone(),
@@ -84,7 +86,7 @@ pub fn simulate_to(
         10.0,
         t_end,
         0.0,
-        10_000_000,
+        max_steps,
         1000,
         ode_solvers::dop_shared::OutputType::Dense,
     );

@@ -44,7 +44,7 @@ fn n_mode_model_follows_the_design_conventions() {
         }
     }
     assert!(PanelModel::new(0).is_err());
-    assert!(PanelModel::new(hopf_panel::MAX_MODES + 1).is_err());
+    assert!(PanelModel::new(hopf_panel::MAX_MODEL_MODES + 1).is_err());
 }
 #[test]
 fn modular_minors_equal_bareiss_on_the_panel() {
