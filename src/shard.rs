@@ -130,3 +130,11 @@ pub fn read_shard_text(path: &Path, shard: Shard) -> Result<String, Failure> {
     }
     Ok(text)
 }
+
+/// The name of the first check that fails, in order: what two shards' records differ in.
+pub fn first_difference<const N: usize>(checks: [(&'static str, bool); N]) -> Option<&'static str> {
+    checks
+        .into_iter()
+        .find(|(_, same)| !same)
+        .map(|(what, _)| what)
+}

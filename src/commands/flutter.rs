@@ -4,6 +4,7 @@
 use std::path::Path;
 
 use hopf_eval::format_number;
+use hopf_eval::model::HopfKind;
 use hopf_panel::buckled::{buckled_branch, BuckledBranch, BuckledLoss};
 use hopf_panel::config::{Analysis, ResolvedPanel};
 use hopf_panel::dynamics::PanelDynamics;
@@ -232,6 +233,7 @@ fn panel_text(f: &PanelFlutter, panel: &ResolvedPanel, m: Method, path: &Path) -
 /// buckled branch for `R_T > pi^2`.
 struct Beyond {
     l1: f64,
+    kind: HopfKind,
     buckled: Option<BuckledBranch>,
 }
 
@@ -239,23 +241,19 @@ impl Beyond {
     fn at(modes: usize, p2: f64, r_t: f64, point: &FlutterPoint) -> Result<Beyond, Failure> {
         let failed = |e: hopf_panel::Error| Failure::NoResult(e.to_string());
         let d = PanelDynamics::new(&PanelModel::new(modes).map_err(failed)?).map_err(failed)?;
-        let l1 = d
+        let f = d
             .flutter_normal_form(point.p1_cr, p2, r_t)
-            .map_err(failed)?
-            .normal_form
-            .l1;
+            .map_err(failed)?;
         let buckled = buckled_branch(&d, p2, r_t, 2.0 * point.p1_cr).map_err(failed)?;
-        Ok(Beyond { l1, buckled })
+        Ok(Beyond {
+            l1: f.normal_form.l1,
+            kind: HopfKind::of(&f.normal_form, f.alpha_prime),
+            buckled,
+        })
     }
 
     fn kind(&self) -> &'static str {
-        if self.l1 < 0.0 {
-            "supercritical"
-        } else if self.l1 > 0.0 {
-            "subcritical"
-        } else {
-            "degenerate"
-        }
+        self.kind.name()
     }
 
     fn buckled_json(&self) -> serde_json::Value {

@@ -46,12 +46,9 @@ pub fn run(args: &LcoArgs) -> Outcome {
         .solve(p2, r_t)
         .ok()
         .and_then(|f| {
-            let nf = d.flutter_normal_form(f.p1_cr, p2, r_t).ok()?;
             Some(Onset {
                 p1_cr: f.p1_cr,
-                alpha_prime: nf.alpha_prime,
-                c1_re: nf.normal_form.c1.re,
-                q1: nf.normal_form.right[0].norm(),
+                form: d.flutter_normal_form(f.p1_cr, p2, r_t).ok()?,
             })
         });
     let bar = progress_bar(p1s.len() as u64);
@@ -60,12 +57,13 @@ pub fn run(args: &LcoArgs) -> Outcome {
     let points = points?;
     let near = |p: &LcoPoint| {
         onset
+            .as_ref()
             .filter(|o| p.p1 > o.p1_cr && p.p1 <= 1.1 * o.p1_cr)
             .and_then(|o| o.predicted(p.p1))
     };
     let csv = csv(&points, &near);
     if let Some(dir) = &args.out {
-        let svg = plot(&points, onset, modes, p2, r_t)?;
+        let svg = plot(&points, onset.as_ref(), modes, p2, r_t)?;
         write_all(dir, &[("lco.csv", csv.clone()), ("lco.svg", svg)]).map_err(Failure::input)?;
     }
     Ok(match args.format {
@@ -81,11 +79,11 @@ pub fn run(args: &LcoArgs) -> Outcome {
                 })
                 .collect();
             let doc = json!({
-                "modes": modes, "p2": p2, "R_T": r_t, "p1_cr": onset.map(|o| o.p1_cr), "points": rows,
+                "modes": modes, "p2": p2, "R_T": r_t, "p1_cr": onset.as_ref().map(|o| o.p1_cr), "points": rows,
             });
             serde_json::to_string_pretty(&doc).expect("serialises") + "\n"
         }
-        PointFormat::Text => text(&points, onset, &near, modes, p2, r_t),
+        PointFormat::Text => text(&points, onset.as_ref(), &near, modes, p2, r_t),
     })
 }
 
@@ -120,7 +118,7 @@ fn csv(points: &[LcoPoint], near: &dyn Fn(&LcoPoint) -> Option<f64>) -> String {
 
 fn text(
     points: &[LcoPoint],
-    onset: Option<Onset>,
+    onset: Option<&Onset>,
     near: &dyn Fn(&LcoPoint) -> Option<f64>,
     modes: usize,
     p2: f64,
@@ -154,7 +152,7 @@ fn text(
 
 fn plot(
     points: &[LcoPoint],
-    onset: Option<Onset>,
+    onset: Option<&Onset>,
     modes: usize,
     p2: f64,
     r_t: f64,

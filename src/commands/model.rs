@@ -23,7 +23,8 @@ use crate::map_plot::map_svg;
 use crate::progress::progress_bar;
 use crate::range::shown;
 use crate::shard::{
-    list_shards, parse_shard, read_provenance, read_shard_text, shard_file, sidecar_file,
+    first_difference, list_shards, parse_shard, read_provenance, read_shard_text, shard_file,
+    sidecar_file,
 };
 use hopf_eval::model::MapPoint;
 use hopf_eval::Shard;
@@ -552,16 +553,13 @@ struct MapProvenance {
 impl MapProvenance {
     /// The first field in which two shards' records differ, ignoring the shard itself.
     fn difference(&self, other: &MapProvenance) -> Option<&'static str> {
-        [
+        first_difference([
             ("hopf version", self.hopf == other.hopf),
             ("model file", self.model == other.model),
             ("first --map", self.x == other.x),
             ("second --map", self.y == other.y),
             ("--set values", self.set == other.set),
-        ]
-        .into_iter()
-        .find(|(_, same)| !same)
-        .map(|(what, _)| what)
+        ])
     }
 }
 

@@ -8,7 +8,8 @@ use hopf_panel::si_flutter::PanelSolver;
 use hopf_panel::sweep::{sweep_panel, sweep_values, Shard, SweepRow, SweepStatus};
 
 use crate::shard::{
-    list_shards, parse_shard, read_provenance, read_shard_text, shard_file, sidecar_file,
+    first_difference, list_shards, parse_shard, read_provenance, read_shard_text, shard_file,
+    sidecar_file,
 };
 
 /// The shard files' prefix: `sweep.shard-I-of-N.csv`.
@@ -133,7 +134,7 @@ struct Provenance {
 impl Provenance {
     /// The first field in which two shards' provenance differs, ignoring the shard itself.
     fn difference(&self, other: &Provenance) -> Option<&'static str> {
-        [
+        first_difference([
             ("hopf version", self.hopf == other.hopf),
             ("configuration file", self.config == other.config),
             ("--param", self.param == other.param),
@@ -141,10 +142,7 @@ impl Provenance {
             ("--to", self.to == other.to),
             ("--steps", self.steps == other.steps),
             ("--matched", self.matched == other.matched),
-        ]
-        .into_iter()
-        .find(|(_, same)| !same)
-        .map(|(what, _)| what)
+        ])
     }
 }
 

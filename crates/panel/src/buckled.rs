@@ -54,13 +54,8 @@ pub struct BuckledBranch {
     pub loss: Option<BuckledLoss>,
 }
 
-/// The static equilibrium at `p1` nearest `q` (Newton's method).
+/// The static equilibrium at `p1` nearest `q`: Newton's method on the static equations.
 pub fn refine(d: &PanelDynamics, q: &[f64], p1: f64, r_t: f64) -> Result<Vec<f64>> {
-    newton(d, q, p1, r_t)
-}
-
-/// Newton's method on the static equations at `p1` from `q`.
-fn newton(d: &PanelDynamics, q: &[f64], p1: f64, r_t: f64) -> Result<Vec<f64>> {
     let mut q = q.to_vec();
     let scale = 1.0 + q.iter().map(|v| v.abs()).fold(0.0, f64::max);
     for _ in 0..40 {
@@ -100,7 +95,7 @@ pub fn buckled_branch(
     }
     let mut q0 = vec![0.0; d.modes()];
     q0[0] = ((r_t - pi2) / (3.0 * pi2)).sqrt();
-    let q0 = newton(d, &q0, 0.0, r_t)?;
+    let q0 = refine(d, &q0, 0.0, r_t)?;
     let abscissa = |q: &[f64], p1: f64| -> Result<f64> {
         Ok(spectral_abscissa(&d.jacobian_at(q, p1, p2, r_t)?))
     };
@@ -130,7 +125,7 @@ pub fn buckled_branch(
         };
         // A step is taken only if Newton converges near the prediction (no jump to another
         // branch) and, where stability changes, only once the step is small.
-        let step = newton(d, &guess, p1, r_t).ok().and_then(|q| {
+        let step = refine(d, &guess, p1, r_t).ok().and_then(|q| {
             let jump = norm(&q.iter().zip(&guess).map(|(a, b)| a - b).collect::<Vec<_>>());
             let a = abscissa(&q, p1).ok()?;
             (jump <= 0.05 * size).then_some((q, a))
@@ -211,7 +206,7 @@ fn locate_loss(
     let mut q_lo = stable.q.clone();
     for _ in 0..60 {
         let mid = 0.5 * (lo + hi);
-        let qm = newton(d, &q_lo, mid, r_t)?;
+        let qm = refine(d, &q_lo, mid, r_t)?;
         if spectral_abscissa(&d.jacobian_at(&qm, mid, p2, r_t)?) < 0.0 {
             lo = mid;
             q_lo = qm;
@@ -223,7 +218,7 @@ fn locate_loss(
         }
     }
     let p1 = 0.5 * (lo + hi);
-    let q = newton(d, &q_lo, p1, r_t)?;
+    let q = refine(d, &q_lo, p1, r_t)?;
     let a: DMatrix<f64> = d.jacobian_at(&q, p1, p2, r_t)?;
     let crossing = a
         .complex_eigenvalues()

@@ -18,7 +18,7 @@ use nalgebra::DVector;
 use rayon::prelude::*;
 
 use crate::buckled::buckled_branch;
-use crate::dynamics::PanelDynamics;
+use crate::dynamics::{FlutterNormalForm, PanelDynamics};
 use crate::error::Result;
 use crate::simulate::simulate_to;
 
@@ -63,25 +63,22 @@ pub struct LcoPoint {
     pub time: f64,
 }
 
-/// The flutter point's normal form, to print its prediction beside the amplitudes.
-#[derive(Clone, Copy, Debug)]
+/// The flutter point and its normal form, to print its prediction beside the amplitudes.
+#[derive(Clone, Debug)]
 pub struct Onset {
     /// `p1_cr` of the flat panel.
     pub p1_cr: f64,
-    /// `alpha'` there.
-    pub alpha_prime: f64,
-    /// `Re(c1)` there.
-    pub c1_re: f64,
-    /// `|q_1|` of the unit eigenvector.
-    pub q1: f64,
+    /// The normal form there.
+    pub form: FlutterNormalForm,
 }
 
 impl Onset {
     /// The normal form's `q1` amplitude `2 |z| |q_1|` at `p1`, `|z|^2 = -alpha' (p1 - p1_cr) /
     /// Re(c1)`, where a cycle exists.
     pub fn predicted(&self, p1: f64) -> Option<f64> {
-        let z2 = -self.alpha_prime * (p1 - self.p1_cr) / self.c1_re;
-        (z2 > 0.0).then(|| 2.0 * z2.sqrt() * self.q1)
+        self.form
+            .normal_form
+            .amplitude(self.form.alpha_prime, p1 - self.p1_cr, 0)
     }
 }
 

@@ -1,7 +1,9 @@
-//! Time integration of the nonlinear panel (Eq. 10) with `ode_solvers`' Dopri5.
+//! Time integration of the nonlinear panel (Eq. 10) with `ode_solvers`' Dopri5 (the generic
+//! driver `hopf_eval::model::dopri5`).
 
+use hopf_eval::model::dopri5;
 use nalgebra::{DMatrix, DVector};
-use ode_solvers::{Dopri5, System};
+use ode_solvers::System;
 
 use crate::cubic::CubicForces;
 use crate::error::{Error, Result};
@@ -72,30 +74,7 @@ pub fn simulate_to(
         a: a.clone(),
         cubic,
     };
-    let mut solver = Dopri5::from_param(
-        system,
-        0.0,
-        t_end,
-        dt,
-        x0,
-        rtol,
-        rtol / 100.0,
-        0.9,
-        0.04,
-        0.2,
-        10.0,
-        t_end,
-        0.0,
-        max_steps,
-        1000,
-        ode_solvers::dop_shared::OutputType::Dense,
-    );
-    solver
-        .integrate()
-        .map_err(|e| Error::Integration(format!("{e:?}")))?;
-    let (times, states) = solver.results().get();
-    Ok(Trajectory {
-        times: times.clone(),
-        states: states.clone(),
-    })
+    let (times, states) =
+        dopri5(system, x0, (t_end, dt), rtol, max_steps).map_err(Error::Integration)?;
+    Ok(Trajectory { times, states })
 }

@@ -143,6 +143,20 @@ impl CompiledModel {
         self.states
     }
 
+    /// The number of root symbols.
+    pub fn root_count(&self) -> usize {
+        self.root_names.len()
+    }
+
+    /// The squares of the root symbols at `m` points (`inputs` input-major, `squares`
+    /// output-major); nothing without root symbols.
+    pub fn root_squares_batch(&mut self, inputs: &[f64], squares: &mut Vec<f64>, m: usize) {
+        if let Some(roots) = &mut self.roots {
+            squares.resize(self.root_names.len() * m, 0.0);
+            roots.evaluate_batch(inputs, squares);
+        }
+    }
+
     /// The input vector's names: states, parameters, root symbols.
     pub fn input_names(&self) -> &[String] {
         &self.names

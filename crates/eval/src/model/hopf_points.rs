@@ -26,6 +26,17 @@ pub enum HopfKind {
 }
 
 impl HopfKind {
+    /// The kind of a Hopf point with normal form `nf` crossing at speed `alpha`.
+    pub fn of(nf: &HopfNormalForm, alpha: f64) -> HopfKind {
+        if nf.is_degenerate() || alpha == 0.0 {
+            HopfKind::Degenerate
+        } else if nf.l1 < 0.0 {
+            HopfKind::Supercritical
+        } else {
+            HopfKind::Subcritical
+        }
+    }
+
     /// `supercritical`, `subcritical` or `degenerate`.
     pub fn name(self) -> &'static str {
         match self {
@@ -265,13 +276,7 @@ impl ModelHopfSolver {
             / (2.0 * h);
         let dj = dj.map(|v| Complex::new(v, 0.0));
         let alpha = (normal_form.left.transpose() * (dj * &normal_form.right))[(0, 0)].re;
-        let kind = if normal_form.is_degenerate() || alpha == 0.0 {
-            HopfKind::Degenerate
-        } else if normal_form.l1 < 0.0 {
-            HopfKind::Supercritical
-        } else {
-            HopfKind::Subcritical
-        };
+        let kind = HopfKind::of(&normal_form, alpha);
         Ok(ModelHopfPoint {
             value: mu,
             omega,

@@ -23,6 +23,39 @@ impl System<f64, DVector<f64>> for ModelOde<'_> {
     }
 }
 
+/// Integrates `system` from `x0` over `[0, t_end]` with Dopri5 (relative tolerance `rtol`,
+/// absolute `rtol / 100`, at most `max_steps` steps), sampled every `dt` by dense output: the
+/// times and the states, or the solver's complaint as text.
+pub fn dopri5<S: System<f64, DVector<f64>>>(
+    system: S,
+    x0: DVector<f64>,
+    (t_end, dt): (f64, f64),
+    rtol: f64,
+    max_steps: u32,
+) -> std::result::Result<(Vec<f64>, Vec<DVector<f64>>), String> {
+    let mut solver = Dopri5::from_param(
+        system,
+        0.0,
+        t_end,
+        dt,
+        x0,
+        rtol,
+        rtol / 100.0,
+        0.9,
+        0.04,
+        0.2,
+        10.0,
+        t_end,
+        0.0,
+        max_steps,
+        1000,
+        ode_solvers::dop_shared::OutputType::Dense,
+    );
+    solver.integrate().map_err(|e| format!("{e:?}"))?;
+    let (times, states) = solver.results().get();
+    Ok((times.clone(), states.clone()))
+}
+
 /// Samples of a trajectory every `dt`.
 #[derive(Clone, Debug)]
 pub struct Samples {
@@ -64,28 +97,14 @@ pub fn integrate(
         model: RefCell::new(model),
         inputs: RefCell::new(inputs.to_vec()),
     };
-    let mut solver = Dopri5::from_param(
+    let (times, states) = dopri5(
         system,
-        0.0,
-        t_end,
-        dt,
         DVector::from_column_slice(x0),
+        (t_end, dt),
         1e-10,
-        1e-12,
-        0.9,
-        0.04,
-        0.2,
-        10.0,
-        t_end,
-        0.0,
         50_000_000,
-        1000,
-        ode_solvers::dop_shared::OutputType::Dense,
-    );
-    solver
-        .integrate()
-        .map_err(|_| Error::NoConvergence("Dopri5 (the integration stopped)"))?;
-    let (times, states) = solver.results().get();
+    )
+    .map_err(|_| Error::NoConvergence("Dopri5 (the integration stopped)"))?;
     if states.iter().any(|x| !x.iter().all(|v| v.is_finite())) {
         return Err(Error::NoConvergence(
             "Dopri5 (the solution left the floating-point range)",

@@ -2,7 +2,7 @@
 //! solves: at each grid point the number of roots with positive real part from the signs of
 //! Routh's first column `1, Delta_1, Delta_2/Delta_1, .., Delta_(n-1)/Delta_(n-2), a_n`, the
 //! side of the Hopf curve (`Delta_(n-1)`) and of the fold curve (`a_n`). A quantity within
-//! [`ZERO_TOLERANCE`](super::quantities::ZERO_TOLERANCE) of its rounding scale is zero, and a
+//! [`ZERO_TOLERANCE`] of its rounding scale is zero, and a
 //! point where a Routh entry is zero is reported as on a curve or degenerate, never counted.
 
 use hopf_derive::model::{Model, ModelAnalysis};
@@ -10,9 +10,23 @@ use hopf_derive::{liu_quantities, Quantity};
 use rayon::prelude::*;
 
 use super::compiled::CompiledModel;
-use super::quantities::{magnitudes, ZERO_TOLERANCE};
 use crate::compile::{compile, Evaluator, Output, PI};
 use crate::error::{Error, Result};
+
+/// Relative size below which a computed value counts as zero: far above the rounding error of
+/// evaluating a polynomial (a small multiple of `1e-16` times its scale), far below any value
+/// that decides a sign.
+pub const ZERO_TOLERANCE: f64 = 1e-10;
+
+/// `p` with every coefficient replaced by its magnitude: at `|x|` it bounds the terms' sum
+/// (the rounding scale of `p`).
+fn magnitudes(p: &hopf_poly::Poly) -> hopf_poly::Poly {
+    let terms = p
+        .terms()
+        .map(|(c, e)| (num_traits::Signed::abs(c), e.to_vec()))
+        .collect();
+    hopf_poly::Poly::from_terms(p.vars(), terms)
+}
 
 /// One axis of a map: parameter index, ends (included) and number of points.
 #[derive(Clone, Debug)]
@@ -297,8 +311,6 @@ pub struct MapEvaluator {
     values: Evaluator,
     /// The rounding scales of `Delta_1..Delta_(n-1)` and `a_n`.
     scales: Evaluator,
-    roots: Option<Evaluator>,
-    root_count: usize,
     /// Where the parameters start in the input vector.
     offset: usize,
     inputs: usize,
@@ -339,25 +351,13 @@ impl MapEvaluator {
             .iter()
             .map(|(name, p)| Output::poly(&format!("abs_{name}"), magnitudes(p)))
             .collect();
-        let roots = if model.roots.is_empty() {
-            None
-        } else {
-            let outputs: Vec<Output> = model
-                .roots
-                .iter()
-                .map(|r| Output::poly(&r.name, r.square.clone()))
-                .collect();
-            Some(Evaluator::new(&compile(&outputs, &names, &[PI])?))
-        };
         let (_, liu) = liu_quantities(n).ok_or(Error::NoComplexPair)?;
         Ok(MapEvaluator {
             offset: model.states.len(),
             inputs: names.len(),
-            root_count: model.roots.len(),
             model: compiled,
             values: Evaluator::new(&compile(&values, &names, &[PI])?),
             scales: Evaluator::new(&compile(&scales, &names, &[PI])?),
-            roots,
             layout: Layout::new(n, &liu),
             buffers: Buffers::default(),
         })
@@ -367,7 +367,8 @@ impl MapEvaluator {
     /// takes the values `varying.1` (one point each).
     fn batch(&mut self, base: &[f64], varying: (usize, &[f64])) -> Batch {
         let m = varying.1.len();
-        let parameters = self.inputs - self.offset - self.root_count;
+        let root_count = self.model.root_count();
+        let parameters = self.inputs - self.offset - root_count;
         let b = &mut self.buffers;
         b.inputs.clear();
         b.inputs.resize(self.inputs * m, 0.0);
@@ -381,11 +382,10 @@ impl MapEvaluator {
         }
         b.missing.clear();
         b.missing.resize(m, false);
-        if let Some(roots) = &mut self.roots {
-            b.squares.resize(self.root_count * m, 0.0);
-            roots.evaluate_batch(&b.inputs, &mut b.squares);
+        if root_count > 0 {
+            self.model.root_squares_batch(&b.inputs, &mut b.squares, m);
             let first = self.offset + parameters;
-            for r in 0..self.root_count {
+            for r in 0..root_count {
                 for j in 0..m {
                     let s2 = b.squares[r * m + j];
                     if s2.is_nan() || s2 < 0.0 {

@@ -9,11 +9,9 @@ mod quantities;
 
 pub use compiled::{CompiledModel, ModelForms};
 pub use hopf_points::{HopfKind, HopfSearch, ModelHopfPoint, ModelHopfSolver};
-pub use integrate::{integrate, onset_check, OnsetCheck, Samples};
+pub use integrate::{dopri5, integrate, onset_check, OnsetCheck, Samples};
 pub use map::{
     eigen_map, stability_map, MapAxis, MapEvaluator, MapPoint, PointStatus, StabilityMap,
-};
-pub use quantities::{
-    numeric_charpoly, numeric_minors, numeric_quantities, CompiledQuantities, Quantities,
     ZERO_TOLERANCE,
 };
+pub use quantities::{numeric_quantities, CompiledQuantities, Quantities};

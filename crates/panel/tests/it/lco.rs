@@ -15,12 +15,9 @@ fn settled_amplitudes_follow_the_normal_form_near_onset() {
             .unwrap()
             .solve(p2, r_t)
             .unwrap();
-        let nf = d.flutter_normal_form(flat.p1_cr, p2, r_t).unwrap();
         let onset = Onset {
             p1_cr: flat.p1_cr,
-            alpha_prime: nf.alpha_prime,
-            c1_re: nf.normal_form.c1.re,
-            q1: nf.normal_form.right[0].norm(),
+            form: d.flutter_normal_form(flat.p1_cr, p2, r_t).unwrap(),
         };
         let p1s = [0.98 * flat.p1_cr, 1.005 * flat.p1_cr];
         let points = lco_sweep(&d, p2, r_t, &p1s, &|| {}).unwrap();
