@@ -140,7 +140,8 @@ pub fn derive_within(
         Algorithm::Bareiss => false,
     };
     let modular = if wants_modular {
-        match hurwitz_minors_modular(&coefficients) {
+        let weights = homogeneity.map_or(Vec::new(), Homogeneity::remaining_weights);
+        match hurwitz_minors_modular(&coefficients, &weights) {
             Err(Error::GridTooLarge { .. }) if algorithm == Algorithm::Auto => None,
             other => other?,
         }

@@ -40,6 +40,16 @@ impl Homogeneity {
             .ok_or_else(|| Error::UnweightedVariable(name.to_string()))
     }
 
+    /// The weights of the variables other than the eliminated one: under them `a_k` (with the
+    /// eliminated variable set to 1) has weighted degree at most `k` times the weight of lambda.
+    pub fn remaining_weights(&self) -> Vec<(String, u32)> {
+        self.weights
+            .iter()
+            .filter(|(n, _)| *n != self.eliminated)
+            .cloned()
+            .collect()
+    }
+
     /// The weight of `a_k`.
     pub fn coefficient_weight(&self, k: usize) -> u32 {
         self.lambda * k as u32

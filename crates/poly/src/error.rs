@@ -66,6 +66,13 @@ pub enum Error {
     /// A variable name was looked up that the polynomial does not have.
     #[error("unknown variable `{0}`")]
     UnknownVariable(String),
+    /// Two interpolation nodes have the same power modulo the prime, so the values do not
+    /// determine the coefficients.
+    #[error("two interpolation nodes have the same {stride}-th power modulo the prime")]
+    NodesCoincide {
+        /// The power taken of each node.
+        stride: usize,
+    },
 }
 
 /// Result alias of `hopf-poly`.

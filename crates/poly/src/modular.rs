@@ -4,6 +4,8 @@
 use num_bigint::BigInt;
 use num_traits::{One, Signed, ToPrimitive, Zero};
 
+use crate::error::{Error, Result};
+
 /// A prime modulus below 2^63, with Montgomery constants for fast multiplication.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Prime {
@@ -92,6 +94,14 @@ impl Prime {
     #[inline(always)]
     pub fn mul_montgomery(self, a: u64, b: u64) -> u64 {
         self.redc(u128::from(a) * u128::from(b))
+    }
+
+    /// `a b - c d` in Montgomery form from operands in Montgomery form, with one reduction
+    /// (`p < 2^62`, so the sum stays below `p 2^64`).
+    #[inline(always)]
+    pub fn mul_sub_montgomery(self, a: u64, b: u64, c: u64, d: u64) -> u64 {
+        debug_assert!(self.p < 1 << 62);
+        self.redc(u128::from(a) * u128::from(b) + u128::from(self.p - c) * u128::from(d))
     }
 
     /// `sum_k a_k b_k 2^-64 mod p` (the Montgomery dot product: in Montgomery form when both
@@ -306,22 +316,92 @@ impl Crt {
     }
 }
 
-/// Dense grid interpolation modulo one prime, keeping the inverse Vandermonde matrix of each
-/// axis length it has met, so that many grids modulo the same prime share them.
+/// The exponents one axis of a grid interpolation solves for: `low, low + stride, ..,
+/// low + stride (count - 1)`, from the values at the `count` nodes `x0, x0 + 1, ..` of that axis.
+/// A polynomial whose exponents in a variable all lie in such a progression is interpolated from
+/// `count` nodes on that axis instead of `degree + 1`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct AxisExponents {
+    /// The smallest exponent.
+    pub low: usize,
+    /// The step between exponents (at least 1).
+    pub stride: usize,
+    /// How many exponents (and nodes).
+    pub count: usize,
+}
+
+impl AxisExponents {
+    /// Every exponent `0..=degree`.
+    pub fn dense(degree: usize) -> AxisExponents {
+        AxisExponents {
+            low: 0,
+            stride: 1,
+            count: degree + 1,
+        }
+    }
+
+    /// The shortest progression holding every position of a non-zero entry of `coefficients`
+    /// (index = exponent); one exponent, 0, for all-zero coefficients.
+    ///
+    /// ```
+    /// use hopf_poly::modular::AxisExponents;
+    /// let a = AxisExponents::covering(&[0, 0, 5, 0, 0, 0, 7, 0, 1]);
+    /// assert_eq!((a.low, a.stride, a.count), (2, 2, 4));
+    /// assert_eq!(a.exponent(3), 8);
+    /// ```
+    pub fn covering(coefficients: &[u64]) -> AxisExponents {
+        let mut nonzero = coefficients
+            .iter()
+            .enumerate()
+            .filter(|(_, &c)| c != 0)
+            .map(|(e, _)| e);
+        let Some(low) = nonzero.next() else {
+            return AxisExponents::dense(0);
+        };
+        let (high, stride) = nonzero.fold((low, 0), |(_, g), e| (e, gcd(g, e - low)));
+        let stride = stride.max(1);
+        AxisExponents {
+            low,
+            stride,
+            count: (high - low) / stride + 1,
+        }
+    }
+
+    /// The `i`-th exponent, `low + stride i`.
+    pub fn exponent(&self, i: usize) -> usize {
+        self.low + self.stride * i
+    }
+}
+
+fn gcd(a: usize, b: usize) -> usize {
+    if b == 0 {
+        a
+    } else {
+        gcd(b, a % b)
+    }
+}
+
+/// Grid interpolation modulo one prime on a lower set of grid indices (a box, or any set that
+/// holds every index below each of its members), keeping the tables of each axis shape it has
+/// met, so that many grids modulo the same prime share them.
 ///
-/// The grid is `x_v = x0, x0 + 1, .., x0 + d_v` in each variable (`x0` is `first_node`). The
-/// values are in row-major order (variable 0 slowest); on return they are the coefficients of the
-/// unique polynomial of degree at most `d_v` in each variable, same layout (entry
-/// `(e_0, .., e_k)` is the coefficient of `x_0^e_0 .. x_k^e_k`).
+/// The nodes are `x_v = x0, x0 + 1, ..` in each variable (`x0` is `first_node`), `count` of them
+/// on an axis. The values are in row-major order over the box of the axes' counts (variable 0
+/// slowest), given at the indices of the lower set (entries outside it are ignored and left
+/// alone). On return entry `(i_0, .., i_k)` of the set is the coefficient of
+/// `x_0^e_0 .. x_k^e_k`, `e_v` the `i_v`-th exponent of axis `v` ([`AxisExponents`]), in the
+/// unique polynomial with exponents in the set through the values.
 ///
-/// Each axis is one product with the inverse Vandermonde matrix of the nodes `0..=d_v`, applied
-/// to whole rows at once (contiguous memory) with lazy reduction. `p` must be below 2^62 (as
-/// every prime from [`primes`] is).
+/// Newton's scheme, which lower sets admit (the Newton basis polynomial of index `a` vanishes at
+/// every node of an index not above `a`): divided differences along each axis in turn, then the
+/// Newton form to monomials along each axis; each line of an axis is cut at the set's boundary.
+/// `p` must be below 2^62 (as every prime from [`primes`] is).
 pub struct GridInterpolator {
     p: Prime,
     first_node: u64,
-    matrices: Vec<InverseVandermonde>,
-    block: Vec<u64>,
+    tables: Vec<(AxisExponents, AxisTables)>,
+    line: Vec<u64>,
+    scratch: Vec<u64>,
 }
 
 impl GridInterpolator {
@@ -331,121 +411,192 @@ impl GridInterpolator {
         GridInterpolator {
             p,
             first_node,
-            matrices: Vec::new(),
-            block: Vec::new(),
+            tables: Vec::new(),
+            line: Vec::new(),
+            scratch: Vec::new(),
         }
     }
 
-    /// Interpolates `values` on the grid of `degrees` in place.
-    pub fn interpolate(&mut self, values: &mut [u64], degrees: &[usize]) {
-        let dims: Vec<usize> = degrees.iter().map(|d| d + 1).collect();
+    /// Interpolates `values` on the whole box of `axes` in place; `Err(NodesCoincide)` when two
+    /// nodes' `stride`-th powers agree modulo the prime (never for strides 1 and 2, where the
+    /// nodes are distinct and below p / 2).
+    pub fn interpolate(&mut self, values: &mut [u64], axes: &[AxisExponents]) -> Result<()> {
+        self.interpolate_on(values, axes, |_| true)
+    }
+
+    /// Interpolates the values at the indices of the lower set `contains` (a test of a
+    /// multi-index of the box) in place; otherwise as [`GridInterpolator::interpolate`].
+    pub fn interpolate_on(
+        &mut self,
+        values: &mut [u64],
+        axes: &[AxisExponents],
+        contains: impl Fn(&[usize]) -> bool,
+    ) -> Result<()> {
+        let dims: Vec<usize> = axes.iter().map(|a| a.count).collect();
         debug_assert_eq!(values.len(), dims.iter().product::<usize>());
-        for axis in 0..dims.len() {
-            let len = dims[axis];
-            if len == 1 {
-                continue;
+        let tables: Vec<usize> = axes
+            .iter()
+            .map(|axis| self.tables_of(*axis))
+            .collect::<Result<_>>()?;
+        let p = self.p;
+        for pass in [Pass::DividedDifferences, Pass::ToMonomials] {
+            for (v, &t) in tables.iter().enumerate() {
+                let table = &self.tables[t].1;
+                for_each_line(&dims, v, &contains, |offsets| {
+                    self.line.clear();
+                    self.line.extend(offsets.clone().map(|o| values[o]));
+                    match pass {
+                        Pass::DividedDifferences => table.divided_differences(&mut self.line, p),
+                        Pass::ToMonomials => {
+                            table.to_monomials(&mut self.line, &mut self.scratch, p)
+                        }
+                    }
+                    for (o, &c) in offsets.zip(&self.line) {
+                        values[o] = c;
+                    }
+                });
             }
-            let stride: usize = dims[axis + 1..].iter().product();
-            let matrix = match self.matrices.iter().position(|m| m.n == len) {
-                Some(i) => i,
-                None => {
-                    self.matrices
-                        .push(InverseVandermonde::new(len, self.first_node, self.p));
-                    self.matrices.len() - 1
-                }
-            };
-            for chunk in values.chunks_exact_mut(len * stride) {
-                self.block.clear();
-                self.block.extend_from_slice(chunk);
-                self.matrices[matrix].apply(&self.block, chunk, stride, self.p);
+        }
+        Ok(())
+    }
+
+    /// The index in `self.tables` of the tables of `axis`, made on first use.
+    fn tables_of(&mut self, axis: AxisExponents) -> Result<usize> {
+        if let Some(i) = self.tables.iter().position(|(a, _)| *a == axis) {
+            return Ok(i);
+        }
+        let t = AxisTables::new(axis, self.first_node, self.p).ok_or(Error::NodesCoincide {
+            stride: axis.stride,
+        })?;
+        self.tables.push((axis, t));
+        Ok(self.tables.len() - 1)
+    }
+}
+
+/// The two sweeps of Newton's scheme.
+#[derive(Clone, Copy)]
+enum Pass {
+    DividedDifferences,
+    ToMonomials,
+}
+
+/// Calls `f` with the flat offsets of every line along axis `v` of the box `dims`, each cut
+/// where it leaves the lower set `contains` (lines that start outside it are skipped).
+fn for_each_line(
+    dims: &[usize],
+    v: usize,
+    contains: &impl Fn(&[usize]) -> bool,
+    mut f: impl FnMut(std::iter::StepBy<std::ops::Range<usize>>),
+) {
+    let inner: usize = dims[v + 1..].iter().product();
+    let outer: usize = dims[..v].iter().product();
+    let mut index = vec![0usize; dims.len()];
+    for o in 0..outer {
+        for i in 0..inner {
+            let base = o * dims[v] * inner + i;
+            let mut rest = base;
+            for (u, d) in dims.iter().enumerate().rev() {
+                index[u] = rest % d;
+                rest /= d;
+            }
+            let mut len = 0;
+            while len < dims[v] && {
+                index[v] = len;
+                contains(&index)
+            } {
+                len += 1;
+            }
+            if len > 0 {
+                f((base..base + len * inner).step_by(inner));
             }
         }
     }
 }
 
-/// The inverse of the Vandermonde matrix of the nodes `x0, x0 + 1, .., x0 + n - 1` modulo `p`, in Montgomery
-/// form: `entries[i n + k] R` where coefficient `i` of the interpolant is `sum_k entries[i n + k]
-/// f(k)`.
-struct InverseVandermonde {
-    n: usize,
-    entries: Vec<u64>,
+/// One axis's nodes `y_j = x_j^stride` (`x_j = x0 + j`), in Montgomery form, the inverses of
+/// their differences and of `x_j^low`.
+struct AxisTables {
+    nodes: Vec<u64>,
+    /// `1 / (y_i - y_(i-j))` at `i (i - 1) / 2 + j - 1` for `1 <= j <= i`, Montgomery form.
+    inverse_differences: Vec<u64>,
+    /// `x_j^-low`, Montgomery form; empty for `low = 0`.
+    inverse_low_powers: Vec<u64>,
+}
+
+impl AxisTables {
+    /// `None` when two `y_j` coincide.
+    fn new(axis: AxisExponents, first_node: u64, p: Prime) -> Option<AxisTables> {
+        let n = axis.count;
+        let x: Vec<u64> = (0..n as u64)
+            .map(|j| (first_node + j) % p.value())
+            .collect();
+        let y: Vec<u64> = x.iter().map(|&x| p.pow(x, axis.stride as u64)).collect();
+        let differences: Vec<u64> = (1..n)
+            .flat_map(|i| (1..=i).map(move |j| (i, j)))
+            .map(|(i, j)| p.sub(y[i], y[i - j]))
+            .collect();
+        let low_powers: Vec<u64> = if axis.low == 0 {
+            Vec::new()
+        } else {
+            x.iter().map(|&x| p.pow(x, axis.low as u64)).collect()
+        };
+        let montgomery = |v: Vec<u64>| v.into_iter().map(|c| p.to_montgomery(c)).collect();
+        Some(AxisTables {
+            nodes: montgomery(y),
+            inverse_differences: montgomery(batch_inverses(&differences, p)?),
+            inverse_low_powers: montgomery(batch_inverses(&low_powers, p)?),
+        })
+    }
+
+    /// Values at the first `f.len()` nodes in, divided differences out (`f` divided by `x^low`
+    /// first).
+    fn divided_differences(&self, f: &mut [u64], p: Prime) {
+        for (value, &w) in f.iter_mut().zip(&self.inverse_low_powers) {
+            *value = p.mul_montgomery(*value, w);
+        }
+        for j in 1..f.len() {
+            for i in (j..f.len()).rev() {
+                let w = self.inverse_differences[i * (i - 1) / 2 + j - 1];
+                f[i] = p.mul_montgomery(p.sub(f[i], f[i - 1]), w);
+            }
+        }
+    }
+
+    /// Newton coefficients on the first `f.len()` nodes in, monomial coefficients out:
+    /// `c(y) = f_0 + (y - y_0)(f_1 + (y - y_1)(f_2 + ..))` by Horner's rule. `c` is scratch.
+    fn to_monomials(&self, f: &mut [u64], c: &mut Vec<u64>, p: Prime) {
+        let n = f.len();
+        c.clear();
+        c.resize(n, 0);
+        for k in (0..n).rev() {
+            // c <- c (y - y_k) + f_k; the degree of c is n - 1 - k before the step.
+            let node = self.nodes[k];
+            for i in (1..n - k).rev() {
+                c[i] = p.sub(c[i - 1], p.mul_montgomery(c[i], node));
+            }
+            c[0] = p.add(p.sub(0, p.mul_montgomery(c[0], node)), f[k]);
+        }
+        f.copy_from_slice(c);
+    }
 }
 
 /// Products of two reduced residues that can be summed before one Montgomery reduction: four
 /// products below `p^2` stay below `p 2^64` when `p < 2^62`.
 const LAZY_PRODUCTS: usize = 4;
 
-impl InverseVandermonde {
-    /// Column `k` is the Newton interpolant of the `k`-th unit vector.
-    fn new(n: usize, first_node: u64, p: Prime) -> InverseVandermonde {
-        let inverses = small_inverses(n, p);
-        let mut entries = vec![0u64; n * n];
-        let (mut column, mut scratch) = (vec![0u64; n], Vec::with_capacity(n));
-        for k in 0..n {
-            column.fill(0);
-            column[k] = 1;
-            newton_to_monomial(&mut column, &mut scratch, &inverses, first_node, p);
-            for (i, &c) in column.iter().enumerate() {
-                entries[i * n + k] = p.to_montgomery(c);
-            }
-        }
-        InverseVandermonde { n, entries }
+/// Every `a_k^-1 mod p` with one inversion (Montgomery's trick); `None` if some `a_k` is 0.
+fn batch_inverses(a: &[u64], p: Prime) -> Option<Vec<u64>> {
+    let mut prefixes = Vec::with_capacity(a.len());
+    let mut running = 1u64;
+    for &x in a {
+        prefixes.push(running);
+        running = p.mul(running, x);
     }
-
-    /// `output[i][s] = sum_k entries[i][k] input[k][s]` for rows of length `stride`.
-    fn apply(&self, input: &[u64], output: &mut [u64], stride: usize, p: Prime) {
-        let n = self.n;
-        for (i, out_row) in output.chunks_exact_mut(stride).enumerate() {
-            out_row.fill(0);
-            let weights = &self.entries[i * n..(i + 1) * n];
-            for (group, ws) in weights.chunks(LAZY_PRODUCTS).enumerate() {
-                let base = group * LAZY_PRODUCTS;
-                for (s, out) in out_row.iter_mut().enumerate() {
-                    let t: u128 = ws
-                        .iter()
-                        .enumerate()
-                        .map(|(j, &w)| u128::from(w) * u128::from(input[(base + j) * stride + s]))
-                        .sum();
-                    *out = p.add(*out, p.redc(t));
-                }
-            }
-        }
+    let mut inverse = p.inverse(running)?;
+    let mut out = vec![0u64; a.len()];
+    for k in (0..a.len()).rev() {
+        out[k] = p.mul(inverse, prefixes[k]);
+        inverse = p.mul(inverse, a[k]);
     }
-}
-
-/// `k^-1 mod p` for `k = 0..n` (0 for `k = 0`), by `k^-1 = -(p div k) (p mod k)^-1`.
-fn small_inverses(n: usize, p: Prime) -> Vec<u64> {
-    let mut inverses = vec![0u64; n.max(2)];
-    inverses[1] = 1;
-    let q = p.value();
-    for k in 2..n as u64 {
-        let r = inverses[(q % k) as usize];
-        inverses[k as usize] = p.sub(0, p.mul(q / k, r));
-    }
-    inverses.truncate(n);
-    inverses
-}
-
-/// Values at the nodes `x0, x0 + 1, .., x0 + n - 1` in, monomial coefficients out: divided
-/// differences (consecutive nodes, so `x_i - x_(i-j) = j`, with `inverses[j] = j^-1`), then
-/// Newton form to monomials. `c` is scratch space.
-fn newton_to_monomial(f: &mut [u64], c: &mut Vec<u64>, inverses: &[u64], x0: u64, p: Prime) {
-    let n = f.len();
-    for (j, &inverse) in inverses.iter().enumerate().take(n).skip(1) {
-        for i in (j..n).rev() {
-            f[i] = p.mul(p.sub(f[i], f[i - 1]), inverse);
-        }
-    }
-    // Horner on the Newton form: c(x) = f0 + (x - x0)(f1 + (x - x0 - 1)(f2 + ...)).
-    c.clear();
-    c.resize(n, 0);
-    for k in (0..n).rev() {
-        // c <- c * (x - node) + f[k]; the degree of c is n - 1 - k before the step.
-        let node = (x0 + k as u64) % p.value();
-        for i in (1..n - k).rev() {
-            c[i] = p.sub(c[i - 1], p.mul(c[i], node));
-        }
-        c[0] = p.add(p.sub(0, p.mul(c[0], node)), f[k]);
-    }
-    f.copy_from_slice(c);
+    Some(out)
 }

@@ -3,8 +3,9 @@
 
 use std::collections::BinaryHeap;
 
+use num_bigint::BigInt;
 use num_rational::BigRational;
-use num_traits::Zero;
+use num_traits::{One, Zero};
 
 use crate::coeff;
 use crate::error::{Error, Result};
@@ -47,6 +48,9 @@ impl Poly {
         if a.nterms() == 1 || b.nterms() == 1 {
             return Ok(mul_by_monomial(a, b));
         }
+        if let Some(product) = mul_by_integers(a, b, method)? {
+            return Ok(product);
+        }
         let Some(packing) = Packing::new(&bounds) else {
             return Ok(mul_unpacked(a, b));
         };
@@ -70,6 +74,34 @@ impl Poly {
         out.debug_check();
         Ok(out)
     }
+}
+
+/// For factors with fractions: `(A / d_a) (B / d_b)` with `A`, `B` integral, so that the term
+/// products and their sums need no gcd; one division per term of the product at the end.
+/// `None` when both factors are integral already.
+fn mul_by_integers(a: &Poly, b: &Poly, method: MulMethod) -> Result<Option<Poly>> {
+    let da = coeff::denominator_lcm(a.coeffs.iter());
+    let db = coeff::denominator_lcm(b.coeffs.iter());
+    if da.is_one() && db.is_one() {
+        return Ok(None);
+    }
+    // `c d` for a multiple `d` of c's denominator: `numer (d / denom)`, no gcd.
+    let integral = |p: &Poly, d: &BigInt| Poly {
+        vars: p.vars.clone(),
+        coeffs: p
+            .coeffs
+            .iter()
+            .map(|c| BigRational::from_integer(c.numer() * (d / c.denom())))
+            .collect(),
+        exps: p.exps.clone(),
+    };
+    let mut product = integral(a, &da).mul_with(&integral(b, &db), method)?;
+    let d = BigRational::from_integer(da * db);
+    for c in &mut product.coeffs {
+        *c = &*c / &d;
+    }
+    product.debug_check();
+    Ok(Some(product))
 }
 
 /// Per-variable degree bounds of the product, or the overflow error.

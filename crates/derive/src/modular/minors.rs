@@ -5,11 +5,12 @@
 //! Variables that occur only with even exponents are replaced by their squares first.
 //! The Bareiss pass (`hurwitz_minors`) is the oracle this is tested against.
 
-use hopf_poly::modular::{primes, Crt, CrtBasis, GridInterpolator, Prime};
+use hopf_poly::modular::{primes, AxisExponents, Crt, CrtBasis, GridInterpolator, Prime};
 use hopf_poly::{BigInt, BigRational, Poly, VarMap};
 use rayon::prelude::*;
 
 use super::scale::Scaling;
+use super::support::Support;
 use crate::error::{Error, Result};
 use crate::hurwitz::hurwitz_entry;
 
@@ -221,10 +222,7 @@ impl Reduced {
             let lead = previous[0];
             let len = (n - i).div_ceil(2);
             for j in 0..len {
-                previous[j] = p.sub(
-                    p.mul_montgomery(pivot, previous[j + 1]),
-                    p.mul_montgomery(lead, current[j + 1]),
-                );
+                previous[j] = p.mul_sub_montgomery(pivot, previous[j + 1], lead, current[j + 1]);
             }
             previous[len..].fill(0);
             std::mem::swap(&mut previous, &mut current);
@@ -345,53 +343,115 @@ fn powers_of(x: u64, max: u32, p: Prime) -> Vec<u64> {
     t
 }
 
-/// The degree of every minor in variable `axis` (of the used ones): interpolate along that axis
-/// with the other variables at pseudo-random values. A wrong degree (probability about
-/// degree / 2^62) makes the final check at a random point fail, so it is never silent.
-fn probe_degrees(
+/// Where the exponents of every minor in variable `axis` (of the used ones) lie: interpolate
+/// along that axis with the other variables at pseudo-random values and take the progression of
+/// the non-zero coefficients (lowest, highest, common step: the panel's minors are even in `p2`
+/// and divisible by a power of it). A coefficient that vanishes only at the random point
+/// (probability about degree / 2^62) makes the final check at a random point fail, so it is
+/// never silent.
+fn probe_exponents(
     prep: &Prepared,
     red: &Reduced,
     bound: usize,
     axis: usize,
     seed: u64,
-) -> Vec<usize> {
+) -> Result<Vec<AxisExponents>> {
     let n = prep.terms.len() - 1;
     let k = prep.used.len();
     let max_exp: Vec<u32> = (0..k).map(|v| max_exponent(prep, v)).collect();
     let p = red.p;
-    let mut degrees = vec![0usize; n - 1];
     let mut state = seed;
-    {
-        let point = pseudo_random_point(&mut state, k, p);
-        let mut values = vec![vec![0u64; bound + 1]; n - 1];
-        let (mut a, mut scratch, mut factor, mut minors) =
-            (vec![0u64; n + 1], Vec::new(), Vec::new(), vec![0u64; n - 1]);
-        for x in 0..=bound {
-            let powers: Vec<Vec<u64>> = (0..k)
-                .map(|v| {
-                    let x = if v == axis {
-                        FIRST_NODE + x as u64
-                    } else {
-                        point[v]
-                    };
-                    powers_of(x, max_exp[v], p)
-                })
-                .collect();
-            let views: Vec<&[u64]> = powers.iter().map(Vec::as_slice).collect();
-            red.coefficients_at(&views, &mut a);
-            red.minors_at_point(&a, &mut scratch, &mut factor, &mut minors);
-            for (line, &value) in values.iter_mut().zip(&minors) {
-                line[x] = value;
-            }
-        }
-        let mut interpolator = GridInterpolator::new(p, FIRST_NODE);
-        for m in 0..n - 1 {
-            interpolator.interpolate(&mut values[m], &[bound]);
-            let d = values[m].iter().rposition(|&c| c != 0).unwrap_or(0);
-            degrees[m] = degrees[m].max(d);
+    let point = pseudo_random_point(&mut state, k, p);
+    let mut values = vec![vec![0u64; bound + 1]; n - 1];
+    let (mut a, mut scratch, mut factor, mut minors) =
+        (vec![0u64; n + 1], Vec::new(), Vec::new(), vec![0u64; n - 1]);
+    for x in 0..=bound {
+        let powers: Vec<Vec<u64>> = (0..k)
+            .map(|v| {
+                let x = if v == axis {
+                    FIRST_NODE + x as u64
+                } else {
+                    point[v]
+                };
+                powers_of(x, max_exp[v], p)
+            })
+            .collect();
+        let views: Vec<&[u64]> = powers.iter().map(Vec::as_slice).collect();
+        red.coefficients_at(&views, &mut a);
+        red.minors_at_point(&a, &mut scratch, &mut factor, &mut minors);
+        for (line, &value) in values.iter_mut().zip(&minors) {
+            line[x] = value;
         }
     }
-    degrees
+    let mut interpolator = GridInterpolator::new(p, FIRST_NODE);
+    values
+        .iter_mut()
+        .map(|line| {
+            interpolator.interpolate(line, &[AxisExponents::dense(bound)])?;
+            Ok(AxisExponents::covering(line))
+        })
+        .collect()
+}
+
+/// Every minor's support: its progression of exponents in each variable (probed along that
+/// axis), cut by the weighted-degree limits of the total degree and of `degree_weights`.
+fn probe_supports(
+    prep: &Prepared,
+    red: &Reduced,
+    degree_weights: &[(String, u32)],
+) -> Result<Vec<Support>> {
+    let n = prep.terms.len() - 1;
+    let k = prep.used.len();
+    let mut axes = vec![Vec::with_capacity(k); n - 1];
+    for v in 0..k {
+        let bound = degree_bound(prep, v, n - 1);
+        let probed = probe_exponents(prep, red, bound, v, 0x9E37_79B9_7F4A_7C15 ^ v as u64)?;
+        for (minor, axis) in axes.iter_mut().zip(probed) {
+            minor.push(axis);
+        }
+    }
+    // Weights over the grid variables (a halved variable's grid exponent is half its own).
+    let mut weights = vec![vec![1usize; k]];
+    let given: Vec<usize> = prep
+        .used
+        .iter()
+        .zip(&prep.halved)
+        .map(|(&v, &h)| {
+            let name = &prep.vars.names()[v];
+            let w = degree_weights
+                .iter()
+                .find(|(n, _)| n == name)
+                .map_or(0, |&(_, w)| w as usize);
+            if h {
+                2 * w
+            } else {
+                w
+            }
+        })
+        .collect();
+    if given.iter().any(|&w| w > 0) {
+        weights.push(given);
+    }
+    // h_k: the largest weighted degree of a_k, for each weight vector.
+    let heights: Vec<Vec<usize>> = weights
+        .iter()
+        .map(|w| {
+            prep.terms
+                .iter()
+                .map(|a| {
+                    a.iter()
+                        .map(|(_, e)| e.iter().zip(w).map(|(&x, &w)| x as usize * w).sum())
+                        .max()
+                        .unwrap_or(0)
+                })
+                .collect()
+        })
+        .collect();
+    Ok(axes
+        .into_iter()
+        .enumerate()
+        .map(|(m, a)| Support::new(a, m + 1, &weights, &heights))
+        .collect())
 }
 
 fn max_exponent(prep: &Prepared, v: usize) -> u32 {
@@ -425,7 +485,25 @@ fn degree_bound(prep: &Prepared, v: usize, m: usize) -> usize {
 /// `D_1 .. D_n` of the Hurwitz matrix of `a0 .. an` by multi-modular evaluation-interpolation;
 /// `Ok(None)` when the method does not apply (no variables, degree below 2): the caller then
 /// uses Bareiss. A grid over `MAX_GRID_POINTS` is `Err(GridTooLarge)`.
-pub fn hurwitz_minors_modular(coefficients: &[Poly]) -> Result<Option<Vec<Poly>>> {
+///
+/// `degree_weights` are weights of variables (others weigh 0) under which `a_k` has weighted
+/// degree at most about `k` times a constant, such as the weights of a homogeneity: they bound
+/// the minors' supports and so the points evaluated. Any weights give the same result (the
+/// bound is computed from the coefficients); the total degree is always used as well.
+///
+/// ```
+/// use hopf_derive::{characteristic_coefficients, hurwitz_minors, hurwitz_minors_modular};
+/// use hopf_poly::PolyMatrix;
+/// let a = PolyMatrix::parse_text("0, 1, 0\n0, 0, 1\n-c, -b, -a", &["lambda"]).unwrap();
+/// let coefficients = characteristic_coefficients(&a).unwrap();
+/// let weights = [("a".to_string(), 1), ("b".to_string(), 2), ("c".to_string(), 3)];
+/// let modular = hurwitz_minors_modular(&coefficients, &weights).unwrap().unwrap();
+/// assert_eq!(modular, hurwitz_minors(&coefficients).unwrap());
+/// ```
+pub fn hurwitz_minors_modular(
+    coefficients: &[Poly],
+    degree_weights: &[(String, u32)],
+) -> Result<Option<Vec<Poly>>> {
     let n = coefficients.len() - 1;
     if n < 2 {
         return Ok(None);
@@ -438,17 +516,10 @@ pub fn hurwitz_minors_modular(coefficients: &[Poly]) -> Result<Option<Vec<Poly>>
     let mut prime_source = primes();
     let first = prime_source.next().expect("primes below 2^62");
     let red = Reduced::new(&prep, first);
-    // Exact degrees of every minor in every variable.
-    let mut degrees = vec![vec![0usize; k]; n - 1];
-    for v in 0..k {
-        let bound = degree_bound(&prep, v, n - 1);
-        let d = probe_degrees(&prep, &red, bound, v, 0x9E37_79B9_7F4A_7C15 ^ v as u64);
-        for (minor, &degree) in degrees.iter_mut().zip(&d) {
-            minor[v] = degree;
-        }
-    }
+    let supports = probe_supports(&prep, &red, degree_weights)?;
+    // The last node index on each axis: the most nodes any minor needs there.
     let grid: Vec<usize> = (0..k)
-        .map(|v| degrees.iter().map(|d| d[v]).max().unwrap_or(0))
+        .map(|v| supports.iter().map(|s| s.axes[v].count).max().unwrap_or(1) - 1)
         .collect();
     let points: u128 = grid.iter().map(|&d| d as u128 + 1).product();
     if points > MAX_GRID_POINTS as u128 {
@@ -457,10 +528,11 @@ pub fn hurwitz_minors_modular(coefficients: &[Poly]) -> Result<Option<Vec<Poly>>
             limit: MAX_GRID_POINTS,
         });
     }
-    // One CRT accumulator per coefficient of each minor's degree box (zeros included).
-    let mut crts: Vec<Vec<Crt>> = degrees
+    // One CRT accumulator per coefficient of each minor's support (zeros included).
+    let indices: Vec<Vec<Vec<usize>>> = supports.iter().map(Support::indices).collect();
+    let mut crts: Vec<Vec<Crt>> = indices
         .iter()
-        .map(|d| vec![Crt::default(); d.iter().map(|x| x + 1).product()])
+        .map(|i| vec![Crt::default(); i.len()])
         .collect();
     let mut basis = CrtBasis::default();
     // A minor whose coefficients have all settled takes no further primes. Each prime's grid
@@ -474,7 +546,7 @@ pub fn hurwitz_minors_modular(coefficients: &[Poly]) -> Result<Option<Vec<Poly>>
             });
         }
         basis.push(p);
-        let residues = minors_modulo(&prep, &grid, &degrees, &open, p);
+        let residues = minors_modulo(&prep, &grid, &supports, &indices, &open, p)?;
         for (m, coefficients) in residues.into_iter().enumerate() {
             let Some(coefficients) = coefficients else {
                 continue;
@@ -490,8 +562,8 @@ pub fn hurwitz_minors_modular(coefficients: &[Poly]) -> Result<Option<Vec<Poly>>
     }
     let scaled: Vec<Poly> = crts
         .iter()
-        .zip(&degrees)
-        .map(|(crt, d)| scaled_minor(&prep, crt, &basis, d))
+        .zip(supports.iter().zip(&indices))
+        .map(|(crt, (s, i))| scaled_minor(&prep, crt, &basis, s, i))
         .collect::<Result<_>>()?;
     let mut minors: Vec<Poly> = scaled
         .iter()
@@ -563,9 +635,10 @@ fn agrees_at_random_point(prep: &Prepared, minors: &[Poly], p: Prime) -> Result<
     Ok(true)
 }
 
-/// Every minor at every grid point, laid out `[point][minor]`; the grid lines (last variable
-/// running) are shared out between threads.
-fn grid_minors(prep: &Prepared, red: &Reduced, grid: &[usize]) -> Vec<u64> {
+/// Every minor at the grid points that some support in `lines` asks for, laid out
+/// `[point][minor]` over the whole grid (other points left 0); the grid lines (last variable
+/// running) are shared out between threads. `lines[l]` is how many points of line `l` to take.
+fn grid_minors(prep: &Prepared, red: &Reduced, grid: &[usize], lines: &[usize]) -> Vec<u64> {
     let n = prep.terms.len() - 1;
     let k = grid.len();
     let p = red.p;
@@ -582,11 +655,38 @@ fn grid_minors(prep: &Prepared, red: &Reduced, grid: &[usize]) -> Vec<u64> {
     let mut out = vec![0u64; points * (n - 1)];
     out.par_chunks_mut(line_len * (n - 1))
         .enumerate()
+        .filter(|(line, _)| lines[*line] > 0)
         .for_each_init(
             || LineWork::new(n, line_len, max_exp[k - 1]),
-            |work, (line, out)| work.minors_on_line(red, &tables, grid, line, out),
+            |work, (line, out)| {
+                work.minors_on_line(red, &tables, grid, line, &mut out[..lines[line] * (n - 1)])
+            },
         );
     out
+}
+
+/// For each grid line (last variable running), how many of its points the supports of the
+/// `open` minors contain (they are lower sets, so those points come first).
+fn line_lengths(grid: &[usize], supports: &[Support], open: &[bool]) -> Vec<usize> {
+    let last = grid.len() - 1;
+    let count: usize = grid[..last].iter().map(|d| d + 1).product();
+    let mut prefix = vec![0usize; last];
+    (0..count)
+        .map(|line| {
+            let mut rest = line;
+            for v in (0..last).rev() {
+                prefix[v] = rest % (grid[v] + 1);
+                rest /= grid[v] + 1;
+            }
+            supports
+                .iter()
+                .zip(open)
+                .filter(|(_, &o)| o)
+                .map(|(s, _)| s.line_length(&prefix))
+                .max()
+                .unwrap_or(0)
+        })
+        .collect()
 }
 
 /// Buffers for the minors along one grid line.
@@ -616,8 +716,9 @@ impl LineWork {
         }
     }
 
-    /// The minors at the points of grid line `line` (the other variables at the digits of
-    /// `line`, last of them fastest) into `out` (`[point][minor]`): the coefficients of every
+    /// The minors at the first points of grid line `line` (the other variables at the digits of
+    /// `line`, last of them fastest) into `out` (`[point][minor]`, as many points as it holds):
+    /// the coefficients of every
     /// `a_k` in the last variable are formed once, each point costs one dot product per `a_k`,
     /// and one inversion serves the whole line (Montgomery's trick on the denominators).
     fn minors_on_line(
@@ -650,7 +751,8 @@ impl LineWork {
                 *slot = p.add(*slot, t);
             }
         }
-        for (x, powers) in tables[last].iter().enumerate() {
+        let len = out.len() / (n - 1);
+        for (x, powers) in tables[last].iter().enumerate().take(len) {
             for (value, coefficients) in self.a.iter_mut().zip(&self.line) {
                 *value = p.dot_montgomery(coefficients, powers);
             }
@@ -665,12 +767,12 @@ impl LineWork {
             self.finished[x] = done;
         }
         let mut running = 1u64;
-        for (prefix, &d) in self.prefixes.iter_mut().zip(&self.denominators) {
+        for (prefix, &d) in self.prefixes.iter_mut().zip(&self.denominators).take(len) {
             running = p.mul(running, d);
             *prefix = running;
         }
         let mut inverse = p.inverse(running).expect("non-zero denominators");
-        for x in (0..self.denominators.len()).rev() {
+        for x in (0..len).rev() {
             let before = if x == 0 { 1 } else { self.prefixes[x - 1] };
             let own = p.mul(inverse, before);
             inverse = p.mul(inverse, self.denominators[x]);
@@ -685,85 +787,95 @@ impl LineWork {
     }
 }
 
-/// The dense coefficients modulo `p` of every minor still `open` (box order, last variable
-/// fastest), from one evaluation of the grid.
+/// The coefficients modulo `p` of every minor still `open` (at its support's indices, in
+/// order), from one evaluation of the grid at the points those supports contain.
 fn minors_modulo(
     prep: &Prepared,
     grid: &[usize],
-    degrees: &[Vec<usize>],
+    supports: &[Support],
+    indices: &[Vec<Vec<usize>>],
     open: &[bool],
     p: Prime,
-) -> Vec<Option<Vec<u64>>> {
+) -> Result<Vec<Option<Vec<u64>>>> {
     let red = Reduced::new(prep, p);
-    let values = grid_minors(prep, &red, grid);
+    let values = grid_minors(prep, &red, grid, &line_lengths(grid, supports, open));
     (0..open.len())
         .into_par_iter()
         .map_init(
             || GridInterpolator::new(p, FIRST_NODE),
             |interpolator, m| {
-                open[m].then(|| {
-                    interpolate_minor(&values, m, open.len(), grid, &degrees[m], interpolator)
-                })
+                open[m]
+                    .then(|| {
+                        let minor = MinorValues {
+                            values: &values,
+                            m,
+                            count: open.len(),
+                            grid,
+                        };
+                        minor.interpolate(&supports[m], &indices[m], interpolator)
+                    })
+                    .transpose()
             },
         )
         .collect()
 }
 
-/// Interpolates minor `m` on its own degree box (a corner of the grid); returns its dense
-/// coefficients modulo p in box order (last variable fastest).
-fn interpolate_minor(
-    values: &[u64],
+/// Minor `m`'s values in the grid's `[point][minor]` layout (`count` minors).
+struct MinorValues<'a> {
+    values: &'a [u64],
     m: usize,
     count: usize,
-    grid: &[usize],
-    degrees: &[usize],
-    interpolator: &mut GridInterpolator,
-) -> Vec<u64> {
-    let k = grid.len();
-    let dims: Vec<usize> = degrees.iter().map(|d| d + 1).collect();
-    let size: usize = dims.iter().product();
-    let mut sub = vec![0u64; size];
-    let mut index = vec![0usize; k];
-    for slot in sub.iter_mut() {
-        let mut flat = 0usize;
-        for v in 0..k {
-            flat = flat * (grid[v] + 1) + index[v];
-        }
-        *slot = values[flat * count + m];
-        for v in (0..k).rev() {
-            index[v] += 1;
-            if index[v] < dims[v] {
-                break;
-            }
-            index[v] = 0;
-        }
-    }
-    interpolator.interpolate(&mut sub, degrees);
-    sub
+    grid: &'a [usize],
 }
 
-/// `L^m D_m` (integer coefficients) from the CRT values, halved variables restored.
+impl MinorValues<'_> {
+    /// The value at a grid index.
+    fn at(&self, index: &[usize]) -> u64 {
+        let flat = index
+            .iter()
+            .zip(self.grid)
+            .fold(0usize, |acc, (&i, &d)| acc * (d + 1) + i);
+        self.values[flat * self.count + self.m]
+    }
+
+    /// Interpolates the minor on its support (a lower set in the corner of the grid); returns
+    /// its coefficients modulo p at `indices`, the support's indices in order.
+    fn interpolate(
+        &self,
+        support: &Support,
+        indices: &[Vec<usize>],
+        interpolator: &mut GridInterpolator,
+    ) -> Result<Vec<u64>> {
+        let dims = support.dims();
+        let offset = |index: &[usize]| {
+            index
+                .iter()
+                .zip(&dims)
+                .fold(0usize, |acc, (&i, &d)| acc * d + i)
+        };
+        let mut sub = vec![0u64; dims.iter().product()];
+        for index in indices {
+            sub[offset(index)] = self.at(index);
+        }
+        interpolator.interpolate_on(&mut sub, &support.axes, |i| support.contains(i))?;
+        Ok(indices.iter().map(|i| sub[offset(i)]).collect())
+    }
+}
+
+/// `L^m D_m` (integer coefficients) from the CRT values at the support's `indices`, halved
+/// variables restored.
 fn scaled_minor(
     prep: &Prepared,
     crts: &[Crt],
     basis: &CrtBasis,
-    degrees: &[usize],
+    support: &Support,
+    indices: &[Vec<usize>],
 ) -> Result<Poly> {
-    let k = degrees.len();
     let mut terms = Vec::new();
-    let mut index = vec![0u32; k];
-    for crt in crts {
+    for (crt, index) in crts.iter().zip(indices) {
         if !crt.is_zero() {
-            let c = crt.value(basis);
-            let e = prep.full_exponents(&index)?;
-            terms.push((BigRational::from_integer(c), e));
-        }
-        for v in (0..k).rev() {
-            index[v] += 1;
-            if (index[v] as usize) <= degrees[v] {
-                break;
-            }
-            index[v] = 0;
+            let e = prep.full_exponents(&support.exponents(index))?;
+            terms.push((BigRational::from_integer(crt.value(basis)), e));
         }
     }
     Ok(Poly::from_terms(&prep.vars, terms))

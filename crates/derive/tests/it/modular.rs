@@ -8,7 +8,7 @@ fn modular_minors_equal_bareiss_on_a_general_matrix() {
     let m = PolyMatrix::parse_text("x, 1, 0\n-y, 2*x - 1/3, z\n3, y^2, -z + x", &[]).unwrap();
     let a = characteristic_coefficients(&m).unwrap();
     assert_eq!(
-        hurwitz_minors_modular(&a).unwrap().unwrap(),
+        hurwitz_minors_modular(&a, &[]).unwrap().unwrap(),
         hurwitz_minors(&a).unwrap()
     );
 }
@@ -57,12 +57,17 @@ mod random_matrices {
     proptest! {
         #![proptest_config(ProptestConfig::with_cases(24))]
 
+        /// Any degree weights bound the supports validly, so the result never depends on them.
         #[test]
-        fn modular_minors_equal_bareiss(entries in prop::collection::vec(entry(), 9)) {
+        fn modular_minors_equal_bareiss(
+            entries in prop::collection::vec(entry(), 9),
+            weights in (0u32..5, 0u32..5),
+        ) {
             let text: Vec<String> = entries.chunks(3).map(|row| row.join(", ")).collect();
             let m = PolyMatrix::parse_text(&text.join("\n"), &[]).unwrap();
             let a = characteristic_coefficients(&m).unwrap();
-            if let Some(fast) = hurwitz_minors_modular(&a).unwrap() {
+            let weights = [("x".to_string(), weights.0), ("y".to_string(), weights.1)];
+            if let Some(fast) = hurwitz_minors_modular(&a, &weights).unwrap() {
                 prop_assert_eq!(fast, hurwitz_minors(&a).unwrap());
             }
         }

@@ -51,7 +51,9 @@ fn modular_minors_equal_bareiss_on_the_panel() {
     for modes in 1..=4 {
         let a = characteristic_coefficients(&PanelModel::new(modes).unwrap().jacobian()).unwrap();
         let oracle = hurwitz_minors(&a).unwrap();
-        let fast = hurwitz_minors_modular(&a).unwrap().expect("small grid");
+        let fast = hurwitz_minors_modular(&a, &[])
+            .unwrap()
+            .expect("small grid");
         assert_eq!(fast, oracle, "N = {modes}");
     }
 }

@@ -1,6 +1,6 @@
 //! Modular arithmetic, Garner's CRT and dense grid interpolation.
 
-use hopf_poly::modular::{primes, Crt, CrtBasis, GridInterpolator, Prime};
+use hopf_poly::modular::{primes, AxisExponents, Crt, CrtBasis, GridInterpolator, Prime};
 use hopf_poly::BigInt;
 use proptest::prelude::*;
 
@@ -33,6 +33,18 @@ proptest! {
         if a != 0 {
             prop_assert_eq!(p.mul(a, p.inverse(a).unwrap()), 1);
         }
+    }
+
+    #[test]
+    fn fused_multiply_subtract_matches_u128(x in prop::array::uniform4(any::<u64>())) {
+        let p = first_prime();
+        let q = u128::from(p.value());
+        let [a, b, c, d] = x.map(|v| v % p.value());
+        let expected = ((u128::from(a) * u128::from(b) % q + q * q
+            - u128::from(c) * u128::from(d) % q) % q) as u64;
+        let m = |v| p.to_montgomery(v);
+        let fused = p.mul_sub_montgomery(m(a), m(b), m(c), m(d));
+        prop_assert_eq!(p.from_montgomery(fused), expected);
     }
 
     #[test]
@@ -75,9 +87,105 @@ proptest! {
                 }
             }
         }
-        GridInterpolator::new(p, first).interpolate(&mut values, &degrees);
+        let axes: Vec<AxisExponents> = degrees.iter().map(|&d| AxisExponents::dense(d)).collect();
+        GridInterpolator::new(p, first).interpolate(&mut values, &axes).unwrap();
         prop_assert_eq!(values, c);
     }
+}
+
+proptest! {
+    #[test]
+    fn strided_interpolation_recovers_coefficients(
+        coefficients in prop::collection::vec(any::<u64>(), 3 * 4),
+        low in (0usize..4, 0usize..3),
+        stride in (1usize..4, 1usize..4),
+        first in 1u64..1 << 40,
+    ) {
+        // f(x, y) = sum c_ij x^(lx + sx i) y^(ly + sy j), i < 3, j < 4, from 3 x 4 nodes only.
+        let p = first_prime();
+        let c: Vec<u64> = coefficients.iter().map(|x| x % p.value()).collect();
+        let axes = [
+            AxisExponents { low: low.0, stride: stride.0, count: 3 },
+            AxisExponents { low: low.1, stride: stride.1, count: 4 },
+        ];
+        let mut values = vec![0u64; 12];
+        for (i, row) in values.chunks_mut(4).enumerate() {
+            for (j, value) in row.iter_mut().enumerate() {
+                let (x, y) = (first + i as u64, first + j as u64);
+                for a in 0..3 {
+                    for b in 0..4 {
+                        let monomial = p.mul(
+                            p.pow(x, axes[0].exponent(a) as u64),
+                            p.pow(y, axes[1].exponent(b) as u64),
+                        );
+                        *value = p.add(*value, p.mul(c[a * 4 + b], monomial));
+                    }
+                }
+            }
+        }
+        GridInterpolator::new(p, first).interpolate(&mut values, &axes).unwrap();
+        prop_assert_eq!(values, c);
+    }
+}
+
+proptest! {
+    #[test]
+    fn lower_set_interpolation_recovers_coefficients(
+        coefficients in prop::collection::vec(any::<u64>(), 4 * 5 * 3),
+        weights in prop::array::uniform3(0usize..4),
+        limit in 0usize..20,
+        stride in 1usize..3,
+        first in 1u64..1 << 40,
+    ) {
+        // f = sum over the lower set {i : w . i <= limit} of the box 4 x 5 x 3 of
+        // c_i x^i0 y^(stride i1) z^(1 + i2), from the values at the set's nodes only.
+        let p = first_prime();
+        let axes = [
+            AxisExponents::dense(3),
+            AxisExponents { low: 0, stride, count: 5 },
+            AxisExponents { low: 1, stride: 1, count: 3 },
+        ];
+        let inside = |i: &[usize]| i.iter().zip(&weights).map(|(a, b)| a * b).sum::<usize>() <= limit;
+        let index = |flat: usize| [flat / 15, flat / 3 % 5, flat % 3];
+        let c: Vec<u64> = coefficients
+            .iter()
+            .enumerate()
+            .map(|(k, x)| if inside(&index(k)) { x % p.value() } else { 0 })
+            .collect();
+        let mut values = vec![0u64; c.len()];
+        for (k, value) in values.iter_mut().enumerate() {
+            if !inside(&index(k)) {
+                continue;
+            }
+            let node = index(k).map(|i| first + i as u64);
+            for (m, &cm) in c.iter().enumerate() {
+                let e = index(m);
+                let monomial = (0..3).fold(1, |acc, v| {
+                    p.mul(acc, p.pow(node[v], axes[v].exponent(e[v]) as u64))
+                });
+                *value = p.add(*value, p.mul(cm, monomial));
+            }
+        }
+        GridInterpolator::new(p, first).interpolate_on(&mut values, &axes, inside).unwrap();
+        prop_assert_eq!(values, c);
+    }
+}
+
+#[test]
+fn coinciding_powers_of_nodes_are_an_error() {
+    // By Fermat, every non-zero node's (p - 1)-th power is 1.
+    let p = first_prime();
+    let axis = AxisExponents {
+        low: 0,
+        stride: (p.value() - 1) as usize,
+        count: 2,
+    };
+    let mut values = vec![1u64, 2];
+    let result = GridInterpolator::new(p, 5).interpolate(&mut values, &[axis]);
+    assert!(
+        matches!(result, Err(hopf_poly::Error::NodesCoincide { .. })),
+        "{result:?}"
+    );
 }
 
 /// Feeds `value`'s residues one prime at a time until the CRT says it has settled; returns the
