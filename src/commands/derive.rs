@@ -33,8 +33,13 @@ pub fn run(args: &DeriveArgs) -> Outcome {
     }
     let derivation =
         derive_panel(args.modes as usize, algorithm(args.algorithm)).map_err(Failure::input)?;
-    let stages = derivation.stages.clone();
+    let mut stages = derivation.stages.clone();
+    let started = Instant::now();
     let analysis = HurwitzAnalysis::from(derivation);
+    stages.push((
+        "Liu's conditions and omega^2 (its numerator multiplied out)".to_string(),
+        started.elapsed(),
+    ));
     let title = format!(
         "Hurwitz analysis of the {0}-mode panel Jacobian ({1}x{1}, Galerkin modes sin(i*pi*x))",
         args.modes,

@@ -551,10 +551,7 @@ pub fn hurwitz_minors_modular(
             let Some(coefficients) = coefficients else {
                 continue;
             };
-            for (crt, c) in crts[m].iter_mut().zip(coefficients) {
-                crt.push(c, &basis);
-            }
-            open[m] = !crts[m].iter().all(|c| c.settled(&basis));
+            open[m] = !push_residues(&mut crts[m], coefficients, &basis);
         }
         p = prime_source.next().ok_or(Error::NotSettled {
             primes: basis.len(),
@@ -589,6 +586,30 @@ pub fn hurwitz_minors_modular(
     );
     minors.push(prep.unscale(&scaled_a_n.checked_mul(&scaled[n - 2])?, n));
     Ok(Some(minors))
+}
+
+/// Below this many coefficients a minor's CRT step stays on the calling thread (handing work to
+/// the thread pool costs more than it saves).
+const PARALLEL_CRT: usize = 4096;
+
+/// Feeds one prime's residues of a minor's coefficients to their CRT accumulators; true when
+/// every coefficient has settled.
+fn push_residues(crts: &mut [Crt], residues: Vec<u64>, basis: &CrtBasis) -> bool {
+    let push = |(crt, c): (&mut Crt, u64)| {
+        crt.push(c, basis);
+        crt.settled(basis)
+    };
+    if crts.len() < PARALLEL_CRT {
+        crts.iter_mut()
+            .zip(residues)
+            .map(push)
+            .fold(true, |a, b| a & b)
+    } else {
+        crts.par_iter_mut()
+            .zip(residues)
+            .map(push)
+            .reduce(|| true, |a, b| a & b)
+    }
 }
 
 /// Compares the reconstructed minors with a fresh elimination at a pseudo-random point modulo
@@ -871,11 +892,18 @@ fn scaled_minor(
     support: &Support,
     indices: &[Vec<usize>],
 ) -> Result<Poly> {
+    // The values in parallel where there are many, straight into place (an indexed collect).
+    let value = |crt: &Crt| (!crt.is_zero()).then(|| crt.value(basis));
+    let values: Vec<Option<BigInt>> = if crts.len() < PARALLEL_CRT {
+        crts.iter().map(value).collect()
+    } else {
+        crts.par_iter().map(value).collect()
+    };
     let mut terms = Vec::new();
-    for (crt, index) in crts.iter().zip(indices) {
-        if !crt.is_zero() {
+    for (value, index) in values.into_iter().zip(indices) {
+        if let Some(c) = value {
             let e = prep.full_exponents(&support.exponents(index))?;
-            terms.push((BigRational::from_integer(crt.value(basis)), e));
+            terms.push((BigRational::from_integer(c), e));
         }
     }
     Ok(Poly::from_terms(&prep.vars, terms))
