@@ -17,7 +17,7 @@ pub enum Error {
     /// The evaluation grid of the modular route would exceed its limit.
     #[error("the modular route needs {points} grid points, more than its limit of {limit}")]
     GridTooLarge {
-        /// Grid points the minors' degree box needs.
+        /// Points of the box that holds every minor's support.
         points: u128,
         /// The limit.
         limit: usize,

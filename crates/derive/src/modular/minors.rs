@@ -1,8 +1,10 @@
-//! Hurwitz minors by multi-modular evaluation and interpolation: for each word-sized prime, the
-//! Hurwitz matrix is evaluated on a grid of integer points, its leading principal minors come
-//! from Gaussian elimination modulo the prime, and each minor is interpolated densely; the
-//! primes are combined by the Chinese remainder theorem until every coefficient is settled.
-//! Variables that occur only with even exponents are replaced by their squares first.
+//! Hurwitz minors by multi-modular evaluation and interpolation: each minor's support is probed
+//! first (see `support`); for each word-sized prime the characteristic coefficients are evaluated
+//! at the integer points those supports need, the leading principal minors come from the
+//! division-free Routh array modulo the prime, and each minor is interpolated on its support
+//! by Newton's scheme; the primes are combined by the Chinese remainder theorem until every
+//! coefficient is settled. Variables that occur only with even exponents are replaced by their
+//! squares first.
 //! The Bareiss pass (`hurwitz_minors`) is the oracle this is tested against.
 
 use hopf_poly::modular::{primes, AxisExponents, Crt, CrtBasis, GridInterpolator, Prime};
