@@ -115,6 +115,10 @@ pub struct LcoArgs {
     /// Output format on stdout.
     #[arg(long, value_enum, default_value = "text")]
     pub format: PointFormat,
+    /// Most integration steps per chunk of 20 periods; a point that needs more is undecided.
+    #[arg(long, default_value_t = hopf_panel::lco::DEFAULT_CHUNK_STEPS,
+          value_parser = clap::value_parser!(u32).range(1..=100_000_000))]
+    pub max_steps: u32,
 }
 
 #[derive(Args, Debug)]

@@ -52,30 +52,56 @@ pub fn run(args: &LcoArgs) -> Outcome {
             })
         });
     let bar = progress_bar(p1s.len() as u64);
-    let points = lco_sweep(&d, p2, r_t, &p1s, &|| bar.inc(1)).map_err(failed);
+    let outcomes = lco_sweep(&d, p2, r_t, &p1s, args.max_steps, &|| bar.inc(1)).map_err(failed);
     bar.finish_and_clear();
-    let points = points?;
+    let rows: Vec<Row> = p1s
+        .iter()
+        .zip(outcomes?)
+        .map(|(&p1, o)| Row {
+            p1,
+            motion: o.map_err(|e| e.to_string()),
+        })
+        .collect();
+    let undecided = rows.iter().filter(|r| r.motion.is_err()).count();
+    if let (true, Some(Err(reason))) = (undecided == rows.len(), rows.first().map(|r| &r.motion)) {
+        return Err(Failure::NoResult(format!(
+            "no p1 value was decided: the integration failed at every one (at p1 = {}: \
+             {reason}); --max-steps raises the budget of {} steps per chunk",
+            format_number(rows[0].p1),
+            args.max_steps
+        )));
+    }
+    if undecided > 0 {
+        crate::output::write_stderr(&format!(
+            "hopf lco: {undecided} of {} p1 values are undecided (their integration failed; \
+             their rows say why; --max-steps raises the budget of {} steps per chunk)\n",
+            rows.len(),
+            args.max_steps
+        ));
+    }
+    let points: Vec<&LcoPoint> = rows.iter().filter_map(|r| r.motion.as_ref().ok()).collect();
     let near = |p: &LcoPoint| {
         onset
             .as_ref()
             .filter(|o| p.p1 > o.p1_cr && p.p1 <= 1.1 * o.p1_cr)
             .and_then(|o| o.predicted(p.p1))
     };
-    let csv = csv(&points, &near);
+    let csv = csv(&rows, &near);
     if let Some(dir) = &args.out {
         let svg = plot(&points, onset.as_ref(), modes, p2, r_t)?;
         write_all(dir, &[("lco.csv", csv.clone()), ("lco.svg", svg)]).map_err(Failure::input)?;
     }
     Ok(match args.format {
         PointFormat::Json => {
-            let rows: Vec<serde_json::Value> = points
+            let rows: Vec<serde_json::Value> = rows
                 .iter()
-                .map(|p| {
-                    json!({
+                .map(|r| match &r.motion {
+                    Ok(p) => json!({
                         "p1": p.p1, "kind": p.kind.name(), "q1_amplitude": p.amplitude,
                         "normal_form_q1_amplitude": near(p), "peak_w_at_0.75": p.peak_deflection,
                         "period": p.period, "mean_q1": p.mean_q1,
-                    })
+                    }),
+                    Err(reason) => json!({"p1": r.p1, "kind": UNDECIDED, "reason": reason}),
                 })
                 .collect();
             let doc = json!({
@@ -83,7 +109,7 @@ pub fn run(args: &LcoArgs) -> Outcome {
             });
             serde_json::to_string_pretty(&doc).expect("serialises") + "\n"
         }
-        PointFormat::Text => text(&points, onset.as_ref(), &near, modes, p2, r_t),
+        PointFormat::Text => text(&rows, onset.as_ref(), &near, modes, p2, r_t),
     })
 }
 
@@ -97,27 +123,52 @@ fn single_value(option: &str, text: &str) -> Result<f64, Failure> {
     }
 }
 
-fn csv(points: &[LcoPoint], near: &dyn Fn(&LcoPoint) -> Option<f64>) -> String {
+/// The kind of a point whose integration failed.
+const UNDECIDED: &str = "undecided";
+
+/// One p1 value and its settled motion, or why its integration failed.
+struct Row {
+    p1: f64,
+    motion: Result<LcoPoint, String>,
+}
+
+/// A CSV field: quoted (quotes doubled) when it holds a comma, a quote or a line break.
+fn csv_field(text: &str) -> String {
+    if text.contains([',', '"', '\n', '\r']) {
+        format!("\"{}\"", text.replace('"', "\"\""))
+    } else {
+        text.to_string()
+    }
+}
+
+fn csv(rows: &[Row], near: &dyn Fn(&LcoPoint) -> Option<f64>) -> String {
     let mut s = String::from(
-        "p1,kind,q1_amplitude,normal_form_q1_amplitude,peak_w_at_0.75,period,mean_q1\n",
+        "p1,kind,q1_amplitude,normal_form_q1_amplitude,peak_w_at_0.75,period,mean_q1,reason\n",
     );
-    for p in points {
-        s += &format!(
-            "{},{},{},{},{},{},{}\n",
-            format_number(p.p1),
-            p.kind.name(),
-            format_number(p.amplitude),
-            optional(near(p)),
-            format_number(p.peak_deflection),
-            optional(p.period),
-            format_number(p.mean_q1)
-        );
+    for r in rows {
+        s += &match &r.motion {
+            Ok(p) => format!(
+                "{},{},{},{},{},{},{},\n",
+                format_number(p.p1),
+                p.kind.name(),
+                format_number(p.amplitude),
+                optional(near(p)),
+                format_number(p.peak_deflection),
+                optional(p.period),
+                format_number(p.mean_q1)
+            ),
+            Err(reason) => format!(
+                "{},{UNDECIDED},,,,,,{}\n",
+                format_number(r.p1),
+                csv_field(reason)
+            ),
+        };
     }
     s
 }
 
 fn text(
-    points: &[LcoPoint],
+    rows: &[Row],
     onset: Option<&Onset>,
     near: &dyn Fn(&LcoPoint) -> Option<f64>,
     modes: usize,
@@ -136,22 +187,25 @@ fn text(
         "peak w/h(.75)",
         "period"
     );
-    for p in points {
-        out += &format!(
-            "{:>14.6}  {:>12}  {:>14.6e}  {:>14}  {:>12.6e}  {:>10}\n",
-            p.p1,
-            p.kind.name(),
-            p.amplitude,
-            near(p).map_or("—".into(), |a| format!("{a:.6e}")),
-            p.peak_deflection,
-            p.period.map_or("—".into(), |t| format!("{t:.6}"))
-        );
+    for r in rows {
+        out += &match &r.motion {
+            Ok(p) => format!(
+                "{:>14.6}  {:>12}  {:>14.6e}  {:>14}  {:>12.6e}  {:>10}\n",
+                p.p1,
+                p.kind.name(),
+                p.amplitude,
+                near(p).map_or("—".into(), |a| format!("{a:.6e}")),
+                p.peak_deflection,
+                p.period.map_or("—".into(), |t| format!("{t:.6}"))
+            ),
+            Err(reason) => format!("{:>14.6}  {UNDECIDED:>12}  {reason}\n", r.p1),
+        };
     }
     out
 }
 
 fn plot(
-    points: &[LcoPoint],
+    points: &[&LcoPoint],
     onset: Option<&Onset>,
     modes: usize,
     p2: f64,

@@ -37,13 +37,64 @@ fn lco_writes_csv_and_svg_and_matches_the_normal_form_near_onset() {
     }
     let csv = std::fs::read_to_string(out.join("lco.csv")).unwrap();
     assert!(csv.starts_with(
-        "p1,kind,q1_amplitude,normal_form_q1_amplitude,peak_w_at_0.75,period,mean_q1\n"
+        "p1,kind,q1_amplitude,normal_form_q1_amplitude,peak_w_at_0.75,period,mean_q1,reason\n"
     ));
     assert_eq!(csv.lines().count(), 4);
     assert!(std::fs::read_to_string(out.join("lco.svg"))
         .unwrap()
         .contains("normal form"));
     std::fs::remove_dir_all(&out).ok();
+}
+
+#[test]
+fn a_failed_integration_marks_its_point_undecided_and_the_others_stand() {
+    // p1 = 0 settles (static) within 3000 steps a chunk, the cycle at p1 = 400 needs about
+    // 5000 (measured: undecided at 3500, periodic at 6000).
+    let out = std::env::temp_dir().join(format!("hopf-lco-undecided-{}", std::process::id()));
+    let o = out.to_str().unwrap();
+    let args = [
+        "lco", "--modes", "2", "--p2", "0.1", "--rt", "0", "--p1", "0:400:2", "--out", o,
+    ];
+    let mut budget = args.to_vec();
+    budget.extend(["--max-steps", "3000"]);
+    let run = hopf(&budget);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    assert!(
+        run.stderr.contains("1 of 2 p1 values are undecided"),
+        "{}",
+        run.stderr
+    );
+    let csv = std::fs::read_to_string(out.join("lco.csv")).unwrap();
+    let rows: Vec<&str> = csv.lines().skip(1).collect();
+    assert!(rows[0].starts_with("0,static,"), "{csv}");
+    assert!(rows[0].ends_with(','), "no reason for a decided row: {csv}");
+    // No numbers for the undecided point, and its reason quoted (it holds a comma).
+    assert!(
+        rows[1].starts_with("400,undecided,,,,,,\"time integration failed: stopped at t = "),
+        "{csv}"
+    );
+    assert!(rows[1].ends_with("out of steps\""), "{csv}");
+    assert!(out.join("lco.svg").exists());
+    // Every point undecided: no result, no files.
+    std::fs::remove_dir_all(&out).ok();
+    let mut starved = args.to_vec();
+    starved.extend(["--max-steps", "10"]);
+    let run = hopf(&starved);
+    assert_eq!(run.code, 1, "{}", run.stderr);
+    assert!(
+        run.stderr.contains("no p1 value was decided"),
+        "{}",
+        run.stderr
+    );
+    assert!(!out.exists());
+    // clap's usage error, exit 2, like every range of an option.
+    let run = hopf(&[&args[..], &["--max-steps", "0"]].concat());
+    assert_eq!(run.code, 2);
+    assert!(
+        run.stderr.contains("0 is not in 1..=100000000"),
+        "{}",
+        run.stderr
+    );
 }
 
 #[test]

@@ -88,8 +88,9 @@ const MAX_CHUNKS: usize = 200;
 const SAMPLES_PER_PERIOD: f64 = 100.0;
 /// Dopri5's relative tolerance.
 const TOLERANCE: f64 = 1e-10;
-/// The most Dopri5 steps a chunk may take (a chunk of a settled motion needs a few thousand).
-const MAX_CHUNK_STEPS: u32 = 1_000_000;
+/// The most Dopri5 steps a chunk may take unless told otherwise (a chunk of a settled motion
+/// needs a few thousand).
+pub const DEFAULT_CHUNK_STEPS: u32 = 1_000_000;
 const CLOSE: f64 = 1e-4;
 
 /// The local maxima of `q1` in a sampled run, each refined by the parabola through its three
@@ -120,8 +121,17 @@ fn section_period(m: &[(usize, f64)], range: f64) -> Option<usize> {
     })
 }
 
-/// Integrates the panel at `p1` from `x0` until its motion settles.
-pub fn settle(d: &PanelDynamics, p1: f64, p2: f64, r_t: f64, x0: DVector<f64>) -> Result<LcoPoint> {
+/// Integrates the panel at `p1` from `x0` until its motion settles, each chunk of
+/// `CHUNK_PERIODS` reference periods within `max_chunk_steps` Dopri5 steps
+/// (`Err(Integration)` beyond).
+pub fn settle(
+    d: &PanelDynamics,
+    p1: f64,
+    p2: f64,
+    r_t: f64,
+    x0: DVector<f64>,
+    max_chunk_steps: u32,
+) -> Result<LcoPoint> {
     let n = d.modes();
     let a = d.flat_jacobian(p1, p2, r_t)?;
     // The reference frequency: that of the least damped oscillating pair (the flutter mode).
@@ -146,7 +156,7 @@ pub fn settle(d: &PanelDynamics, p1: f64, p2: f64, r_t: f64, x0: DVector<f64>) -
             x.clone(),
             (chunk, dt),
             TOLERANCE,
-            MAX_CHUNK_STEPS,
+            max_chunk_steps,
         )?;
         let q1: Vec<f64> = run.states.iter().map(|s| s[0]).collect();
         let (lo, hi) = q1
@@ -198,14 +208,17 @@ pub fn settle(d: &PanelDynamics, p1: f64, p2: f64, r_t: f64, x0: DVector<f64>) -
     unreachable!("the loop returns at its last chunk")
 }
 
-/// The settled motion at each of `p1s` (in parallel), calling `progress` after each.
+/// The settled motion at each of `p1s` (in parallel, each chunk within `max_chunk_steps` steps),
+/// calling `progress` after each. A point whose integration fails is `Err` in its place (the
+/// others stand); `Err` overall only when the buckled branch cannot be followed.
 pub fn lco_sweep(
     d: &PanelDynamics,
     p2: f64,
     r_t: f64,
     p1s: &[f64],
+    max_chunk_steps: u32,
     progress: &(dyn Fn() + Sync),
-) -> Result<Vec<LcoPoint>> {
+) -> Result<Vec<Result<LcoPoint>>> {
     let p1_max = p1s.iter().copied().fold(0.0, f64::max);
     let branch = buckled_branch(d, p2, r_t, p1_max.max(1.0))?;
     p1s.par_iter()
@@ -231,9 +244,9 @@ pub fn lco_sweep(
                 }
             }
             x0[0] += 1e-3;
-            let point = settle(d, p1, p2, r_t, x0);
+            let point = settle(d, p1, p2, r_t, x0, max_chunk_steps);
             progress();
-            point
+            Ok(point)
         })
         .collect()
 }

@@ -20,7 +20,7 @@ use crate::buckled::{buckled_branch, BuckledBranch};
 use crate::derivation::derive_panel;
 use crate::dynamics::PanelDynamics;
 use crate::error::Result;
-use crate::lco::{settle, MotionKind};
+use crate::lco::{settle, MotionKind, DEFAULT_CHUNK_STEPS};
 use crate::model::PanelModel;
 
 /// The kind of a cell.
@@ -207,7 +207,14 @@ impl RegionRow<'_> {
             }
         }
         x0[0] += 1e-3;
-        let Ok(motion) = settle(self.dynamics, p1, self.p2, self.r_t, x0) else {
+        let Ok(motion) = settle(
+            self.dynamics,
+            p1,
+            self.p2,
+            self.r_t,
+            x0,
+            DEFAULT_CHUNK_STEPS,
+        ) else {
             return Ok(RegionCell {
                 region: Region::Undecided,
                 amplitude: f64::NAN,

@@ -51,9 +51,19 @@ pub fn dopri5<S: System<f64, DVector<f64>>>(
         1000,
         ode_solvers::dop_shared::OutputType::Dense,
     );
-    solver.integrate().map_err(|e| format!("{e:?}"))?;
+    solver.integrate().map_err(|e| describe(&e))?;
     let (times, states) = solver.results().get();
     Ok((times.clone(), states.clone()))
+}
+
+/// Dopri5's failure in words, with times as `t`.
+fn describe(e: &ode_solvers::dop_shared::IntegrationError) -> String {
+    use ode_solvers::dop_shared::IntegrationError as E;
+    match e {
+        E::MaxNumStepReached { x, .. } => format!("stopped at t = {x}, out of steps"),
+        E::StepSizeUnderflow { x } => format!("stopped at t = {x}, the step size underflowed"),
+        E::StiffnessDetected { x } => format!("stopped at t = {x}, the problem became stiff"),
+    }
 }
 
 /// Samples of a trajectory every `dt`.

@@ -2,7 +2,7 @@
 //! (N = 2 and N = 4), the kinds of motion on either side of the flutter point.
 
 use hopf_panel::dynamics::PanelDynamics;
-use hopf_panel::lco::{lco_sweep, MotionKind, Onset};
+use hopf_panel::lco::{lco_sweep, MotionKind, Onset, DEFAULT_CHUNK_STEPS};
 use hopf_panel::{FlutterSolver, Method, PanelModel};
 
 #[test]
@@ -20,7 +20,11 @@ fn settled_amplitudes_follow_the_normal_form_near_onset() {
             form: d.flutter_normal_form(flat.p1_cr, p2, r_t).unwrap(),
         };
         let p1s = [0.98 * flat.p1_cr, 1.005 * flat.p1_cr];
-        let points = lco_sweep(&d, p2, r_t, &p1s, &|| {}).unwrap();
+        let points: Vec<_> = lco_sweep(&d, p2, r_t, &p1s, DEFAULT_CHUNK_STEPS, &|| {})
+            .unwrap()
+            .into_iter()
+            .map(Result::unwrap)
+            .collect();
         assert_eq!(
             points[0].kind,
             MotionKind::Static,
