@@ -76,9 +76,13 @@ pub fn run(args: &FlutterArgs) -> Outcome {
     let m = method(args.method);
     let mut solver = FlutterSolver::new(m, args.modes as usize).map_err(Failure::input)?;
     if p2.len() == 1 && r_t.len() == 1 {
-        let point = solver
-            .solve(p2[0], r_t[0])
-            .map_err(|e| Failure::NoResult(e.to_string()))?;
+        let point = match solver.solve(p2[0], r_t[0]) {
+            Ok(point) => point,
+            Err(e) if r_t[0] > std::f64::consts::PI.powi(2) => {
+                return buckled_only(args, m, p2[0], r_t[0], &e.to_string())
+            }
+            Err(e) => return Err(Failure::NoResult(e.to_string())),
+        };
         let beyond = Beyond::at(args.modes as usize, p2[0], r_t[0], &point)?;
         return Ok(single(args, m, p2[0], r_t[0], point, &beyond));
     }
@@ -257,60 +261,102 @@ impl Beyond {
     }
 
     fn buckled_json(&self) -> serde_json::Value {
-        let Some(b) = &self.buckled else {
-            return serde_json::Value::Null;
-        };
-        let loss = match &b.loss {
-            None => serde_json::Value::Null,
-            Some(BuckledLoss::Hopf { p1, omega, l1 }) => {
-                json!({"kind": "hopf", "p1": p1, "omega": omega, "l1": l1})
-            }
-            Some(BuckledLoss::Fold { p1 }) => json!({"kind": "fold", "p1": p1}),
-            Some(BuckledLoss::MergesWithFlat { p1 }) => {
-                json!({"kind": "merges_with_flat", "p1": p1})
-            }
-        };
-        json!({
-            "q_at_p1_0": b.points[0].q,
-            "stable_at_p1_0": b.points[0].abscissa < 0.0,
-            "continued_to_p1": b.points.last().map(|p| p.p1),
-            "loss": loss,
-        })
+        buckled_json(self.buckled.as_ref())
     }
 
     fn buckled_text(&self) -> String {
-        let Some(b) = &self.buckled else {
-            return String::new();
-        };
-        let q = &b.points[0].q;
-        let mut out = format!(
-            "  Buckled equilibrium (R_T > pi^2): at p1 = 0, q1 = {:.10} (mode 1 alone; q1^2 = (R_T - pi^2)/(3 pi^2)), {}
-",
-            q[0],
-            if b.points[0].abscissa < 0.0 { "stable" } else { "unstable" }
-        );
-        out += &match &b.loss {
-            None => format!(
-                "    continued in p1 without losing stability up to p1 = {:.6}
-",
-                b.points.last().map_or(0.0, |p| p.p1)
-            ),
-            Some(BuckledLoss::Hopf { p1, omega, l1 }) => format!(
-                "    loses stability by a Hopf bifurcation of the buckled panel at p1 = {p1:.6}: omega = {omega:.6}, l1 = {l1:.6e} ({})
-",
-                if *l1 < 0.0 { "supercritical" } else { "subcritical" }
-            ),
-            Some(BuckledLoss::Fold { p1 }) => format!(
-                "    ends at a fold (a real eigenvalue through zero; the branch turns back) at p1 = {p1:.6}
-"
-            ),
-            Some(BuckledLoss::MergesWithFlat { p1 }) => format!(
-                "    merges with the flat state at p1 = {p1:.6} (det K = 0 there)
-"
-            ),
-        };
-        out
+        buckled_text(self.buckled.as_ref())
     }
+}
+
+/// How far in p1 the buckled branch is followed when the flat panel has no flutter point to
+/// scale it by (the branch ends near p1 = 110 for every N, at a fold or on the flat state).
+const BUCKLED_P1_MAX: f64 = 1000.0;
+
+/// `R_T > pi^2` without a flat flutter point: why, and the buckled branch (exit 0).
+fn buckled_only(args: &FlutterArgs, m: Method, p2: f64, r_t: f64, reason: &str) -> Outcome {
+    let failed = |e: hopf_panel::Error| Failure::NoResult(e.to_string());
+    let d = PanelDynamics::new(&PanelModel::new(args.modes as usize).map_err(failed)?)
+        .map_err(failed)?;
+    let branch = buckled_branch(&d, p2, r_t, BUCKLED_P1_MAX).map_err(failed)?;
+    Ok(match args.format {
+        PointFormat::Json => {
+            let doc = json!({
+                "modes": args.modes, "p2": p2, "R_T": r_t,
+                "p1_cr": null, "omega": null, "p1_div": null, "l1": null, "kind": null,
+                "no_flutter": reason, "buckled": buckled_json(branch.as_ref()),
+                "method": m.name(),
+            });
+            format!(
+                "{}\n",
+                serde_json::to_string_pretty(&doc).expect("JSON values serialise")
+            )
+        }
+        PointFormat::Text => format!(
+            "The flat {}-mode panel at p2 = {p2}, R_T = {r_t} (method: {}):\n  {reason}\n{}",
+            args.modes,
+            m.name(),
+            buckled_text(branch.as_ref())
+        ),
+    })
+}
+
+/// The buckled branch in JSON (`null` for none).
+fn buckled_json(branch: Option<&BuckledBranch>) -> serde_json::Value {
+    let Some(b) = branch else {
+        return serde_json::Value::Null;
+    };
+    let loss = match &b.loss {
+        None => serde_json::Value::Null,
+        Some(BuckledLoss::Hopf { p1, omega, l1 }) => {
+            json!({"kind": "hopf", "p1": p1, "omega": omega, "l1": l1})
+        }
+        Some(BuckledLoss::Fold { p1 }) => json!({"kind": "fold", "p1": p1}),
+        Some(BuckledLoss::MergesWithFlat { p1 }) => {
+            json!({"kind": "merges_with_flat", "p1": p1})
+        }
+    };
+    json!({
+        "q_at_p1_0": b.points[0].q,
+        "stable_at_p1_0": b.points[0].abscissa < 0.0,
+        "continued_to_p1": b.points.last().map(|p| p.p1),
+        "loss": loss,
+    })
+}
+
+/// The buckled branch in words (nothing for none).
+fn buckled_text(branch: Option<&BuckledBranch>) -> String {
+    let Some(b) = branch else {
+        return String::new();
+    };
+    let q = &b.points[0].q;
+    let mut out = format!(
+        "  Buckled equilibrium (R_T > pi^2): at p1 = 0, q1 = {:.10} (mode 1 alone; q1^2 = (R_T - pi^2)/(3 pi^2)), {}
+",
+        q[0],
+        if b.points[0].abscissa < 0.0 { "stable" } else { "unstable" }
+    );
+    out += &match &b.loss {
+        None => format!(
+            "    continued in p1 without losing stability up to p1 = {:.6}
+",
+            b.points.last().map_or(0.0, |p| p.p1)
+        ),
+        Some(BuckledLoss::Hopf { p1, omega, l1 }) => format!(
+            "    loses stability by a Hopf bifurcation of the buckled panel at p1 = {p1:.6}: omega = {omega:.6}, l1 = {l1:.6e} ({})
+",
+            if *l1 < 0.0 { "supercritical" } else { "subcritical" }
+        ),
+        Some(BuckledLoss::Fold { p1 }) => format!(
+            "    ends at a fold (a real eigenvalue through zero; the branch turns back) at p1 = {p1:.6}
+"
+        ),
+        Some(BuckledLoss::MergesWithFlat { p1 }) => format!(
+            "    merges with the flat state at p1 = {p1:.6} (det K = 0 there)
+"
+        ),
+    };
+    out
 }
 
 fn single(

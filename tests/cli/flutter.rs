@@ -144,6 +144,34 @@ fn one_mode_has_no_flutter_and_says_so() {
     );
 }
 
+/// R_T > pi^2 without a flat flutter point: the reason, and the buckled branch all the same
+/// (exit 0); its state at p1 = 0 is the closed form q1^2 = (R_T - pi^2) / (3 pi^2).
+#[test]
+fn no_flat_flutter_point_still_reports_the_buckled_branch() {
+    let args = ["flutter", "--modes", "3", "--p2", "0.1", "--rt", "60"];
+    let run = hopf(&[&args[..], &["--format", "json"]].concat());
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let doc: serde_json::Value = serde_json::from_str(&run.stdout).unwrap();
+    assert!(doc["p1_cr"].is_null() && doc["l1"].is_null());
+    assert!(
+        doc["no_flutter"]
+            .as_str()
+            .unwrap()
+            .contains("no Hopf point"),
+        "{doc}"
+    );
+    let pi2 = std::f64::consts::PI.powi(2);
+    let q1 = doc["buckled"]["q_at_p1_0"][0].as_f64().unwrap();
+    assert!(
+        (q1 - ((60.0 - pi2) / (3.0 * pi2)).sqrt()).abs() < 1e-12,
+        "{q1}"
+    );
+    assert_eq!(doc["buckled"]["loss"]["kind"], "fold");
+    let text = hopf(&args);
+    assert_eq!(text.code, 0);
+    assert!(text.stdout.contains("ends at a fold"), "{}", text.stdout);
+}
+
 /// `p1_div` in JSON: null for a panel stable from p1 = 0, the closed form 3/8 sqrt(-k1 k2) for
 /// the buckled 2-mode panel at R_T = 15 (computed here), and said in the text.
 #[test]

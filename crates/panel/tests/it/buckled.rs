@@ -34,6 +34,31 @@ fn the_buckled_state_at_p1_0_is_the_closed_form() {
     );
 }
 
+/// For N = 2 the cubic forces only raise the tension: with `S = q1^2 + 4 q2^2` the static
+/// equations are `K(p1)` of the flat panel with `R_T` replaced by `tau = R_T - 3 pi^2 S`, so the
+/// branch is `det K(p1; tau) = 0`: `64 p1^2 / 9 = -4 pi^4 (pi^2 - tau)(4 pi^2 - tau)`, whose
+/// largest `p1`, at `tau = 5 pi^2 / 2`, is `9 pi^4 / 8` whatever `R_T` (the branch reaches it
+/// when `S >= 0` there, `R_T > 5 pi^2 / 2`): a fold.
+#[test]
+fn the_two_mode_branch_folds_at_nine_eighths_pi_to_the_fourth() {
+    let fold = 9.0 * std::f64::consts::PI.powi(4) / 8.0;
+    for r_t in [30.0, 60.0, 150.0] {
+        let b = buckled_branch(&dynamics(2), 0.1, r_t, 1000.0)
+            .unwrap()
+            .unwrap();
+        match b.loss {
+            // The continuation's smallest step is 1e-7 p1_max.
+            Some(BuckledLoss::Fold { p1 }) => {
+                assert!(
+                    (p1 - fold).abs() < 1e-6 * fold,
+                    "R_T = {r_t}: {p1} vs {fold}"
+                )
+            }
+            other => panic!("R_T = {r_t}: {other:?}"),
+        }
+    }
+}
+
 #[test]
 fn the_branch_merges_with_the_flat_state_at_p1_div() {
     for (modes, r_t) in [(2, 15.0), (4, 25.0)] {
