@@ -55,15 +55,13 @@ fn a_failed_integration_marks_its_point_undecided_and_the_others_stand() {
     let args = [
         "lco", "--modes", "2", "--p2", "0.1", "--rt", "0", "--p1", "0:400:2", "--out", o,
     ];
-    let mut budget = args.to_vec();
-    budget.extend(["--max-steps", "3000"]);
-    let run = hopf(&budget);
-    assert_eq!(run.code, 0, "{}", run.stderr);
-    assert!(
-        run.stderr.contains("1 of 2 p1 values are undecided"),
-        "{}",
-        run.stderr
-    );
+    // Runs with a step budget; asserts the exit code and a phrase on stderr.
+    let with_steps = |steps: &str, code: i32, says: &str| {
+        let run = hopf(&[&args[..], &["--max-steps", steps]].concat());
+        assert_eq!(run.code, code, "{}", run.stderr);
+        assert!(run.stderr.contains(says), "{}", run.stderr);
+    };
+    with_steps("3000", 0, "1 of 2 p1 values are undecided");
     let csv = std::fs::read_to_string(out.join("lco.csv")).unwrap();
     let rows: Vec<&str> = csv.lines().skip(1).collect();
     assert!(rows[0].starts_with("0,static,"), "{csv}");
@@ -77,24 +75,10 @@ fn a_failed_integration_marks_its_point_undecided_and_the_others_stand() {
     assert!(out.join("lco.svg").exists());
     // Every point undecided: no result, no files.
     std::fs::remove_dir_all(&out).ok();
-    let mut starved = args.to_vec();
-    starved.extend(["--max-steps", "10"]);
-    let run = hopf(&starved);
-    assert_eq!(run.code, 1, "{}", run.stderr);
-    assert!(
-        run.stderr.contains("no p1 value was decided"),
-        "{}",
-        run.stderr
-    );
+    with_steps("10", 1, "no p1 value was decided");
     assert!(!out.exists());
     // clap's usage error, exit 2, like every range of an option.
-    let run = hopf(&[&args[..], &["--max-steps", "0"]].concat());
-    assert_eq!(run.code, 2);
-    assert!(
-        run.stderr.contains("0 is not in 1..=100000000"),
-        "{}",
-        run.stderr
-    );
+    with_steps("0", 2, "0 is not in 1..=100000000");
 }
 
 #[test]
