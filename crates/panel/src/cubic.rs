@@ -62,12 +62,25 @@ impl CubicForces {
 
     /// `F(q)` into `out`.
     pub fn evaluate(&self, q: &[f64], out: &mut [f64]) {
-        for (o, list) in out.iter_mut().zip(&self.terms) {
-            *o = list
-                .iter()
-                .map(|(c, [a, b, d])| c * q[*a] * q[*b] * q[*d])
-                .sum();
+        for (o, f) in out.iter_mut().zip(self.forces(q)) {
+            *o = f;
         }
+    }
+
+    /// `out -= F(q)`, without a buffer (the right-hand side of the equations of motion).
+    pub fn subtract(&self, q: &[f64], out: &mut [f64]) {
+        for (o, f) in out.iter_mut().zip(self.forces(q)) {
+            *o -= f;
+        }
+    }
+
+    /// `F_i(q)` for each mode, in order.
+    fn forces<'a>(&'a self, q: &'a [f64]) -> impl Iterator<Item = f64> + 'a {
+        self.terms.iter().map(move |list| {
+            list.iter()
+                .map(|(c, [a, b, d])| c * q[*a] * q[*b] * q[*d])
+                .sum()
+        })
     }
 }
 

@@ -3,7 +3,8 @@
 
 use std::cell::RefCell;
 
-use nalgebra::DVector;
+use nalgebra::allocator::Allocator;
+use nalgebra::{DVector, DefaultAllocator, Dim, OVector};
 use ode_solvers::{Dopri5, System};
 
 use super::compiled::CompiledModel;
@@ -25,14 +26,18 @@ impl System<f64, DVector<f64>> for ModelOde<'_> {
 
 /// Integrates `system` from `x0` over `[0, t_end]` with Dopri5 (relative tolerance `rtol`,
 /// absolute `rtol / 100`, at most `max_steps` steps), sampled every `dt` by dense output: the
-/// times and the states, or the solver's complaint as text.
-pub fn dopri5<S: System<f64, DVector<f64>>>(
+/// times and the states, or the solver's complaint as text. The states may have a fixed size
+/// (`SVector`: the solver's stages then live on the stack) or a dynamic one (`DVector`).
+pub fn dopri5<D: Dim, S: System<f64, OVector<f64, D>>>(
     system: S,
-    x0: DVector<f64>,
+    x0: OVector<f64, D>,
     (t_end, dt): (f64, f64),
     rtol: f64,
     max_steps: u32,
-) -> std::result::Result<(Vec<f64>, Vec<DVector<f64>>), String> {
+) -> std::result::Result<(Vec<f64>, Vec<OVector<f64, D>>), String>
+where
+    DefaultAllocator: Allocator<D>,
+{
     let mut solver = Dopri5::from_param(
         system,
         0.0,
