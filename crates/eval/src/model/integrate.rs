@@ -24,6 +24,9 @@ impl System<f64, DVector<f64>> for ModelOde<'_> {
     }
 }
 
+/// A sampled solution: the times and the states there.
+pub type Solution<D> = (Vec<f64>, Vec<OVector<f64, D>>);
+
 /// Integrates `system` from `x0` over `[0, t_end]` with Dopri5 (relative tolerance `rtol`,
 /// absolute `rtol / 100`, at most `max_steps` steps), sampled every `dt` by dense output: the
 /// times and the states, or the solver's complaint as text. The states may have a fixed size
@@ -34,7 +37,7 @@ pub fn dopri5<D: Dim, S: System<f64, OVector<f64, D>>>(
     (t_end, dt): (f64, f64),
     rtol: f64,
     max_steps: u32,
-) -> std::result::Result<(Vec<f64>, Vec<OVector<f64, D>>), String>
+) -> std::result::Result<Solution<D>, String>
 where
     DefaultAllocator: Allocator<D>,
 {

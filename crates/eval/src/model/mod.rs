@@ -9,7 +9,7 @@ mod quantities;
 
 pub use compiled::{CompiledModel, ModelForms};
 pub use hopf_points::{HopfKind, HopfSearch, ModelHopfPoint, ModelHopfSolver};
-pub use integrate::{dopri5, integrate, onset_check, OnsetCheck, Samples};
+pub use integrate::{dopri5, integrate, onset_check, OnsetCheck, Samples, Solution};
 pub use map::{
     eigen_map, stability_map, MapAxis, MapEvaluator, MapPoint, PointStatus, StabilityMap,
     ZERO_TOLERANCE,
