@@ -1,5 +1,5 @@
 //! Criterion bench `derive_hurwitz`: the exact characteristic polynomial plus every Hurwitz minor
-//! of the N-mode panel Jacobian, by the fast multi-modular route (N = 2..6) and by the simple
+//! of the N-mode panel Jacobian, by the fast multi-modular route (N = 2..8) and by the simple
 //! Bareiss route it is checked against (N = 2..5).
 
 use std::hint::black_box;
@@ -12,13 +12,19 @@ use hopf_panel::derive_panel;
 fn derive_hurwitz(c: &mut Criterion) {
     let mut group = c.benchmark_group("derive_hurwitz");
     for (name, algorithm, largest) in [
-        ("modular", Algorithm::Modular, 6),
+        ("modular", Algorithm::Modular, 8),
         ("bareiss", Algorithm::Bareiss, 5),
     ] {
         for modes in 2..=largest {
             if modes >= 4 {
                 group.sample_size(10);
-                group.measurement_time(Duration::from_secs(if modes >= 5 { 15 } else { 4 }));
+                let seconds = match modes {
+                    4 => 4,
+                    5 | 6 => 15,
+                    7 => 30,
+                    _ => 50,
+                };
+                group.measurement_time(Duration::from_secs(seconds));
             }
             group.bench_with_input(BenchmarkId::new(name, modes), &modes, |b, &n| {
                 b.iter(|| derive_panel(black_box(n), algorithm).expect("derivation"))
