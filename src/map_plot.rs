@@ -6,7 +6,7 @@
 use hopf_eval::model::{MapAxis, MapPoint, PointStatus, StabilityMap};
 use plotters::prelude::*;
 
-use crate::plot::{draw_legend, Swatch, HEIGHT, PLOT_WIDTH, WIDTH};
+use crate::plot::{framed_svg, plot_error, Swatch};
 
 /// Most blocks drawn along an axis.
 const MAX_BLOCKS: usize = 250;
@@ -31,35 +31,27 @@ pub struct Grid<'a> {
     pub legend: Vec<(String, Swatch)>,
 }
 
+/// Every `step`-th cell along `axis` is drawn (at most `MAX_BLOCKS`), as a block `half` wide on
+/// each side of its centre: `(step, half)`.
+fn blocks(axis: &MapAxis) -> (usize, f64) {
+    let step = axis.count.div_ceil(MAX_BLOCKS);
+    let half = 0.5 * step as f64 * (axis.hi - axis.lo) / (axis.count.max(2) - 1) as f64;
+    (step, half)
+}
+
 /// The SVG of `grid`.
 pub fn grid_svg(grid: &Grid) -> Result<String, String> {
     let (x, y) = (grid.x, grid.y);
-    let step_x = x.count.div_ceil(MAX_BLOCKS);
-    let step_y = y.count.div_ceil(MAX_BLOCKS);
-    let half = |axis: &MapAxis, step: usize| {
-        0.5 * step as f64 * (axis.hi - axis.lo) / (axis.count.max(2) - 1) as f64
-    };
-    let (hx, hy) = (half(x, step_x), half(y, step_y));
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (WIDTH, HEIGHT)).into_drawing_area();
-        let e = |e: &dyn std::fmt::Display| format!("plotting failed: {e}");
-        root.fill(&WHITE).map_err(|x| e(&x))?;
-        let (plot_area, legend_area) = root.split_horizontally(PLOT_WIDTH);
-        let mut chart = ChartBuilder::on(&plot_area)
-            .caption(grid.title, ("sans-serif", 18))
-            .margin(16)
-            .x_label_area_size(44)
-            .y_label_area_size(70)
-            .build_cartesian_2d((x.lo - hx)..(x.hi + hx), (y.lo - hy)..(y.hi + hy))
-            .map_err(|x| e(&x))?;
+    let ((step_x, hx), (step_y, hy)) = (blocks(x), blocks(y));
+    let ranges = ((x.lo - hx)..(x.hi + hx), (y.lo - hy)..(y.hi + hy));
+    framed_svg(grid.title, ranges, |chart| {
         chart
             .configure_mesh()
             .x_desc(grid.x_name)
             .y_desc(grid.y_name)
             .disable_mesh()
             .draw()
-            .map_err(|x| e(&x))?;
+            .map_err(plot_error)?;
         chart
             .draw_series((0..y.count).step_by(step_y).flat_map(|j| {
                 (0..x.count).step_by(step_x).map(move |i| {
@@ -70,19 +62,17 @@ pub fn grid_svg(grid: &Grid) -> Result<String, String> {
                     )
                 })
             }))
-            .map_err(|x| e(&x))?;
+            .map_err(plot_error)?;
         for (line, c) in &grid.lines {
             chart
                 .draw_series(std::iter::once(PathElement::new(
                     line.clone(),
                     c.stroke_width(2),
                 )))
-                .map_err(|x| e(&x))?;
+                .map_err(plot_error)?;
         }
-        draw_legend(&legend_area, &grid.legend).map_err(|x| e(&x))?;
-        root.present().map_err(|x| e(&x))?;
-    }
-    Ok(svg)
+        Ok(grid.legend.clone())
+    })
 }
 
 const SHADES: [RGBColor; 5] = [
@@ -117,16 +107,11 @@ pub fn map_svg(
     for (j, row) in &map.rows {
         rows[*j] = row;
     }
-    let step_x = nx.div_ceil(MAX_BLOCKS);
-    let step_y = ny.div_ceil(MAX_BLOCKS);
+    let ((step_x, hx), (step_y, hy)) = (blocks(&map.x), blocks(&map.y));
     let (xs, ys): (Vec<usize>, Vec<usize>) = (
         (0..nx).step_by(step_x).collect(),
         (0..ny).step_by(step_y).collect(),
     );
-    let half = |axis: &MapAxis, step: usize| {
-        0.5 * step as f64 * (axis.hi - axis.lo) / (axis.count.max(2) - 1) as f64
-    };
-    let (hx, hy) = (half(&map.x, step_x), half(&map.y, step_y));
     let cell = |i: usize, j: usize| rows[j][i];
     let mut lines = Vec::new();
     for (b, &j) in ys.iter().enumerate() {

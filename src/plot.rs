@@ -1,5 +1,6 @@
 //! SVG line plots (plotters, SVG backend: text is SVG text, so no system fonts are needed).
 
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
 /// One named line of points.
@@ -116,24 +117,48 @@ fn legend_lines(label: &str) -> Vec<String> {
     lines
 }
 
-/// Renders the plot to an SVG string (nothing touches the disk here). The legend stands in a
-/// panel of its own to the right of the plot, so it never covers data.
-pub fn line_plot_svg(plot: &Plot) -> Result<String, String> {
-    let ((x0, x1), (y0, y1)) =
-        bounds(plot).ok_or_else(|| "nothing to plot: no series has a point".to_string())?;
+/// A chart on the plot panel, in data coordinates.
+pub type Chart<'a, 'b> =
+    ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+/// A plotting failure as one sentence.
+pub fn plot_error(e: impl std::fmt::Display) -> String {
+    format!("plotting failed: {e}")
+}
+
+/// The frame every figure shares: a `WIDTH x HEIGHT` SVG on white, the plot panel (caption,
+/// margins, axis label areas, the data ranges `x`, `y`) and the legend panel beside it, so that
+/// the legend never covers data. `draw` draws on the chart and returns the legend entries.
+/// Returns the SVG text (nothing touches the disk here).
+pub fn framed_svg(
+    title: &str,
+    (x, y): (std::ops::Range<f64>, std::ops::Range<f64>),
+    draw: impl FnOnce(&mut Chart<'_, '_>) -> Result<Vec<(String, Swatch)>, String>,
+) -> Result<String, String> {
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, (WIDTH, HEIGHT)).into_drawing_area();
-        let e = |e: &dyn std::fmt::Display| format!("plotting failed: {e}");
-        root.fill(&WHITE).map_err(|x| e(&x))?;
+        root.fill(&WHITE).map_err(plot_error)?;
         let (plot_area, legend_area) = root.split_horizontally(PLOT_WIDTH);
         let mut chart = ChartBuilder::on(&plot_area)
-            .caption(plot.title, ("sans-serif", 18))
+            .caption(title, ("sans-serif", 18))
             .margin(16)
             .x_label_area_size(44)
             .y_label_area_size(70)
-            .build_cartesian_2d(x0..x1, y0..y1)
-            .map_err(|x| e(&x))?;
+            .build_cartesian_2d(x, y)
+            .map_err(plot_error)?;
+        let legend = draw(&mut chart)?;
+        draw_legend(&legend_area, &legend).map_err(plot_error)?;
+        root.present().map_err(plot_error)?;
+    }
+    Ok(svg)
+}
+
+/// Renders the plot to an SVG string.
+pub fn line_plot_svg(plot: &Plot) -> Result<String, String> {
+    let ((x0, x1), (y0, y1)) =
+        bounds(plot).ok_or_else(|| "nothing to plot: no series has a point".to_string())?;
+    framed_svg(plot.title, (x0..x1, y0..y1), |chart| {
         let mut mesh = chart.configure_mesh();
         mesh.x_desc(plot.x_label).y_desc(plot.y_label);
         let integer_label = |x: &f64| {
@@ -147,7 +172,7 @@ pub fn line_plot_svg(plot: &Plot) -> Result<String, String> {
             let ticks = ((x1 - x0).round() as usize).clamp(2, 40) + 1;
             mesh.x_labels(ticks).x_label_formatter(&integer_label);
         }
-        mesh.draw().map_err(|x| e(&x))?;
+        mesh.draw().map_err(plot_error)?;
         let mut legend: Vec<(String, Swatch)> = Vec::new();
         for region in plot.shades {
             let fill = RGBColor(150, 150, 150).mix(0.35);
@@ -156,7 +181,7 @@ pub fn line_plot_svg(plot: &Plot) -> Result<String, String> {
                     region.polygon.clone(),
                     fill.filled(),
                 )))
-                .map_err(|x| e(&x))?;
+                .map_err(plot_error)?;
             if !region.label.is_empty() {
                 legend.push((region.label.clone(), Swatch::Fill(fill)));
             }
@@ -168,10 +193,10 @@ pub fn line_plot_svg(plot: &Plot) -> Result<String, String> {
                     s.points.iter().copied(),
                     colour.stroke_width(2),
                 ))
-                .map_err(|x| e(&x))?;
+                .map_err(plot_error)?;
             chart
                 .draw_series(s.points.iter().map(|&p| Circle::new(p, 3, colour.filled())))
-                .map_err(|x| e(&x))?;
+                .map_err(plot_error)?;
             legend.push((s.name.clone(), Swatch::Line(colour)));
         }
         if let Some(m) = plot.marker {
@@ -181,13 +206,11 @@ pub fn line_plot_svg(plot: &Plot) -> Result<String, String> {
                     vec![(m.x, y0), (m.x, y1)],
                     grey.stroke_width(3),
                 ))
-                .map_err(|x| e(&x))?;
+                .map_err(plot_error)?;
             legend.push((m.label.clone(), Swatch::Line(grey)));
         }
-        draw_legend(&legend_area, &legend).map_err(|x| e(&x))?;
-        root.present().map_err(|x| e(&x))?;
-    }
-    Ok(svg)
+        Ok(legend)
+    })
 }
 
 /// The legend entries, top to bottom, in the panel to the right of the plot.

@@ -92,8 +92,23 @@ pub fn list_shards(dir: &Path, prefix: &str) -> Result<Vec<(Shard, PathBuf)>, Fa
     Ok(shards)
 }
 
+/// The shards of `dir` ([`list_shards`]) and, in the same order, each one's record of what
+/// produced it (`command` names the writer in messages).
+pub fn read_shards<T: DeserializeOwned>(
+    dir: &Path,
+    prefix: &str,
+    command: &str,
+) -> Result<(Vec<(Shard, PathBuf)>, Vec<T>), Failure> {
+    let shards = list_shards(dir, prefix)?;
+    let records = shards
+        .iter()
+        .map(|(shard, _)| read_provenance(dir, prefix, *shard, command))
+        .collect::<Result<Vec<T>, _>>()?;
+    Ok((shards, records))
+}
+
 /// The record of what produced `shard` in `dir` (`command` names the writer in messages).
-pub fn read_provenance<T: DeserializeOwned>(
+fn read_provenance<T: DeserializeOwned>(
     dir: &Path,
     prefix: &str,
     shard: Shard,

@@ -23,8 +23,7 @@ use crate::map_plot::map_svg;
 use crate::progress::progress_bar;
 use crate::range::shown;
 use crate::shard::{
-    first_difference, list_shards, parse_shard, read_provenance, read_shard_text, shard_file,
-    sidecar_file,
+    first_difference, parse_shard, read_shard_text, read_shards, shard_file, sidecar_file,
 };
 use hopf_eval::model::MapPoint;
 use hopf_eval::Shard;
@@ -567,12 +566,8 @@ impl MapProvenance {
 /// come from one command on this model and hold every row once.
 fn merge(args: &ModelArgs, name: &str, model: &Model) -> Outcome {
     let dir = args.out.as_ref().expect("clap requires --out with --merge");
-    let shards = list_shards(dir, PREFIX)?;
+    let (shards, records) = read_shards::<MapProvenance>(dir, PREFIX, "hopf model --map")?;
     let count = shards.len();
-    let records = shards
-        .iter()
-        .map(|(shard, _)| read_provenance::<MapProvenance>(dir, PREFIX, *shard, "hopf model --map"))
-        .collect::<Result<Vec<_>, _>>()?;
     let first = &records[0];
     if first.model != name {
         return Err(Failure::input(format!(

@@ -18,9 +18,7 @@ use crate::map_plot::{grid_svg, Grid};
 use crate::plot::Swatch;
 use crate::progress::progress_bar;
 use crate::range::parse_values;
-use crate::shard::{
-    list_shards, parse_shard, read_provenance, read_shard_text, shard_file, sidecar_file,
-};
+use crate::shard::{parse_shard, read_shard_text, read_shards, shard_file, sidecar_file};
 
 /// The shard files' prefix.
 const PREFIX: &str = "regions";
@@ -255,12 +253,8 @@ fn chart(
 
 /// `--merge`: the shards in `dir` into `regions.csv` and `regions.svg`.
 fn merge(dir: &Path) -> Outcome {
-    let shards = list_shards(dir, PREFIX)?;
+    let (shards, records) = read_shards::<Provenance>(dir, PREFIX, "hopf regions")?;
     let count = shards.len();
-    let records = shards
-        .iter()
-        .map(|(s, _)| read_provenance::<Provenance>(dir, PREFIX, *s, "hopf regions"))
-        .collect::<Result<Vec<_>, _>>()?;
     let first = records[0].clone();
     let (x, y) = (axis("--p1", &first.p1)?, axis("--rt", &first.rt)?);
     let mut rows: Vec<Option<Vec<RegionCell>>> = vec![None; y.count];

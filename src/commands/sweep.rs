@@ -8,8 +8,7 @@ use hopf_panel::si_flutter::PanelSolver;
 use hopf_panel::sweep::{sweep_panel, sweep_values, Shard, SweepRow, SweepStatus};
 
 use crate::shard::{
-    first_difference, list_shards, parse_shard, read_provenance, read_shard_text, shard_file,
-    sidecar_file,
+    first_difference, parse_shard, read_shard_text, read_shards, shard_file, sidecar_file,
 };
 
 /// The shard files' prefix: `sweep.shard-I-of-N.csv`.
@@ -329,12 +328,8 @@ fn buckled_regions(rows: &[&PlotRow]) -> Vec<Shade> {
 
 /// `--merge`: the shards of `dir` into one sorted `sweep.csv` and its `sweep.svg`.
 fn merge(dir: &Path) -> Outcome {
-    let shards = list_shards(dir, PREFIX)?;
+    let (shards, records) = read_shards::<Provenance>(dir, PREFIX, "hopf sweep")?;
     let count = shards.len();
-    let records = shards
-        .iter()
-        .map(|(shard, _)| read_provenance::<Provenance>(dir, PREFIX, *shard, "hopf sweep"))
-        .collect::<Result<Vec<_>, _>>()?;
     let first = &records[0];
     let mut header = String::new();
     let mut rows = Vec::new();
