@@ -42,7 +42,7 @@ pub fn sidecar_file(prefix: &str, shard: Shard) -> String {
 
 /// The shards `PREFIX.shard-I-of-N.csv` in `dir`, sorted, once every one of `1..=N` is there
 /// and all have the same N.
-pub fn list_shards(dir: &Path, prefix: &str) -> Result<Vec<(Shard, PathBuf)>, Failure> {
+pub fn list_shards(dir: &Path, prefix: &str) -> Result<ShardFiles, Failure> {
     let entries = std::fs::read_dir(dir).map_err(|e| {
         Failure::input(format!(
             "{}: cannot read the shards' directory: {e}",
@@ -92,13 +92,16 @@ pub fn list_shards(dir: &Path, prefix: &str) -> Result<Vec<(Shard, PathBuf)>, Fa
     Ok(shards)
 }
 
+/// The shards of a job and their CSV files, in shard order.
+pub type ShardFiles = Vec<(Shard, PathBuf)>;
+
 /// The shards of `dir` ([`list_shards`]) and, in the same order, each one's record of what
 /// produced it (`command` names the writer in messages).
 pub fn read_shards<T: DeserializeOwned>(
     dir: &Path,
     prefix: &str,
     command: &str,
-) -> Result<(Vec<(Shard, PathBuf)>, Vec<T>), Failure> {
+) -> Result<(ShardFiles, Vec<T>), Failure> {
     let shards = list_shards(dir, prefix)?;
     let records = shards
         .iter()
