@@ -42,7 +42,7 @@ pub fn sidecar_file(prefix: &str, shard: Shard) -> String {
 
 /// The shards `PREFIX.shard-I-of-N.csv` in `dir`, sorted, once every one of `1..=N` is there
 /// and all have the same N.
-pub fn list_shards(dir: &Path, prefix: &str) -> Result<ShardFiles, Failure> {
+fn list_shards(dir: &Path, prefix: &str) -> Result<ShardFiles, Failure> {
     let entries = std::fs::read_dir(dir).map_err(|e| {
         Failure::input(format!(
             "{}: cannot read the shards' directory: {e}",
