@@ -8,13 +8,12 @@ use std::hint::black_box;
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use hopf_panel::dynamics::PanelDynamics;
 use hopf_panel::simulate::simulate_to;
-use hopf_panel::PanelModel;
 use nalgebra::DVector;
 
 fn panel_simulate(c: &mut Criterion) {
     let mut group = c.benchmark_group("panel_simulate");
     for modes in [2usize, 4, 6] {
-        let d = PanelDynamics::new(&PanelModel::new(modes).expect("model")).expect("dynamics");
+        let d = PanelDynamics::of_modes(modes).expect("dynamics");
         let a = d.flat_jacobian(400.0, 0.1, 0.0).expect("jacobian");
         let mut x0 = DVector::zeros(2 * modes);
         x0[0] = 1e-3;

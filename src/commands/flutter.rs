@@ -10,7 +10,6 @@ use hopf_panel::config::{Analysis, ResolvedPanel};
 use hopf_panel::dynamics::PanelDynamics;
 use hopf_panel::grid::sweep;
 use hopf_panel::si_flutter::{PanelFlutter, PanelSolver};
-use hopf_panel::PanelModel;
 use hopf_panel::{criterion_r_t_limit, FlutterPoint, FlutterSolver, Method};
 use serde_json::json;
 
@@ -244,7 +243,7 @@ struct Beyond {
 impl Beyond {
     fn at(modes: usize, p2: f64, r_t: f64, point: &FlutterPoint) -> Result<Beyond, Failure> {
         let failed = |e: hopf_panel::Error| Failure::NoResult(e.to_string());
-        let d = PanelDynamics::new(&PanelModel::new(modes).map_err(failed)?).map_err(failed)?;
+        let d = PanelDynamics::of_modes(modes).map_err(failed)?;
         let f = d
             .flutter_normal_form(point.p1_cr, p2, r_t)
             .map_err(failed)?;
@@ -276,8 +275,7 @@ const BUCKLED_P1_MAX: f64 = 1000.0;
 /// `R_T > pi^2` without a flat flutter point: why, and the buckled branch (exit 0).
 fn buckled_only(args: &FlutterArgs, m: Method, p2: f64, r_t: f64, reason: &str) -> Outcome {
     let failed = |e: hopf_panel::Error| Failure::NoResult(e.to_string());
-    let d = PanelDynamics::new(&PanelModel::new(args.modes as usize).map_err(failed)?)
-        .map_err(failed)?;
+    let d = PanelDynamics::of_modes(args.modes as usize).map_err(failed)?;
     let branch = buckled_branch(&d, p2, r_t, BUCKLED_P1_MAX).map_err(failed)?;
     Ok(match args.format {
         PointFormat::Json => {

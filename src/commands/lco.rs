@@ -4,7 +4,7 @@
 use hopf_eval::format_number;
 use hopf_panel::dynamics::PanelDynamics;
 use hopf_panel::lco::{lco_sweep, LcoPoint, Onset};
-use hopf_panel::{FlutterSolver, Method, PanelModel};
+use hopf_panel::{FlutterSolver, Method};
 use serde_json::json;
 
 use super::inputs::{optional, validate_values};
@@ -40,7 +40,7 @@ pub fn run(args: &LcoArgs) -> Outcome {
     }
     let modes = args.modes as usize;
     let failed = |e: hopf_panel::Error| Failure::NoResult(e.to_string());
-    let d = PanelDynamics::new(&PanelModel::new(modes).map_err(failed)?).map_err(failed)?;
+    let d = PanelDynamics::of_modes(modes).map_err(failed)?;
     let onset = FlutterSolver::new(Method::Hurwitz, modes)
         .map_err(failed)?
         .solve(p2, r_t)

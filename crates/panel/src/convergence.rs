@@ -4,7 +4,6 @@
 use crate::dynamics::PanelDynamics;
 use crate::error::Result;
 use crate::flutter::{FlutterPoint, FlutterSolver, Method};
-use crate::model::PanelModel;
 
 /// One row of the study.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -48,7 +47,7 @@ pub fn convergence(
                 .ok();
             let l1 = match hurwitz {
                 Some(h) => Some(
-                    PanelDynamics::new(&PanelModel::new(modes)?)?
+                    PanelDynamics::of_modes(modes)?
                         .flutter_normal_form(h.p1_cr, p2, r_t)?
                         .normal_form
                         .l1,

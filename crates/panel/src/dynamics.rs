@@ -38,6 +38,11 @@ impl PanelDynamics {
         })
     }
 
+    /// The dynamics of the `modes`-mode panel model.
+    pub fn of_modes(modes: usize) -> Result<PanelDynamics> {
+        PanelDynamics::new(&PanelModel::new(modes)?)
+    }
+
     /// The number of modes.
     pub fn modes(&self) -> usize {
         self.modes

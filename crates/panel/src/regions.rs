@@ -21,7 +21,6 @@ use crate::derivation::derive_panel;
 use crate::dynamics::PanelDynamics;
 use crate::error::Result;
 use crate::lco::{settle, MotionKind, DEFAULT_CHUNK_STEPS};
-use crate::model::PanelModel;
 
 /// The kind of a cell.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -240,8 +239,5 @@ impl RegionRow<'_> {
 
 /// The model of `modes` modes with its dynamics and criterion.
 pub fn chart_parts(modes: usize) -> Result<(PanelDynamics, FlatCriterion)> {
-    Ok((
-        PanelDynamics::new(&PanelModel::new(modes)?)?,
-        FlatCriterion::new(modes)?,
-    ))
+    Ok((PanelDynamics::of_modes(modes)?, FlatCriterion::new(modes)?))
 }

@@ -4,10 +4,10 @@
 
 use hopf_panel::buckled::{buckled_branch, BuckledLoss};
 use hopf_panel::dynamics::PanelDynamics;
-use hopf_panel::{FlutterSolver, Method, PanelModel};
+use hopf_panel::{FlutterSolver, Method};
 
 fn dynamics(modes: usize) -> PanelDynamics {
-    PanelDynamics::new(&PanelModel::new(modes).unwrap()).unwrap()
+    PanelDynamics::of_modes(modes).unwrap()
 }
 
 #[test]

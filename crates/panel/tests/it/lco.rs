@@ -3,14 +3,14 @@
 
 use hopf_panel::dynamics::PanelDynamics;
 use hopf_panel::lco::{lco_sweep, MotionKind, Onset, DEFAULT_CHUNK_STEPS};
-use hopf_panel::{FlutterSolver, Method, PanelModel};
+use hopf_panel::{FlutterSolver, Method};
 
 #[test]
 fn settled_amplitudes_follow_the_normal_form_near_onset() {
     // The paper's p2 and R_T (Sec. 4.2).
     let (p2, r_t) = (1.25624, 7.0761);
     for modes in [2, 4] {
-        let d = PanelDynamics::new(&PanelModel::new(modes).unwrap()).unwrap();
+        let d = PanelDynamics::of_modes(modes).unwrap();
         let flat = FlutterSolver::new(Method::Hurwitz, modes)
             .unwrap()
             .solve(p2, r_t)
