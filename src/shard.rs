@@ -4,7 +4,7 @@
 
 use std::path::{Path, PathBuf};
 
-use hopf_eval::Shard;
+use hopf_jobs::Shard;
 use serde::de::DeserializeOwned;
 
 use crate::failure::Failure;

@@ -26,7 +26,7 @@ use crate::shard::{
     first_difference, parse_shard, read_shard_text, read_shards, shard_file, sidecar_file,
 };
 use hopf_eval::model::MapPoint;
-use hopf_eval::Shard;
+use hopf_jobs::Shard;
 
 /// The most grid points a map takes (10^7: a CSV of about 300 MB).
 const MAX_MAP_POINTS: usize = 10_000_000;

@@ -3,8 +3,9 @@
 
 use std::path::Path;
 
+use hopf_eval::format_number;
 use hopf_eval::model::MapAxis;
-use hopf_eval::{format_number, Shard};
+use hopf_jobs::Shard;
 use hopf_panel::regions::{chart_parts, Region, RegionCell, RegionRow};
 use hopf_panel::{FlutterSolver, Method};
 use plotters::style::{Color, RGBColor};

@@ -21,7 +21,6 @@ mod linear_family;
 mod lyapunov;
 pub mod model;
 pub mod roots;
-mod shard;
 
 pub use criterion::{CompiledUnivariate, CriterionSolver};
 pub use eigen::{eigenvalues, numeric_matrix, spectral_abscissa};
@@ -29,7 +28,6 @@ pub use error::{Error, Result};
 pub use linear_family::{bialternate, eigen_brent, eigen_scan, HopfPoint, LinearFamily, TOLERANCE};
 pub use lyapunov::{HopfNormalForm, Trilinear};
 pub use roots::{real_roots, SearchRange};
-pub use shard::Shard;
 
 /// `x` in the shortest form that reads back to the same `f64`, with an exponent outside
 /// `1e-5 <= |x| < 1e15` (so `1e300` is not printed as 301 digits).

@@ -40,7 +40,7 @@ pub struct SweepRow {
     pub status: SweepStatus,
 }
 
-pub use hopf_eval::Shard;
+pub use hopf_jobs::Shard;
 
 /// `steps` values from `from` to `to`, both included (one step: `from`), each rounded to 13
 /// significant digits so that the decimal steps a user asks for (0.02, 0.04, ..) are the values

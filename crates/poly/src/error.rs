@@ -3,6 +3,7 @@
 /// Everything that can go wrong in exact polynomial work. Library code returns these instead of
 /// panicking on user input.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[non_exhaustive]
 pub enum Error {
     /// Text could not be read as a polynomial; `line` and `column` are 1-based.
     #[error("{line}:{column}: {message}")]
@@ -73,6 +74,31 @@ pub enum Error {
         /// The power taken of each node.
         stride: usize,
     },
+}
+
+/// What kind of failure an error is, for a front end to map to its own convention (the `hopf`
+/// binary: exit code 2 for bad input, 1 otherwise; a Python package: its exception classes). Every
+/// library crate's `Error` answers `kind()`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum ErrorKind {
+    /// The input is invalid: unreadable, malformed, out of range, or too large to attempt.
+    Input,
+    /// The input is valid but the asked-for result does not exist or was not found (no root in
+    /// a range, a check that failed, an integration that did not settle).
+    NoResult,
+    /// A bug: an invariant of the library itself does not hold.
+    Internal,
+}
+
+impl Error {
+    /// What kind of failure this is.
+    pub fn kind(&self) -> ErrorKind {
+        match self {
+            Error::NodesCoincide { .. } => ErrorKind::Internal,
+            _ => ErrorKind::Input,
+        }
+    }
 }
 
 /// Result alias of `hopf-poly`.
