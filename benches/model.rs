@@ -8,8 +8,9 @@ use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
-use hopf_derive::model::Model;
-use hopf_eval::model::{eigen_map, stability_map, MapAxis, MapEvaluator};
+use hopf_eval::MapAxis;
+use hopf_model::Model;
+use hopf_model::{eigen_map, stability_map, MapEvaluator};
 
 /// A map axis: parameter, first and last value.
 type Axis = (&'static str, f64, f64);

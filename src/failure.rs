@@ -1,6 +1,9 @@
-//! How a subcommand fails: bad input (exit 2) or no result for valid input (exit 1).
+//! How a subcommand fails: bad input (exit 2) or no result for valid input (exit 1), and the
+//! one place where a library error's kind becomes an exit code.
 
 use std::fmt::Display;
+
+use hopf_poly::ErrorKind;
 
 /// A failed run, with the one sentence to print on stderr.
 #[derive(Debug)]
@@ -12,10 +15,70 @@ pub enum Failure {
     NoResult(String),
 }
 
+/// What the binary needs of a library error: its kind, and whether it is a term budget passed
+/// (which a command with `--max-terms` answers with a hint).
+pub trait LibraryError: Display {
+    /// The error's kind.
+    fn kind(&self) -> ErrorKind;
+
+    /// Whether a derivation's term budget was passed.
+    fn over_term_budget(&self) -> bool {
+        false
+    }
+}
+
+impl LibraryError for hopf_derive::Error {
+    fn kind(&self) -> ErrorKind {
+        hopf_derive::Error::kind(self)
+    }
+
+    fn over_term_budget(&self) -> bool {
+        matches!(self, hopf_derive::Error::TooLarge { .. })
+    }
+}
+
+impl LibraryError for hopf_model::Error {
+    fn kind(&self) -> ErrorKind {
+        hopf_model::Error::kind(self)
+    }
+
+    fn over_term_budget(&self) -> bool {
+        matches!(self, hopf_model::Error::Derive(e) if e.over_term_budget())
+    }
+}
+
 impl Failure {
     /// Bad input, from anything printable.
     pub fn input(message: impl Display) -> Failure {
         Failure::Input(message.to_string())
+    }
+
+    /// The failure of `kind` with `message`: bad input exits 2, no result 1; a library's
+    /// internal error exits 2 as well, with its message.
+    pub fn from_kind(kind: ErrorKind, message: impl Display) -> Failure {
+        match kind {
+            ErrorKind::NoResult => Failure::NoResult(message.to_string()),
+            _ => Failure::Input(message.to_string()),
+        }
+    }
+
+    /// A library error as `context: error` (the context is typically the input file), by its
+    /// kind.
+    pub fn from_error(context: &str, e: &impl LibraryError) -> Failure {
+        Failure::from_kind(e.kind(), format!("{context}: {e}"))
+    }
+
+    /// Like [`Failure::from_error`], for a command with `--max-terms`: a passed term budget
+    /// says how to try anyway.
+    pub fn from_budgeted_error(context: &str, e: &impl LibraryError) -> Failure {
+        if e.over_term_budget() {
+            Failure::from_kind(
+                e.kind(),
+                format!("{context}: {e}; raise --max-terms to try it anyway"),
+            )
+        } else {
+            Failure::from_error(context, e)
+        }
     }
 
     /// The one-line message.

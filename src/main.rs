@@ -10,6 +10,7 @@ mod output;
 mod plot;
 mod progress;
 mod range;
+mod schema;
 mod shard;
 mod threads;
 

@@ -3,7 +3,8 @@
 //! sign) and the panel's stability chart (cells shaded by region, the exact curves on top).
 //! At most 250 x 250 blocks are drawn; the legend is in a panel beside the plot.
 
-use hopf_eval::model::{MapAxis, MapPoint, PointStatus, StabilityMap};
+use hopf_eval::MapAxis;
+use hopf_model::{MapPoint, PointStatus, StabilityMap};
 use plotters::prelude::*;
 
 use crate::plot::{framed_svg, plot_error, Swatch};

@@ -4,7 +4,7 @@
 use std::path::Path;
 
 use hopf_eval::format_number;
-use hopf_eval::model::HopfKind;
+use hopf_eval::HopfKind;
 use hopf_panel::buckled::{buckled_branch, BuckledBranch, BuckledLoss};
 use hopf_panel::config::{Analysis, ResolvedPanel};
 use hopf_panel::dynamics::PanelDynamics;

@@ -1,10 +1,11 @@
-//! What several subcommands share: reading input files (size-capped), checks of the
-//! dimensionless inputs, and CSV fields.
+//! What several subcommands share: reading input files (size-capped) and model files, checks
+//! of the dimensionless inputs, and CSV fields.
 
 use std::io::Read;
 use std::path::Path;
 
 use hopf_eval::format_number;
+use hopf_model::{Model, ModelFormat};
 
 use crate::failure::Failure;
 use crate::range::shown;
@@ -34,6 +35,16 @@ pub fn read_input_file(path: &Path, what: &str) -> Result<String, Failure> {
             e.utf8_error().valid_up_to() + 1
         ))
     })
+}
+
+/// The model file `path` (TOML, or XPPAUT for `.ode`) read and checked: its name as shown in
+/// messages, and the model.
+pub fn read_model_file(path: &Path) -> Result<(String, Model), Failure> {
+    let name = path.display().to_string();
+    let text = read_input_file(path, "model file")?;
+    let model = Model::read(&text, ModelFormat::of_path(path))
+        .map_err(|e| Failure::from_error(&name, &e))?;
+    Ok((name, model))
 }
 
 /// The option and value to echo for `values[k]` of what was typed as `text`: the value as

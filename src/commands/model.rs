@@ -1,20 +1,18 @@
 //! `hopf model FILE`: a user's ODE model. The exact analysis at its equilibrium (default),
 //! every Hopf point along a parameter with alpha, l1 and an optional simulation (`--hopf`), or a
-//! two-parameter stability map (`--map` twice).
+//! two-parameter stability map (`--map` twice). The work is `hopf-model`'s; this module reads
+//! the flags, words the errors that concern them, and renders.
 
-use std::path::Path;
 use std::time::Instant;
 
-use hopf_derive::model::{Model, ModelAnalysis};
-use hopf_eval::format_number;
-use hopf_eval::model::{
-    onset_check, stability_map, HopfKind, HopfSearch, MapAxis, MapEvaluator, ModelHopfPoint,
-    ModelHopfSolver, OnsetCheck, PointStatus, StabilityMap,
+use hopf_eval::{format_number, MapAxis};
+use hopf_jobs::Shard;
+use hopf_model::{
+    find_hopf_points, parse_axis, Error as ModelError, HopfQuery, HopfReport, MapPlan, MapPoint,
+    MapRequest, Model, ModelAnalysis, PointStatus, StabilityMap,
 };
-use serde_json::{json, Value};
 
-use super::hurwitz::check_names;
-use super::inputs::read_input_file;
+use super::inputs::read_model_file;
 use super::symbolic_report::{json_value, render};
 use crate::cli::{ModelArgs, SymbolicFormat};
 use crate::failure::{Failure, Outcome};
@@ -22,18 +20,16 @@ use crate::files::write_all;
 use crate::map_plot::map_svg;
 use crate::progress::progress_bar;
 use crate::range::shown;
+use crate::schema::model::{
+    HopfPointJson, HopfPointsJson, ModelAnalysisJson, SimulationJson, StateValues,
+};
 use crate::shard::{
     first_difference, parse_shard, read_shard_text, read_shards, shard_file, sidecar_file,
 };
-use hopf_eval::model::MapPoint;
-use hopf_jobs::Shard;
-
-/// The most grid points a map takes (10^7: a CSV of about 300 MB).
-const MAX_MAP_POINTS: usize = 10_000_000;
 
 /// Runs the subcommand.
 pub fn run(args: &ModelArgs) -> Outcome {
-    let (name, model) = load(&args.file)?;
+    let (name, model) = read_model_file(&args.file)?;
     if let Some(parameter) = &args.hopf {
         return hopf(args, &name, &model, parameter);
     }
@@ -53,61 +49,53 @@ pub fn run(args: &ModelArgs) -> Outcome {
             "--set gives values to the numeric commands; use it with --hopf or --map",
         ));
     }
-    let analysis = exact(&name, &model, args.max_terms)?;
+    let analysis = model
+        .analyse(args.max_terms as f64)
+        .map_err(|e| failure(&name, e))?;
     Ok(report(&name, &model, &analysis, args.format))
 }
 
-/// Reads a TOML model or, for a `.ode` file, an XPPAUT one.
-pub fn load(path: &Path) -> Result<(String, Model), Failure> {
-    let name = path.display().to_string();
-    let text = read_input_file(path, "model file")?;
-    let xpp = path.extension().is_some_and(|e| e == "ode");
-    let model = if xpp {
-        Model::from_xpp(&text)
-    } else {
-        Model::from_toml(&text)
-    }
-    .map_err(|e| Failure::input(format!("{name}: {e}")))?;
-    check_names(&name, model.vars().names())?;
-    Ok((name, model))
-}
-
-fn exact(name: &str, model: &Model, max_terms: u64) -> Result<ModelAnalysis, Failure> {
-    model.analyse(max_terms as f64).map_err(|e| match e {
-        hopf_derive::Error::TooLarge { .. } => {
-            Failure::input(format!("{name}: {e}; raise --max-terms to try it anyway"))
+/// A model error as this command words it: the options it concerns named as typed, everything
+/// else after the file's name, by its kind.
+fn failure(name: &str, e: ModelError) -> Failure {
+    match &e {
+        ModelError::NotAnAssignment { item } => {
+            Failure::input(format!("--set {}: {e}", shown(item)))
         }
-        other => Failure::input(format!("{name}: {other}")),
-    })
+        ModelError::NotFinite { item, value } => Failure::input(format!(
+            "--set {}: the value {} is not a finite number",
+            shown(item),
+            shown(value)
+        )),
+        ModelError::NoValue { parameter } => Failure::input(format!(
+            "{e}; give it in [values] or with --set {parameter}=VALUE"
+        )),
+        ModelError::UnknownParameter { .. } => Failure::input(e),
+        ModelError::BadRange { lo, hi } => Failure::input(format!(
+            "--from {} --to {}: {e}",
+            format_number(*lo),
+            format_number(*hi)
+        )),
+        ModelError::BadAxis { text, .. } => Failure::input(format!("--map {}: {e}", shown(text))),
+        ModelError::SameAxes { parameter } => {
+            Failure::input(format!("--map names {parameter} twice; {e}"))
+        }
+        ModelError::TooManyPoints { .. } => Failure::input(format!("--map {e}")),
+        _ => Failure::from_budgeted_error(name, &e),
+    }
 }
 
-/// The sign assumptions under which `D J`'s coefficients have the signs of `J`'s.
-fn assumptions(model: &Model, analysis: &ModelAnalysis) -> Vec<String> {
-    let mut out: Vec<String> = analysis
-        .linearisation
-        .denominator_factors
-        .iter()
-        .map(|d| format!("{d} > 0"))
-        .collect();
-    out.extend(
-        model
-            .roots
-            .iter()
-            .map(|r| format!("{} > 0 with {}^2 = {}", r.name, r.name, r.square)),
-    );
-    out
-}
-
+/// The sentence on the cleared denominator `D`.
 fn cleared_note(analysis: &ModelAnalysis) -> String {
-    let d = &analysis.linearisation.denominator;
-    if d.is_constant() {
-        "The Jacobian has no denominator: the quantities below are those of J itself.".into()
-    } else {
-        format!(
+    match analysis.linearisation.cleared_denominator() {
+        None => {
+            "The Jacobian has no denominator: the quantities below are those of J itself.".into()
+        }
+        Some(d) => format!(
             "Denominators cleared: the quantities below are those of D*J with D = {d}, polynomials; \
              a_k(D*J) = D^k a_k(J) and Delta_k(D*J) = D^(k(k+1)/2) Delta_k(J), so where D > 0 they \
              have the signs of J's and the same zeros."
-        )
+        ),
     }
 }
 
@@ -117,37 +105,23 @@ fn report(name: &str, model: &Model, analysis: &ModelAnalysis, format: SymbolicF
         "Exact analysis of the model \"{}\" ({name}) at its equilibrium",
         model.name
     );
-    let jacobian: Vec<Vec<String>> = analysis
-        .linearisation
-        .jacobian
+    let assumed: Vec<String> = analysis
+        .assumptions(model)
         .iter()
-        .map(|row| row.iter().map(|e| e.to_string()).collect())
+        .map(ToString::to_string)
         .collect();
-    let assumed = assumptions(model, analysis);
     match format {
         SymbolicFormat::Json => {
-            let mut doc = json_value(&analysis.hurwitz, &variables);
-            let extra = json!({
-                "model": model.name,
-                "states": model.states,
-                "parameters": model.parameters,
-                "jacobian": analysis.linearisation.jacobian.iter().map(|row| row.iter().map(|e| {
-                    match e.as_polynomial() {
-                        Some(p) => p.to_sympy(),
-                        None => format!("({})/({})", e.numerator().to_sympy(), e.denominator().to_sympy()),
-                    }
-                }).collect::<Vec<_>>()).collect::<Vec<_>>(),
-                "denominator": analysis.linearisation.denominator.to_sympy(),
-                "assumptions": assumed,
-            });
-            if let (Value::Object(d), Value::Object(e)) = (&mut doc, extra) {
-                for (k, v) in e {
-                    d.insert(k, v);
-                }
-            }
-            let mut s = serde_json::to_string_pretty(&doc).expect("strings serialise");
-            s.push('\n');
-            s
+            let doc = ModelAnalysisJson {
+                hurwitz: json_value(&analysis.hurwitz, &variables),
+                model: model.name.clone(),
+                states: model.states.clone(),
+                parameters: model.parameters.clone(),
+                jacobian: analysis.linearisation.jacobian_sympy(),
+                denominator: analysis.linearisation.denominator.to_sympy(),
+                assumptions: assumed,
+            };
+            pretty_json(&doc)
         }
         SymbolicFormat::Text => {
             let mut out = format!("{title}\nStates: {}\n", model.states.join(", "));
@@ -161,8 +135,9 @@ fn report(name: &str, model: &Model, analysis: &ModelAnalysis, format: SymbolicF
                 out += &format!("Equilibrium: {}\n", items.join(", "));
             }
             out += "\nJacobian J at the equilibrium (row i: d f_i / d x_j):\n";
-            for row in &jacobian {
-                out += &format!("  [ {} ]\n", row.join(" | "));
+            for row in &analysis.linearisation.jacobian {
+                let entries: Vec<String> = row.iter().map(ToString::to_string).collect();
+                out += &format!("  [ {} ]\n", entries.join(" | "));
             }
             out += &format!("\n{}\n", cleared_note(analysis));
             if !assumed.is_empty() {
@@ -208,46 +183,11 @@ fn report(name: &str, model: &Model, analysis: &ModelAnalysis, format: SymbolicF
     }
 }
 
-/// Every parameter's value from `[values]` and `--set` (which wins); `except` may lack one.
-fn parameter_values(model: &Model, set: &[String], except: &[usize]) -> Result<Vec<f64>, Failure> {
-    let mut values: Vec<Option<f64>> = model
-        .parameters
-        .iter()
-        .map(|p| model.values.iter().find(|(n, _)| n == p).map(|(_, v)| *v))
-        .collect();
-    for item in set {
-        let (name, text) = item
-            .split_once('=')
-            .ok_or_else(|| Failure::input(format!("--set {}: expected NAME=VALUE", shown(item))))?;
-        let k = model
-            .parameter_index(name.trim(), "--set")
-            .map_err(Failure::input)?;
-        let v: f64 = text
-            .trim()
-            .parse()
-            .ok()
-            .filter(|v: &f64| v.is_finite())
-            .ok_or_else(|| {
-                Failure::input(format!(
-                    "--set {}: the value {} is not a finite number",
-                    shown(item),
-                    shown(text)
-                ))
-            })?;
-        values[k] = Some(v);
-    }
-    values
-        .iter()
-        .enumerate()
-        .map(|(k, v)| match v {
-            Some(v) => Ok(*v),
-            None if except.contains(&k) => Ok(f64::NAN),
-            None => Err(Failure::input(format!(
-                "the parameter `{}` has no value; give it in [values] or with --set {}=VALUE",
-                model.parameters[k], model.parameters[k]
-            ))),
-        })
-        .collect()
+/// `doc` as pretty JSON with a final newline.
+fn pretty_json(doc: &impl serde::Serialize) -> String {
+    let mut s = serde_json::to_string_pretty(doc).expect("plain values serialise");
+    s.push('\n');
+    s
 }
 
 fn others_text(model: &Model, values: &[f64], except: &[usize]) -> String {
@@ -266,124 +206,83 @@ fn others_text(model: &Model, values: &[f64], except: &[usize]) -> String {
     }
 }
 
-fn solver_for(name: &str, model: &Model, max_terms: u64) -> Result<ModelHopfSolver, Failure> {
-    let analysis = match model.exact_equilibrium() {
-        Ok(_) => Some(exact(name, model, max_terms)?),
-        Err(_) => None,
-    };
-    ModelHopfSolver::new(model, analysis.as_ref())
-        .map_err(|e| Failure::input(format!("{name}: {e}")))
-}
-
 fn hopf(args: &ModelArgs, name: &str, model: &Model, parameter: &str) -> Outcome {
     let k = model
         .parameter_index(parameter, "--hopf")
-        .map_err(|e| Failure::input(format!("{name}: {e}")))?;
-    let values = parameter_values(model, &args.set, &[k])?;
-    let (lo, hi) = (args.from.unwrap_or(-1e9), args.to.unwrap_or(1e9));
-    if !(lo.is_finite() && hi.is_finite() && lo < hi) {
-        return Err(Failure::input(format!(
-            "--from {} --to {}: the range must be finite with from < to",
-            format_number(lo),
-            format_number(hi)
-        )));
-    }
-    let mut solver = solver_for(name, model, args.max_terms)?;
-    let search = HopfSearch {
-        parameter: k,
-        values: values.clone(),
-        lo,
-        hi,
-    };
-    let points = solver
-        .hopf_points(&search)
-        .map_err(|e| Failure::NoResult(format!("{name}: {e}")))?;
+        .map_err(|e| Failure::from_error(name, &e))?;
+    let values = model
+        .parameter_values(&args.set, "--set", &[k])
+        .map_err(|e| failure(name, e))?;
+    let mut query = HopfQuery::new(k, values.clone());
+    query.range = (
+        args.from.unwrap_or(query.range.0),
+        args.to.unwrap_or(query.range.1),
+    );
+    query.simulate = args.simulate;
+    query.max_terms = args.max_terms as f64;
+    let found = find_hopf_points(model, &query).map_err(|e| failure(name, e))?;
+    let (lo, hi) = query.range;
     let context = format!(
         "{parameter} in ({}, {}){}",
         format_number(lo),
         format_number(hi),
         others_text(model, &values, &[k])
     );
-    if points.is_empty() {
+    if found.is_empty() {
         return Err(Failure::NoResult(format!(
             "{name}: no Hopf point of \"{}\" for {context}",
             model.name
         )));
     }
-    let checks: Vec<Option<Result<OnsetCheck, String>>> = points
-        .iter()
-        .map(|p| {
-            (args.simulate && p.kind == HopfKind::Supercritical).then(|| {
-                let offset = 0.005 * p.value.abs().max(1.0) * p.alpha.signum();
-                onset_check(solver.compiled(), p, k, offset, 25.0).map_err(|e| e.to_string())
-            })
-        })
-        .collect();
     Ok(match args.format {
-        SymbolicFormat::Json => hopf_json(model, parameter, &points, &checks),
-        _ => hopf_text(model, parameter, &context, &points, &checks),
+        SymbolicFormat::Json => hopf_json(model, parameter, &found),
+        _ => hopf_text(model, parameter, &context, &found),
     })
 }
 
-fn hopf_json(
-    model: &Model,
-    parameter: &str,
-    points: &[ModelHopfPoint],
-    checks: &[Option<Result<OnsetCheck, String>>],
-) -> String {
-    let list: Vec<Value> = points
+fn hopf_json(model: &Model, parameter: &str, found: &[HopfReport]) -> String {
+    let points = found
         .iter()
-        .zip(checks)
-        .map(|(p, c)| {
-            let equilibrium: serde_json::Map<String, Value> = model
-                .states
-                .iter()
-                .zip(&p.equilibrium)
-                .map(|(s, v)| (s.clone(), json!(v)))
-                .collect();
-            let mut v = json!({
-                "parameter": parameter,
-                "value": p.value,
-                "omega": p.omega,
-                "alpha": p.alpha,
-                "l1": p.normal_form.l1,
-                "kind": p.kind.name(),
-                "equilibrium": equilibrium,
-                "c1": [p.normal_form.c1.re, p.normal_form.c1.im],
-                "eigenvalue": [p.eigenvalue.re, p.eigenvalue.im],
-            });
-            if let Some(c) = c {
-                v["simulation"] = match c {
-                    Ok(c) => json!({
-                        "value": c.value,
-                        "state": model.states[c.state],
-                        "predicted_amplitude": c.predicted,
-                        "simulated_amplitude": c.simulated,
-                        "settled": c.settled,
-                    }),
-                    Err(e) => json!({ "error": e }),
-                };
-            }
-            v
+        .map(|HopfReport { point: p, onset }| HopfPointJson {
+            parameter: parameter.to_string(),
+            value: p.value,
+            omega: p.omega,
+            alpha: p.alpha,
+            l1: p.normal_form.l1,
+            kind: p.kind.name(),
+            equilibrium: StateValues(
+                model
+                    .states
+                    .iter()
+                    .cloned()
+                    .zip(p.equilibrium.iter().copied())
+                    .collect(),
+            ),
+            c1: [p.normal_form.c1.re, p.normal_form.c1.im],
+            eigenvalue: [p.eigenvalue.re, p.eigenvalue.im],
+            simulation: onset.as_ref().map(|c| match c {
+                Ok(c) => SimulationJson::Done {
+                    value: c.value,
+                    state: model.states[c.state].clone(),
+                    predicted_amplitude: c.predicted,
+                    simulated_amplitude: c.simulated,
+                    settled: c.settled,
+                },
+                Err(e) => SimulationJson::Failed {
+                    error: e.to_string(),
+                },
+            }),
         })
         .collect();
-    let mut s = serde_json::to_string_pretty(&json!({ "points": list })).expect("serialises");
-    s.push('\n');
-    s
+    pretty_json(&HopfPointsJson { points })
 }
 
-fn hopf_text(
-    model: &Model,
-    parameter: &str,
-    context: &str,
-    points: &[ModelHopfPoint],
-    checks: &[Option<Result<OnsetCheck, String>>],
-) -> String {
+fn hopf_text(model: &Model, parameter: &str, context: &str, found: &[HopfReport]) -> String {
     let mut out = format!(
         "Hopf points of \"{}\" along {context} (Liu's criterion on Delta_(n-1), checked against the eigenvalues):\n",
         model.name
     );
-    for (p, c) in points.iter().zip(checks) {
+    for HopfReport { point: p, onset } in found {
         let equilibrium: Vec<String> = model
             .states
             .iter()
@@ -401,7 +300,7 @@ fn hopf_text(
             format_number(p.eigenvalue.re),
             p.eigenvalue.im,
         );
-        match c {
+        match onset {
             Some(Ok(c)) => {
                 out += &format!(
                     "    simulated at {parameter} = {}: amplitude of {} {} (normal form {}, {:.2}% apart){}\n",
@@ -421,43 +320,6 @@ fn hopf_text(
     out
 }
 
-/// `NAME=LO:HI:N` of `--map`.
-fn map_axis(model: &Model, text: &str) -> Result<(String, MapAxis), Failure> {
-    let bad = |why: &str| Failure::input(format!("--map {}: {why}", shown(text)));
-    let (name, range) = text
-        .split_once('=')
-        .ok_or_else(|| bad("expected NAME=LO:HI:N"))?;
-    let parameter = model
-        .parameter_index(name.trim(), "--map")
-        .map_err(Failure::input)?;
-    let parts: Vec<&str> = range.split(':').collect();
-    let [lo, hi, n] = parts[..] else {
-        return Err(bad("expected NAME=LO:HI:N"));
-    };
-    let number = |s: &str| s.trim().parse::<f64>().ok().filter(|v| v.is_finite());
-    let (Some(lo), Some(hi)) = (number(lo), number(hi)) else {
-        return Err(bad("LO and HI must be finite numbers"));
-    };
-    let count: usize = n
-        .trim()
-        .parse()
-        .ok()
-        .filter(|c| (2..=100_000).contains(c))
-        .ok_or_else(|| bad("N must be an integer from 2 to 100000"))?;
-    if lo >= hi {
-        return Err(bad("LO must be below HI"));
-    }
-    Ok((
-        name.trim().to_string(),
-        MapAxis {
-            parameter,
-            lo,
-            hi,
-            count,
-        },
-    ))
-}
-
 fn map(args: &ModelArgs, name: &str, model: &Model) -> Outcome {
     if args.map.len() != 2 {
         return Err(Failure::input(format!(
@@ -465,42 +327,30 @@ fn map(args: &ModelArgs, name: &str, model: &Model) -> Outcome {
             args.map.len()
         )));
     }
-    let (x_name, x) = map_axis(model, &args.map[0])?;
-    let (y_name, y) = map_axis(model, &args.map[1])?;
-    if x.parameter == y.parameter {
-        return Err(Failure::input(format!(
-            "--map names {x_name} twice; the two axes need two different parameters"
-        )));
-    }
-    if x.count * y.count > MAX_MAP_POINTS {
-        return Err(Failure::input(format!(
-            "--map {} x {} is {} points, more than the {MAX_MAP_POINTS} a map takes",
-            x.count,
-            y.count,
-            x.count * y.count
-        )));
-    }
-    model
-        .exact_equilibrium()
-        .map_err(|e| Failure::input(format!("{name}: {e}")))?;
-    let values = parameter_values(model, &args.set, &[x.parameter, y.parameter])?;
-    let analysis = exact(name, model, args.max_terms)?;
-    let evaluator = MapEvaluator::for_model(model, &analysis)
-        .map_err(|e| Failure::input(format!("{name}: {e}")))?;
+    let request = MapRequest {
+        x: &args.map[0],
+        y: &args.map[1],
+        assignments: &args.set,
+        max_terms: args.max_terms as f64,
+        axis_place: "--map",
+        assignment_place: "--set",
+    };
+    let plan = MapPlan::new(model, &request).map_err(|e| failure(name, e))?;
     let shard = parse_shard(args.shard.as_deref())?;
-    let rows: Vec<usize> = (0..y.count).filter(|&j| shard.takes(j)).collect();
+    let rows = plan.rows(shard);
     let started = Instant::now();
     let bar = progress_bar(rows.len() as u64);
-    let result = stability_map(&evaluator, &values, &x, &y, &rows, &|| bar.inc(1));
+    let result = plan.run(&rows, &|| bar.inc(1));
     bar.finish_and_clear();
-    let result = result.map_err(|e| Failure::input(format!("{name}: {e}")))?;
+    let result = result.map_err(|e| failure(name, e))?;
     let seconds = started.elapsed().as_secs_f64();
     let out = args.out.as_ref().expect("clap requires --out with --map");
-    let others = others_text(model, &values, &[x.parameter, y.parameter]);
+    let others = others_text(model, &plan.values, &[plan.x.parameter, plan.y.parameter]);
+    let (x_name, y_name) = (&plan.x_name, &plan.y_name);
     if shard == Shard::WHOLE {
         let title = format!("{}: stability map", model.name);
-        let svg = map_svg(&result, &title, &x_name, &y_name).map_err(Failure::NoResult)?;
-        let csv = map_csv(&result, &x_name, &y_name, true);
+        let svg = map_svg(&result, &title, x_name, y_name).map_err(Failure::NoResult)?;
+        let csv = map_csv(&result, x_name, y_name, true);
         write_all(out, &[("map.csv", csv), ("map.svg", svg)]).map_err(Failure::input)?;
         return Ok(map_summary(
             &result,
@@ -518,8 +368,8 @@ fn map(args: &ModelArgs, name: &str, model: &Model) -> Outcome {
         shard: format!("{}/{}", shard.index, shard.count),
     };
     let (csv_name, side_name) = (shard_file(PREFIX, shard), sidecar_file(PREFIX, shard));
-    let csv = map_csv(&result, &x_name, &y_name, shard.index == 1);
-    let sidecar = serde_json::to_string_pretty(&provenance).expect("plain values serialise") + "\n";
+    let csv = map_csv(&result, x_name, y_name, shard.index == 1);
+    let sidecar = pretty_json(&provenance);
     write_all(
         out,
         &[(csv_name.as_str(), csv), (side_name.as_str(), sidecar)],
@@ -576,8 +426,9 @@ fn merge(args: &ModelArgs, name: &str, model: &Model) -> Outcome {
             first.model
         )));
     }
-    let (x_name, x) = map_axis(model, &first.x)?;
-    let (y_name, y) = map_axis(model, &first.y)?;
+    let axis = |text: &str| parse_axis(model, text, "--map").map_err(|e| failure(name, e));
+    let (x_name, x) = axis(&first.x)?;
+    let (y_name, y) = axis(&first.y)?;
     let mut rows: Vec<Option<Vec<MapPoint>>> = vec![None; y.count];
     for ((shard, path), record) in shards.iter().zip(&records) {
         if let Some(what) = first.difference(record) {

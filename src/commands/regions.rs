@@ -4,7 +4,7 @@
 use std::path::Path;
 
 use hopf_eval::format_number;
-use hopf_eval::model::MapAxis;
+use hopf_eval::MapAxis;
 use hopf_jobs::Shard;
 use hopf_panel::regions::{chart_parts, Region, RegionCell, RegionRow};
 use hopf_panel::{FlutterSolver, Method};

@@ -2,13 +2,11 @@
 
 /// What can go wrong while deriving characteristic polynomials, minors and Hopf conditions.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum Error {
     /// An error of the exact polynomial layer (parsing, arithmetic, a non-square matrix).
     #[error(transparent)]
     Poly(#[from] hopf_poly::Error),
-    /// A model file or its exact analysis is invalid.
-    #[error(transparent)]
-    Model(#[from] crate::model::ModelError),
     /// The matrix uses the name reserved for the characteristic polynomial's variable.
     #[error(
         "the matrix uses `{0}`, which is reserved for the characteristic polynomial's variable"
@@ -68,6 +66,26 @@ pub enum Error {
         /// The polynomial's weight.
         total: u32,
     },
+}
+
+impl Error {
+    /// What kind of failure this is: a wrapped error's own kind; a reconstruction whose check
+    /// failed or a quotient that should be exact is a bug; everything else is input the
+    /// derivation cannot take (a reserved or unweighted name, a matrix too large for a budget).
+    pub fn kind(&self) -> hopf_poly::ErrorKind {
+        use hopf_poly::ErrorKind;
+        match self {
+            Error::Poly(e) => e.kind(),
+            Error::CheckFailed | Error::NotPolynomial { .. } => ErrorKind::Internal,
+            Error::ReservedVariable(_)
+            | Error::GridTooLarge { .. }
+            | Error::NotSettled { .. }
+            | Error::NotQuadraticIn { .. }
+            | Error::TooLarge { .. }
+            | Error::UnweightedVariable(_)
+            | Error::NotHomogeneous { .. } => ErrorKind::Input,
+        }
+    }
 }
 
 /// Result alias of `hopf-derive`.

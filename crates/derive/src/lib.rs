@@ -4,7 +4,8 @@
 //! and [`hurwitz_minors_modular`] (multi-modular), [`derive`] (either route, timed, with an
 //! optional weighted-[`Homogeneity`] rule), [`hopf_conditions`] (Liu's conditions and `omega^2`
 //! for any degree), [`analyse`] (all of it for one matrix), and normal forms modulo `v^2 = r`
-//! ([`reduce`]). It knows no panel: the panel and the paper are its clients.
+//! ([`reduce`]), and the names SymPy could not read back ([`sympy_unreadable_name`]). It knows
+//! no panel and no model file: the panel, users' models and the paper are its clients.
 //!
 //! ```
 //! use hopf_derive::{analyse, Algorithm};
@@ -24,10 +25,10 @@ mod error;
 mod homogeneity;
 mod hopf;
 mod hurwitz;
-pub mod model;
 mod modular;
 mod reduce;
 mod solve;
+mod sympy_names;
 
 pub use budget::{check_bounds, coefficient_term_bounds, minor_term_bounds};
 pub use charpoly::{characteristic_coefficients, LAMBDA};
@@ -41,6 +42,7 @@ pub use hurwitz::{hurwitz_entry, hurwitz_matrix, hurwitz_minors};
 pub use modular::{hurwitz_minors_modular, MAX_GRID_POINTS};
 pub use reduce::{real_and_imaginary, reduce, vanishes, SquareRule};
 pub use solve::solve_for_square;
+pub use sympy_names::{sympy_unreadable_name, UnreadableName};
 
 /// Everything `hopf hurwitz` reports about a matrix.
 #[derive(Clone, Debug)]

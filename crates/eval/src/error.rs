@@ -2,27 +2,11 @@
 
 /// What can go wrong in compilation, numeric evaluation and root finding.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum Error {
     /// An error of the symbolic layer.
     #[error(transparent)]
     Derive(#[from] hopf_derive::Error),
-    /// The model's equilibrium does not exist at the point asked (a root's square is negative,
-    /// a denominator vanishes, Newton's method fails).
-    #[error("no equilibrium there: {0}")]
-    NoEquilibrium(String),
-    /// A denominator of the model vanishes or changes sign inside a map's range.
-    #[error("a denominator of the Jacobian at the equilibrium vanishes at ({x:e}, {y:e}) inside the map's range; choose a range where it keeps one sign")]
-    DenominatorVanishes {
-        /// The first parameter's value.
-        x: f64,
-        /// The second's.
-        y: f64,
-    },
-    /// The normal form predicts no limit cycle on the side simulated.
-    #[error(
-        "the normal form predicts no limit cycle there (l1 and alpha of the same sign or zero)"
-    )]
-    NoHopfCycle,
     /// An error of the exact polynomial layer.
     #[error(transparent)]
     Poly(#[from] hopf_poly::Error),
@@ -70,6 +54,25 @@ pub enum Error {
     /// An iterative method did not converge.
     #[error("{0} did not converge")]
     NoConvergence(&'static str),
+}
+
+impl Error {
+    /// What kind of failure this is: a wrapped error's own kind; a variable or a family the
+    /// evaluator cannot take is bad input; a search or an iteration that finds nothing is no
+    /// result.
+    pub fn kind(&self) -> hopf_poly::ErrorKind {
+        use hopf_poly::ErrorKind;
+        match self {
+            Error::Derive(e) => e.kind(),
+            Error::Poly(e) => e.kind(),
+            Error::UnknownVariable(_) | Error::NotLinear { .. } => ErrorKind::Input,
+            Error::NoBoundary { .. }
+            | Error::CriterionDoesNotApply { .. }
+            | Error::NoHopfPoint { .. }
+            | Error::NoComplexPair
+            | Error::NoConvergence(_) => ErrorKind::NoResult,
+        }
+    }
 }
 
 /// Result alias of `hopf-eval`.

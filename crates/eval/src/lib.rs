@@ -5,28 +5,33 @@
 //! ([`compile::codegen`]); [`CriterionSolver`] (Liu's criterion along one parameter, on compiled
 //! minors); root finding ([`roots`], [`real_roots`]); the eigenvalue and bialternate baselines
 //! on any family `A0 + mu B` ([`LinearFamily`], [`eigen_scan`], [`eigen_brent`],
-//! [`bialternate`]); the first Lyapunov coefficient ([`HopfNormalForm`]); and a small
-//! Levenberg-Marquardt fit ([`fit`]). It knows no panel: named constants such as `pi` are passed
-//! in by the caller.
+//! [`bialternate`], on the product of [`bialternate_product`]); the first Lyapunov coefficient
+//! ([`HopfNormalForm`], [`HopfKind`]); the one Dopri5 driver ([`dopri5`]); the axis of a
+//! two-parameter grid ([`MapAxis`]); and a small Levenberg-Marquardt fit ([`fit`]). It knows no
+//! panel and no model file: named constants such as `pi` are passed in by the caller, and the
+//! panel (`hopf-panel`) and users' models (`hopf-model`) are its clients.
 
 #![deny(missing_docs)]
 
-pub mod bialternate;
+pub mod bialternate_product;
 pub mod compile;
 mod criterion;
+mod dopri5;
 mod eigen;
 mod error;
 pub mod fit;
+mod grid;
 mod linear_family;
 mod lyapunov;
-pub mod model;
 pub mod roots;
 
 pub use criterion::{CompiledUnivariate, CriterionSolver};
+pub use dopri5::{dopri5, Solution};
 pub use eigen::{eigenvalues, numeric_matrix, spectral_abscissa};
 pub use error::{Error, Result};
+pub use grid::MapAxis;
 pub use linear_family::{bialternate, eigen_brent, eigen_scan, HopfPoint, LinearFamily, TOLERANCE};
-pub use lyapunov::{HopfNormalForm, Trilinear};
+pub use lyapunov::{HopfKind, HopfNormalForm, Trilinear};
 pub use roots::{real_roots, SearchRange};
 
 /// `x` in the shortest form that reads back to the same `f64`, with an exponent outside

@@ -5,7 +5,7 @@
 use hopf_poly::PolyMatrix;
 use nalgebra::{Complex, DMatrix, Matrix4};
 
-use crate::bialternate::bialternate_determinant;
+use crate::bialternate_product::bialternate_determinant;
 use crate::eigen::numeric_matrix;
 use crate::error::{Error, Result};
 use crate::roots::{bisect, bracket_by_geometric_scan, bracket_by_scan, brent, SearchRange};

@@ -144,3 +144,36 @@ impl HopfNormalForm {
         (z2 > 0.0).then(|| 2.0 * z2.sqrt() * self.right[k].norm())
     }
 }
+
+/// How the first Lyapunov coefficient classifies a Hopf point.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum HopfKind {
+    /// `l1 < 0`: a stable limit cycle is born on the unstable side.
+    Supercritical,
+    /// `l1 > 0`: an unstable limit cycle exists on the stable side.
+    Subcritical,
+    /// `l1 = 0` to rounding (or `alpha = 0`): higher-order terms decide.
+    Degenerate,
+}
+
+impl HopfKind {
+    /// The kind of a Hopf point with normal form `nf` crossing at speed `alpha`.
+    pub fn of(nf: &HopfNormalForm, alpha: f64) -> HopfKind {
+        if nf.is_degenerate() || alpha == 0.0 {
+            HopfKind::Degenerate
+        } else if nf.l1 < 0.0 {
+            HopfKind::Supercritical
+        } else {
+            HopfKind::Subcritical
+        }
+    }
+
+    /// `supercritical`, `subcritical` or `degenerate`.
+    pub fn name(self) -> &'static str {
+        match self {
+            HopfKind::Supercritical => "supercritical",
+            HopfKind::Subcritical => "subcritical",
+            HopfKind::Degenerate => "degenerate",
+        }
+    }
+}

@@ -1,7 +1,7 @@
 //! Time integration of the nonlinear panel (Eq. 10) with `ode_solvers`' Dopri5 (the generic
-//! driver `hopf_eval::model::dopri5`).
+//! driver `hopf_eval::dopri5`).
 
-use hopf_eval::model::dopri5;
+use hopf_eval::dopri5;
 use nalgebra::allocator::Allocator;
 use nalgebra::{Const, DMatrix, DVector, DefaultAllocator, Dim, Dyn, OMatrix, OVector};
 use ode_solvers::System;

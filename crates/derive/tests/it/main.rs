@@ -1,5 +1,4 @@
 //! Integration tests of `hopf-derive`, one binary: Hurwitz minors and Liu's conditions, the modular route against Bareiss.
 
 mod hurwitz;
-mod model;
 mod modular;

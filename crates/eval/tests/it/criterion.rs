@@ -4,7 +4,7 @@
 
 use hopf_derive::{analyse, Algorithm};
 use hopf_eval::{
-    bialternate, bialternate::bialternate_determinant, eigen_brent, eigen_scan, real_roots,
+    bialternate, bialternate_product::bialternate_determinant, eigen_brent, eigen_scan, real_roots,
     CriterionSolver, Error, LinearFamily, SearchRange,
 };
 use hopf_poly::PolyMatrix;

@@ -1,4 +1,3 @@
 //! Integration tests of `hopf-eval`, one binary: Liu's criterion, root finding and the baselines.
 
 mod criterion;
-mod model;

@@ -2,21 +2,12 @@
 //! equations, the equilibrium modulo the `[roots]` relations), linearised at the equilibrium
 //! and analysed by the generic Hurwitz machinery.
 
-mod error;
-mod linear;
-mod source;
-mod taylor;
-mod toml_file;
-mod xpp;
-
+use hopf_derive::SquareRule;
 use hopf_poly::{Poly, RationalFunction, VarMap};
 
-pub use error::ModelError;
-pub use linear::{Linearisation, ModelAnalysis};
-pub use taylor::{TaylorTerms, TensorEntry};
-
-use crate::reduce::SquareRule;
-use source::{Located, Named, RawModel};
+use crate::error::Error;
+use crate::source::{self, Located, Named, RawModel};
+use crate::{linear, toml_file, xpp};
 
 /// The name of the circle constant, usable in every expression without being declared.
 pub const PI_NAME: &str = "pi";
@@ -39,10 +30,36 @@ pub enum Equilibrium {
     Numeric(Vec<f64>),
 }
 
+/// The two formats of a model file.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ModelFormat {
+    /// The TOML model format (`examples/models/README.md`).
+    Toml,
+    /// The usual subset of an XPPAUT `.ode` file.
+    Xpp,
+}
+
+impl ModelFormat {
+    /// The format of the file at `path`: XPPAUT for a `.ode` file, TOML otherwise.
+    ///
+    /// ```
+    /// use hopf_model::ModelFormat;
+    /// assert_eq!(ModelFormat::of_path("lorenz.ode".as_ref()), ModelFormat::Xpp);
+    /// assert_eq!(ModelFormat::of_path("brusselator.toml".as_ref()), ModelFormat::Toml);
+    /// ```
+    pub fn of_path(path: &std::path::Path) -> ModelFormat {
+        if path.extension().is_some_and(|e| e == "ode") {
+            ModelFormat::Xpp
+        } else {
+            ModelFormat::Toml
+        }
+    }
+}
+
 /// An ODE model `x' = f(x, p)` whose right-hand sides are rational functions.
 ///
 /// ```
-/// use hopf_derive::model::Model;
+/// use hopf_model::Model;
 /// let m = Model::from_toml(r#"
 /// [model]
 /// name = "Brusselator"
@@ -82,14 +99,30 @@ pub struct Model {
 
 impl Model {
     /// Reads a TOML model file (see `examples/models/README.md` for the format).
-    pub fn from_toml(text: &str) -> Result<Model, ModelError> {
+    pub fn from_toml(text: &str) -> Result<Model, Error> {
         Model::build(toml_file::read(text)?)
     }
 
     /// Reads the usual subset of an XPPAUT `.ode` file: `x' = ...`, `dx/dt = ...`, `par`,
     /// `init`, `number`, `#` comments and `done`. Its equilibrium is numeric (from `init`).
-    pub fn from_xpp(text: &str) -> Result<Model, ModelError> {
+    pub fn from_xpp(text: &str) -> Result<Model, Error> {
         Model::build(xpp::read(text)?)
+    }
+
+    /// Reads a model file's text in `format`, refusing variable names that the SymPy strings of
+    /// a JSON output could not carry back (see [`hopf_derive::sympy_unreadable_name`]).
+    pub fn read(text: &str, format: ModelFormat) -> Result<Model, Error> {
+        let model = match format {
+            ModelFormat::Toml => Model::from_toml(text),
+            ModelFormat::Xpp => Model::from_xpp(text),
+        }?;
+        if let Some(bad) = hopf_derive::sympy_unreadable_name(model.vars.names()) {
+            return Err(Error::SympyUnreadableName {
+                name: bad.name.to_string(),
+                why: bad.why,
+            });
+        }
+        Ok(model)
     }
 
     /// Every variable of the expressions: states, parameters, root symbols, then `pi` if used.
@@ -124,24 +157,20 @@ impl Model {
     }
 
     /// The exact equilibrium, or why there is none.
-    pub fn exact_equilibrium(&self) -> Result<&[RationalFunction], ModelError> {
+    pub fn exact_equilibrium(&self) -> Result<&[RationalFunction], Error> {
         match &self.equilibrium {
             Equilibrium::Exact(e) => Ok(e),
-            Equilibrium::Numeric(_) => Err(ModelError::NeedsExactEquilibrium(
-                "this model gives only a starting point (XPPAUT `init`); write it as a TOML model \
-                 with an [equilibrium] table"
-                    .into(),
-            )),
+            Equilibrium::Numeric(_) => Err(Error::NeedsExactEquilibrium),
         }
     }
 
     /// The index of parameter `name`, or an error naming the parameters (`place` says where the
     /// name came from).
-    pub fn parameter_index(&self, name: &str, place: &str) -> Result<usize, ModelError> {
+    pub fn parameter_index(&self, name: &str, place: &str) -> Result<usize, Error> {
         self.parameters
             .iter()
             .position(|p| p == name)
-            .ok_or_else(|| ModelError::UnknownParameter {
+            .ok_or_else(|| Error::UnknownParameter {
                 name: name.to_string(),
                 place: if self.states.iter().any(|s| s == name) {
                     format!("{place}; it is a state")
@@ -153,12 +182,12 @@ impl Model {
     }
 
     /// `f` with the known factors cancelled.
-    fn cancel(&self, f: &RationalFunction) -> Result<RationalFunction, ModelError> {
+    pub(crate) fn cancel(&self, f: &RationalFunction) -> Result<RationalFunction, Error> {
         f.cancel(&self.factors)
             .map_err(|e| algebra_error("a quotient", e))
     }
 
-    fn build(raw: RawModel) -> Result<Model, ModelError> {
+    fn build(raw: RawModel) -> Result<Model, Error> {
         source::check_names(&raw)?;
         let pi_used = raw.expressions().any(|e| mentions(&e.text, PI_NAME));
         let mut names: Vec<String> = raw.states.iter().map(|n| n.name.clone()).collect();
@@ -215,8 +244,8 @@ fn mentions(text: &str, name: &str) -> bool {
 }
 
 /// An arithmetic failure (a too-large power, a division by zero) as a model error.
-fn algebra_error(place: &str, e: hopf_poly::Error) -> ModelError {
-    ModelError::Expression {
+pub(crate) fn algebra_error(place: &str, e: hopf_poly::Error) -> Error {
+    Error::Expression {
         place: place.to_string(),
         line: 0,
         column: 0,
@@ -225,19 +254,19 @@ fn algebra_error(place: &str, e: hopf_poly::Error) -> ModelError {
 }
 
 /// Parses `e` in the model's closed vocabulary, locating errors in the file.
-fn parse(e: &Located, vars: &VarMap, place: &str) -> Result<RationalFunction, ModelError> {
+fn parse(e: &Located, vars: &VarMap, place: &str) -> Result<RationalFunction, Error> {
     RationalFunction::parse_over(&e.text, vars, e.line, e.column).map_err(|err| match err {
         hopf_poly::Error::Parse {
             line,
             column,
             message,
-        } => ModelError::Expression {
+        } => Error::Expression {
             place: place.to_string(),
             line,
             column,
             message,
         },
-        other => ModelError::Expression {
+        other => Error::Expression {
             place: place.to_string(),
             line: e.line,
             column: e.column,
@@ -259,11 +288,11 @@ fn read_equilibrium(
     e: &Located,
     vars: &VarMap,
     states: &[String],
-) -> Result<RationalFunction, ModelError> {
+) -> Result<RationalFunction, Error> {
     let place = format!("the equilibrium value of {state}");
     let f = parse(e, vars, &place)?;
     if let Some(s) = state_used(&f, states) {
-        return Err(ModelError::Expression {
+        return Err(Error::Expression {
             place,
             line: e.line,
             column: e.column,
@@ -281,10 +310,10 @@ fn read_root(
     vars: &VarMap,
     states: &[String],
     raw: &RawModel,
-) -> Result<RootSymbol, ModelError> {
+) -> Result<RootSymbol, Error> {
     let place = format!("the square of the root symbol {}", n.name);
     let f = parse(e, vars, &place)?;
-    let located = |message: String| ModelError::Expression {
+    let located = |message: String| Error::Expression {
         place: place.clone(),
         line: e.line,
         column: e.column,

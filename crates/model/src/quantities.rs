@@ -3,11 +3,11 @@
 //! analysis (`a_k(J) = a_k(D J) / D^k`, `Delta_k(J) = Delta_k(D J) / D^(k(k+1)/2)`), or, for a
 //! model with a numeric equilibrium only, from the numeric Jacobian.
 
-use hopf_derive::model::ModelAnalysis;
+use crate::linear::ModelAnalysis;
 use nalgebra::DMatrix;
 
-use crate::compile::{compile, Evaluator, Output, PI};
 use crate::error::Result;
+use hopf_eval::compile::{compile, Evaluator, Output, PI};
 
 /// `a_0..a_n`, `Delta_1..Delta_n` of the Jacobian at one point.
 #[derive(Clone, Debug, Default)]

@@ -5,13 +5,15 @@
 //! [`ZERO_TOLERANCE`] of its rounding scale is zero, and a
 //! point where a Routh entry is zero is reported as on a curve or degenerate, never counted.
 
-use hopf_derive::model::{Model, ModelAnalysis};
+use crate::linear::ModelAnalysis;
+use crate::model::Model;
 use hopf_derive::{liu_quantities, Quantity};
+use hopf_eval::MapAxis;
 use rayon::prelude::*;
 
 use super::compiled::CompiledModel;
-use crate::compile::{compile, Evaluator, Output, PI};
 use crate::error::{Error, Result};
+use hopf_eval::compile::{compile, Evaluator, Output, PI};
 
 /// Relative size below which a computed value counts as zero: far above the rounding error of
 /// evaluating a polynomial (a small multiple of `1e-16` times its scale), far below any value
@@ -26,29 +28,6 @@ fn magnitudes(p: &hopf_poly::Poly) -> hopf_poly::Poly {
         .map(|(c, e)| (num_traits::Signed::abs(c), e.to_vec()))
         .collect();
     hopf_poly::Poly::from_terms(p.vars(), terms)
-}
-
-/// One axis of a map: parameter index, ends (included) and number of points.
-#[derive(Clone, Debug)]
-pub struct MapAxis {
-    /// The parameter's index.
-    pub parameter: usize,
-    /// First value.
-    pub lo: f64,
-    /// Last value.
-    pub hi: f64,
-    /// Number of values (at least 2).
-    pub count: usize,
-}
-
-impl MapAxis {
-    /// The `k`-th value.
-    pub fn value(&self, k: usize) -> f64 {
-        if self.count <= 1 {
-            return self.lo;
-        }
-        self.lo + (self.hi - self.lo) * k as f64 / (self.count - 1) as f64
-    }
 }
 
 /// What a grid point is.
@@ -351,7 +330,7 @@ impl MapEvaluator {
             .iter()
             .map(|(name, p)| Output::poly(&format!("abs_{name}"), magnitudes(p)))
             .collect();
-        let (_, liu) = liu_quantities(n).ok_or(Error::NoComplexPair)?;
+        let (_, liu) = liu_quantities(n).ok_or(Error::Eval(hopf_eval::Error::NoComplexPair))?;
         Ok(MapEvaluator {
             offset: model.states.len(),
             inputs: names.len(),

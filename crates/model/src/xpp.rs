@@ -2,11 +2,11 @@
 //! `init x=0.1`, `number c=3` (a constant, substituted), `#` comments and `done`. Any other
 //! line is refused, naming it.
 
-use super::error::ModelError;
-use super::source::{Located, Named, RawModel};
+use crate::error::Error;
+use crate::source::{Located, Named, RawModel};
 
 /// Reads the `.ode` text into a raw model (no `[equilibrium]`: the equilibrium is numeric).
-pub(super) fn read(text: &str) -> Result<RawModel, ModelError> {
+pub(crate) fn read(text: &str) -> Result<RawModel, Error> {
     let mut raw = RawModel {
         name: "XPPAUT model".into(),
         ..RawModel::default()
@@ -22,7 +22,7 @@ pub(super) fn read(text: &str) -> Result<RawModel, ModelError> {
         if trimmed == "done" {
             break;
         }
-        let bad = |why: &str| ModelError::File {
+        let bad = |why: &str| Error::File {
             line,
             message: format!("`{}`: {why}", shorten(trimmed)),
         };
@@ -104,7 +104,7 @@ fn state_of(lhs: &str) -> Option<String> {
 }
 
 /// `a=1, b = 2 c=3` as name-value pairs (XPPAUT separates them by commas or spaces).
-fn assignments(rest: &str, line: usize) -> Result<Vec<(String, f64)>, ModelError> {
+fn assignments(rest: &str, line: usize) -> Result<Vec<(String, f64)>, Error> {
     let spaced = rest.replace(',', " ");
     let mut words = spaced.split_whitespace().peekable();
     let mut out = Vec::new();
@@ -125,12 +125,12 @@ fn assignments(rest: &str, line: usize) -> Result<Vec<(String, f64)>, ModelError
             };
             (word.to_string(), v)
         } else {
-            return Err(ModelError::File {
+            return Err(Error::File {
                 line,
                 message: format!("`{word}` has no value; write name=value"),
             });
         };
-        let number: f64 = value.parse().map_err(|_| ModelError::File {
+        let number: f64 = value.parse().map_err(|_| Error::File {
             line,
             message: format!("the value of `{name}` is `{value}`, not a number"),
         })?;

@@ -3,12 +3,12 @@
 
 use hopf_poly::{Poly, PolyMatrix, RationalFunction};
 
-use super::error::ModelError;
-use super::{algebra_error, Model};
-use crate::derivation::{derive_within, Algorithm};
-use crate::hopf::hopf_conditions;
-use crate::reduce::{reduce, SquareRule};
-use crate::HurwitzAnalysis;
+use crate::error::Error;
+use crate::model::{algebra_error, Model};
+use hopf_derive::hopf_conditions;
+use hopf_derive::HurwitzAnalysis;
+use hopf_derive::{derive_within, Algorithm};
+use hopf_derive::{reduce, SquareRule};
 
 /// The Jacobian at the equilibrium, over the parameters and root symbols.
 #[derive(Clone, Debug)]
@@ -73,7 +73,7 @@ fn at_equilibrium(
     model: &Model,
     f: &RationalFunction,
     place: &str,
-) -> Result<RationalFunction, ModelError> {
+) -> Result<RationalFunction, Error> {
     let equilibrium = model.exact_equilibrium()?;
     let mut g = f.clone();
     for (state, value) in model.states.iter().zip(equilibrium) {
@@ -92,8 +92,8 @@ fn at_equilibrium(
     model.cancel(&g)
 }
 
-fn vanishing(place: &str, denominator: &Poly) -> ModelError {
-    ModelError::VanishingDenominator {
+fn vanishing(place: &str, denominator: &Poly) -> Error {
+    Error::VanishingDenominator {
         place: place.to_string(),
         denominator: denominator.to_string(),
     }
@@ -105,8 +105,8 @@ fn rationalise(
     f: &RationalFunction,
     rules: &[SquareRule],
 ) -> Result<(Poly, Poly), hopf_poly::Error> {
-    let lift = |e: crate::Error| match e {
-        crate::Error::Poly(p) => p,
+    let lift = |e: hopf_derive::Error| match e {
+        hopf_derive::Error::Poly(p) => p,
         other => hopf_poly::Error::TooLarge(other.to_string()),
     };
     let mut n = reduce(f.numerator(), rules).map_err(lift)?;
@@ -124,7 +124,7 @@ fn rationalise(
 
 /// The factors the model knows: the visible factors of every denominator written in it, of
 /// each equation's denominator at the equilibrium, and every variable.
-pub(super) fn known_factors(model: &Model) -> Result<Vec<Poly>, ModelError> {
+pub(crate) fn known_factors(model: &Model) -> Result<Vec<Poly>, Error> {
     let mut out = Vec::new();
     let vars = model.vars();
     for v in 0..vars.len() {
@@ -133,7 +133,7 @@ pub(super) fn known_factors(model: &Model) -> Result<Vec<Poly>, ModelError> {
     for f in &model.equations {
         visible_factors(f.denominator(), &mut out);
     }
-    if let super::Equilibrium::Exact(e) = &model.equilibrium {
+    if let crate::model::Equilibrium::Exact(e) = &model.equilibrium {
         for f in e {
             visible_factors(f.denominator(), &mut out);
             visible_factors(f.numerator(), &mut out);
@@ -144,12 +144,12 @@ pub(super) fn known_factors(model: &Model) -> Result<Vec<Poly>, ModelError> {
 
 /// Checks that every right-hand side vanishes at the exact equilibrium modulo the relations,
 /// and that no denominator vanishes there.
-pub(super) fn check_equilibrium(model: &Model) -> Result<(), ModelError> {
+pub(crate) fn check_equilibrium(model: &Model) -> Result<(), Error> {
     for (state, f) in model.states.iter().zip(&model.equations) {
         let place = format!("the equation for {state}");
         let value = at_equilibrium(model, f, &place)?;
         if !value.is_zero() {
-            return Err(ModelError::NotAnEquilibrium {
+            return Err(Error::NotAnEquilibrium {
                 state: state.clone(),
                 remainder: value.to_string(),
             });
@@ -160,7 +160,7 @@ pub(super) fn check_equilibrium(model: &Model) -> Result<(), ModelError> {
 
 impl Model {
     /// The Jacobian at the exact equilibrium, cleared of denominators.
-    pub fn linearise(&self) -> Result<Linearisation, ModelError> {
+    pub fn linearise(&self) -> Result<Linearisation, Error> {
         let params = self.parameter_vars();
         let mut jacobian = Vec::with_capacity(self.states.len());
         for (i, f) in self.equations.iter().enumerate() {
@@ -213,11 +213,11 @@ impl Model {
 
     /// The linearisation and the Hurwitz analysis of `D J` (coefficients and minors reduced
     /// modulo the relations), within `max_terms` terms per quantity.
-    pub fn analyse(&self, max_terms: f64) -> Result<ModelAnalysis, crate::Error> {
+    pub fn analyse(&self, max_terms: f64) -> Result<ModelAnalysis, Error> {
         let linearisation = self.linearise()?;
         let derivation = derive_within(&linearisation.cleared, Algorithm::Auto, None, max_terms)?;
         let rules = self.rules();
-        let reduce_all = |ps: &[Poly]| -> Result<Vec<Poly>, crate::Error> {
+        let reduce_all = |ps: &[Poly]| -> Result<Vec<Poly>, hopf_derive::Error> {
             ps.iter().map(|p| reduce(p, &rules)).collect()
         };
         let coefficients = reduce_all(&derivation.coefficients)?;
@@ -243,4 +243,77 @@ fn shrink(
         f.numerator().with_vars(params)?,
         f.denominator().with_vars(params)?,
     )
+}
+
+/// A sign the analysis of `D J` assumes: where it holds, the coefficients and minors of `D J`
+/// have the signs of those of `J` (and a root symbol is the positive root).
+#[derive(Clone, Debug, PartialEq)]
+pub enum Assumption {
+    /// A factor of the cleared denominator `D` is positive: `d > 0`.
+    PositiveFactor(Poly),
+    /// A root symbol is the positive root of its square: `s > 0` with `s^2 = square`.
+    PositiveRoot {
+        /// The symbol.
+        name: String,
+        /// Its square.
+        square: Poly,
+    },
+}
+
+impl std::fmt::Display for Assumption {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Assumption::PositiveFactor(d) => write!(f, "{d} > 0"),
+            Assumption::PositiveRoot { name, square } => {
+                write!(f, "{name} > 0 with {name}^2 = {square}")
+            }
+        }
+    }
+}
+
+impl Linearisation {
+    /// The common denominator `D` that was cleared, or `None` if the Jacobian has none (then
+    /// `D J` is `J` itself).
+    pub fn cleared_denominator(&self) -> Option<&Poly> {
+        (!self.denominator.is_constant()).then_some(&self.denominator)
+    }
+
+    /// The Jacobian's entries as SymPy strings, `(numerator)/(denominator)` where an entry is a
+    /// quotient: the JSON view of `J`.
+    pub fn jacobian_sympy(&self) -> Vec<Vec<String>> {
+        self.jacobian
+            .iter()
+            .map(|row| {
+                row.iter()
+                    .map(|e| match e.as_polynomial() {
+                        Some(p) => p.to_sympy(),
+                        None => format!(
+                            "({})/({})",
+                            e.numerator().to_sympy(),
+                            e.denominator().to_sympy()
+                        ),
+                    })
+                    .collect()
+            })
+            .collect()
+    }
+}
+
+impl ModelAnalysis {
+    /// The signs this analysis assumes of `model` (whose analysis it is): each factor of the
+    /// cleared denominator positive, then each root symbol the positive root.
+    pub fn assumptions(&self, model: &Model) -> Vec<Assumption> {
+        let mut out: Vec<Assumption> = self
+            .linearisation
+            .denominator_factors
+            .iter()
+            .cloned()
+            .map(Assumption::PositiveFactor)
+            .collect();
+        out.extend(model.roots.iter().map(|r| Assumption::PositiveRoot {
+            name: r.name.clone(),
+            square: r.square.clone(),
+        }));
+        out
+    }
 }

@@ -2,13 +2,17 @@
 //! equilibrium (exact formulas, or Newton's method from a starting point), over one input
 //! vector `[states | parameters | root symbols]`.
 
-use hopf_derive::model::{Equilibrium, Model, TensorEntry};
+use crate::model::{Equilibrium, Model};
+use crate::taylor::TensorEntry;
 use hopf_poly::RationalFunction;
 use nalgebra::{Complex, DMatrix, DVector};
 
-use crate::compile::{compile, Evaluator, Output, PI};
-use crate::error::{Error, Result};
-use crate::lyapunov::Trilinear;
+use crate::error::{Error, NoEquilibrium, Result};
+use hopf_eval::compile::{compile, Evaluator, Output, PI};
+
+/// The most steps of Newton's method towards a numeric equilibrium.
+const NEWTON_STEPS: usize = 100;
+use hopf_eval::Trilinear;
 
 /// Rational functions compiled as numerator and denominator pairs.
 #[derive(Clone, Debug)]
@@ -70,8 +74,8 @@ impl CompiledTensor {
 /// A model ready for numbers.
 ///
 /// ```
-/// use hopf_derive::model::Model;
-/// use hopf_eval::model::CompiledModel;
+/// use hopf_model::Model;
+/// use hopf_model::CompiledModel;
 /// let m = Model::from_toml("[model]\nstates = [\"x\"]\nparameters = [\"a\"]\n\
 ///     [equations]\nx = \"a - x\"\n[equilibrium]\nx = \"a\"\n").unwrap();
 /// let mut c = CompiledModel::new(&m).unwrap();
@@ -100,11 +104,11 @@ impl CompiledModel {
             .vars()
             .names()
             .iter()
-            .filter(|n| n.as_str() != hopf_derive::model::PI_NAME)
+            .filter(|n| n.as_str() != crate::model::PI_NAME)
             .cloned()
             .collect();
         let inputs: Vec<&str> = names.iter().map(String::as_str).collect();
-        let taylor = model.taylor_terms().map_err(hopf_derive::Error::from)?;
+        let taylor = model.taylor_terms()?;
         let equations: Vec<&RationalFunction> = model.equations.iter().collect();
         let roots = if model.roots.is_empty() {
             None
@@ -172,9 +176,10 @@ impl CompiledModel {
             roots.evaluate(&x, &mut squares);
             for (k, (s2, name)) in squares.iter().zip(&self.root_names).enumerate() {
                 if s2.is_nan() || *s2 < 0.0 {
-                    return Err(Error::NoEquilibrium(format!(
-                        "the root symbol {name} needs {name}^2 = {s2:e} >= 0"
-                    )));
+                    return Err(Error::NoEquilibrium(NoEquilibrium::NegativeSquare {
+                        root: name.clone(),
+                        square: *s2,
+                    }));
                 }
                 x[self.states + self.parameters + k] = s2.sqrt();
             }
@@ -198,10 +203,9 @@ impl CompiledModel {
                 let mut values = vec![0.0; n];
                 e.evaluate(&x, &mut values);
                 if let Some(k) = values.iter().position(|v| !v.is_finite()) {
-                    return Err(Error::NoEquilibrium(format!(
-                        "the equilibrium value of state {} is not finite there (a denominator vanishes)",
-                        k + 1
-                    )));
+                    return Err(Error::NoEquilibrium(NoEquilibrium::NotFinite {
+                        state: k + 1,
+                    }));
                 }
                 x[..n].copy_from_slice(&values);
                 Ok(x)
@@ -220,7 +224,7 @@ impl CompiledModel {
         let mut f = vec![0.0; n];
         let norm = |v: &[f64]| v.iter().map(|a| a * a).sum::<f64>().sqrt();
         self.rhs(x, &mut f);
-        for _ in 0..100 {
+        for _ in 0..NEWTON_STEPS {
             let scale = 1.0 + norm(&x[..n]);
             if norm(&f) <= 1e-13 * scale {
                 return Ok(());
@@ -229,9 +233,7 @@ impl CompiledModel {
             let step = j
                 .lu()
                 .solve(&DVector::from_column_slice(&f))
-                .ok_or_else(|| {
-                    Error::NoEquilibrium("Newton's method met a singular Jacobian".into())
-                })?;
+                .ok_or(Error::NoEquilibrium(NoEquilibrium::SingularJacobian))?;
             let before = norm(&f);
             let mut t = 1.0;
             let old: Vec<f64> = x[..n].to_vec();
@@ -246,9 +248,9 @@ impl CompiledModel {
                 t /= 2.0;
             }
         }
-        Err(Error::NoEquilibrium(
-            "Newton's method did not converge from the starting point in 100 steps".into(),
-        ))
+        Err(Error::NoEquilibrium(NoEquilibrium::NotConverged {
+            steps: NEWTON_STEPS,
+        }))
     }
 
     /// `f(x)` at the full input vector `x`.

@@ -1,7 +1,7 @@
 //! Model files: the exact analysis of the classic examples against closed forms from the
 //! literature, and the refusals of bad models (each names what, where and what is allowed).
 
-use hopf_derive::model::{Model, ModelError};
+use hopf_model::{Error as ModelError, Model};
 use hopf_poly::{Poly, RationalFunction};
 
 fn example(name: &str) -> Model {

@@ -4,8 +4,8 @@
 
 use hopf_poly::RationalFunction;
 
-use super::error::ModelError;
-use super::{algebra_error, Model};
+use crate::error::Error;
+use crate::model::{algebra_error, Model};
 
 /// One non-zero entry `d^k f_i / dx_j ...` of a derivative tensor; `index` is `[i, j, ..]`
 /// with the state indices non-decreasing (the tensors are symmetric in them).
@@ -30,9 +30,9 @@ pub struct TaylorTerms {
 
 impl Model {
     /// The derivative tensors of the right-hand sides up to order three.
-    pub fn taylor_terms(&self) -> Result<TaylorTerms, ModelError> {
+    pub fn taylor_terms(&self) -> Result<TaylorTerms, Error> {
         let n = self.states.len();
-        let derive = |f: &RationalFunction, j: usize| -> Result<RationalFunction, ModelError> {
+        let derive = |f: &RationalFunction, j: usize| -> Result<RationalFunction, Error> {
             let place = format!("a derivative by {}", self.states[j]);
             let d = f
                 .derivative_by(&self.states[j])

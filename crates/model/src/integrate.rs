@@ -1,13 +1,13 @@
-//! Time integration of a compiled model with `ode_solvers`' Dopri5, and the amplitude of the
-//! motion it settles to.
+//! Time integration of a compiled model with `hopf_eval`'s Dopri5 driver, and the amplitude of
+//! the motion it settles to just past a Hopf point.
 
 use std::cell::RefCell;
 
-use nalgebra::allocator::Allocator;
-use nalgebra::{DVector, DefaultAllocator, Dim, OVector};
-use ode_solvers::{Dopri5, System};
+use hopf_eval::dopri5;
+use nalgebra::DVector;
+use ode_solvers::System;
 
-use super::compiled::CompiledModel;
+use crate::compiled::CompiledModel;
 use crate::error::{Error, Result};
 
 struct ModelOde<'a> {
@@ -21,56 +21,6 @@ impl System<f64, DVector<f64>> for ModelOde<'_> {
         let n = x.len();
         inputs[..n].copy_from_slice(x.as_slice());
         self.model.borrow_mut().rhs(&inputs, dx.as_mut_slice());
-    }
-}
-
-/// A sampled solution: the times and the states there.
-pub type Solution<D> = (Vec<f64>, Vec<OVector<f64, D>>);
-
-/// Integrates `system` from `x0` over `[0, t_end]` with Dopri5 (relative tolerance `rtol`,
-/// absolute `rtol / 100`, at most `max_steps` steps), sampled every `dt` by dense output: the
-/// times and the states, or the solver's complaint as text. The states may have a fixed size
-/// (`SVector`: the solver's stages then live on the stack) or a dynamic one (`DVector`).
-pub fn dopri5<D: Dim, S: System<f64, OVector<f64, D>>>(
-    system: S,
-    x0: OVector<f64, D>,
-    (t_end, dt): (f64, f64),
-    rtol: f64,
-    max_steps: u32,
-) -> std::result::Result<Solution<D>, String>
-where
-    DefaultAllocator: Allocator<D>,
-{
-    let mut solver = Dopri5::from_param(
-        system,
-        0.0,
-        t_end,
-        dt,
-        x0,
-        rtol,
-        rtol / 100.0,
-        0.9,
-        0.04,
-        0.2,
-        10.0,
-        t_end,
-        0.0,
-        max_steps,
-        1000,
-        ode_solvers::dop_shared::OutputType::Dense,
-    );
-    solver.integrate().map_err(|e| describe(&e))?;
-    let (times, states) = solver.results().get();
-    Ok((times.clone(), states.clone()))
-}
-
-/// Dopri5's failure in words, with times as `t`.
-fn describe(e: &ode_solvers::dop_shared::IntegrationError) -> String {
-    use ode_solvers::dop_shared::IntegrationError as E;
-    match e {
-        E::MaxNumStepReached { x, .. } => format!("stopped at t = {x}, out of steps"),
-        E::StepSizeUnderflow { x } => format!("stopped at t = {x}, the step size underflowed"),
-        E::StiffnessDetected { x } => format!("stopped at t = {x}, the problem became stiff"),
     }
 }
 
@@ -122,11 +72,12 @@ pub fn integrate(
         1e-10,
         50_000_000,
     )
-    .map_err(|_| Error::NoConvergence("Dopri5 (the integration stopped)"))?;
+    .map_err(|_| hopf_eval::Error::NoConvergence("Dopri5 (the integration stopped)"))?;
     if states.iter().any(|x| !x.iter().all(|v| v.is_finite())) {
-        return Err(Error::NoConvergence(
+        return Err(hopf_eval::Error::NoConvergence(
             "Dopri5 (the solution left the floating-point range)",
-        ));
+        )
+        .into());
     }
     Ok(Samples {
         times: times.clone(),
@@ -154,7 +105,7 @@ pub struct OnsetCheck {
 /// `settle_rates` times `1 / (alpha offset)` plus 20 periods.
 pub fn onset_check(
     model: &mut CompiledModel,
-    point: &super::ModelHopfPoint,
+    point: &crate::hopf_points::ModelHopfPoint,
     parameter: usize,
     offset: f64,
     settle_rates: f64,

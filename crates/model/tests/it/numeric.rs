@@ -3,10 +3,10 @@
 //! `l1` against simulations (the normal form's amplitude is independent of how `q` is scaled,
 //! so it tests `Re(c1)` and `alpha` together), and the map against eigenvalues.
 
-use hopf_derive::model::Model;
-use hopf_eval::model::{
-    integrate, onset_check, HopfKind, HopfSearch, MapAxis, MapEvaluator, ModelHopfPoint,
-    ModelHopfSolver, PointStatus,
+use hopf_eval::{HopfKind, MapAxis};
+use hopf_model::{
+    integrate, onset_check, HopfSearch, MapEvaluator, Model, ModelHopfPoint, ModelHopfSolver,
+    PointStatus,
 };
 
 fn example(name: &str) -> Model {

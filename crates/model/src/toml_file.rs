@@ -6,8 +6,8 @@ use std::collections::BTreeMap;
 use serde::Deserialize;
 use toml::Spanned;
 
-use super::error::ModelError;
-use super::source::{Located, Named, RawModel};
+use crate::error::Error;
+use crate::source::{Located, Named, RawModel};
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -29,7 +29,7 @@ struct ModelTable {
 }
 
 /// 1-based line and column of byte `offset` of `text`.
-pub(super) fn position(text: &str, offset: usize) -> (usize, usize) {
+pub(crate) fn position(text: &str, offset: usize) -> (usize, usize) {
     let before = &text[..offset.min(text.len())];
     let line = before.matches('\n').count() + 1;
     let column = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
@@ -82,8 +82,8 @@ fn entries(
 }
 
 /// Reads the TOML text into a raw model.
-pub(super) fn read(text: &str) -> Result<RawModel, ModelError> {
-    let file: ModelFile = toml::from_str(text).map_err(|e| ModelError::File {
+pub(crate) fn read(text: &str) -> Result<RawModel, Error> {
+    let file: ModelFile = toml::from_str(text).map_err(|e| Error::File {
         line: e.span().map_or(1, |s| position(text, s.start).0),
         message: format!(
             "{} (a model file has the tables [model], [equations], [equilibrium], [roots], [values])",
@@ -91,7 +91,7 @@ pub(super) fn read(text: &str) -> Result<RawModel, ModelError> {
         ),
     })?;
     if file.equations.is_none() {
-        return Err(ModelError::File {
+        return Err(Error::File {
             line: 1,
             message: "the file has no [equations] table; give one `state = \"right-hand side\"` per state".into(),
         });

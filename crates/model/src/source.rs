@@ -1,19 +1,19 @@
 //! What a model reader hands over before the exact checks: names and expressions with their
 //! places in the file, and the checks on names and tables every format shares.
 
-use super::error::ModelError;
-use super::PI_NAME;
+use crate::error::Error;
+use crate::model::PI_NAME;
 
 /// A declared name and its line.
 #[derive(Clone, Debug)]
-pub(super) struct Named {
+pub(crate) struct Named {
     pub name: String,
     pub line: usize,
 }
 
 /// Expression text and where it starts in the file (1-based).
 #[derive(Clone, Debug)]
-pub(super) struct Located {
+pub(crate) struct Located {
     pub text: String,
     pub line: usize,
     pub column: usize,
@@ -21,7 +21,7 @@ pub(super) struct Located {
 
 /// A model as read, in the reader's order, before any expression is parsed.
 #[derive(Clone, Debug, Default)]
-pub(super) struct RawModel {
+pub(crate) struct RawModel {
     pub name: String,
     pub states: Vec<Named>,
     pub parameters: Vec<Named>,
@@ -57,9 +57,9 @@ const RESERVED: [(&str, &str); 2] = [
 ];
 
 /// Refuses names that are not identifiers, are reserved, or are declared twice.
-pub(super) fn check_names(raw: &RawModel) -> Result<(), ModelError> {
+pub(crate) fn check_names(raw: &RawModel) -> Result<(), Error> {
     if raw.states.is_empty() {
-        return Err(ModelError::File {
+        return Err(Error::File {
             line: 1,
             message: "the model declares no states; list them in [model] states = [\"x\", ...]"
                 .into(),
@@ -75,7 +75,7 @@ pub(super) fn check_names(raw: &RawModel) -> Result<(), ModelError> {
     for (n, kind) in declared {
         let place = format!("{kind}, line {}", n.line);
         if !is_identifier(&n.name) {
-            return Err(ModelError::BadName {
+            return Err(Error::BadName {
                 name: n.name.clone(),
                 place,
                 why: "is not an identifier (letters, digits and `_`, not starting with a digit)"
@@ -83,14 +83,14 @@ pub(super) fn check_names(raw: &RawModel) -> Result<(), ModelError> {
             });
         }
         if let Some((_, why)) = RESERVED.iter().find(|(r, _)| *r == n.name) {
-            return Err(ModelError::BadName {
+            return Err(Error::BadName {
                 name: n.name.clone(),
                 place,
                 why: (*why).into(),
             });
         }
         if let Some((_, first)) = seen.iter().find(|(s, _)| *s == n.name) {
-            return Err(ModelError::Duplicate {
+            return Err(Error::Duplicate {
                 name: n.name.clone(),
                 first: first.clone(),
                 second: place,
@@ -110,16 +110,16 @@ fn is_identifier(s: &str) -> bool {
 }
 
 /// The entries of a per-state table in the order of the states: one per state, none extra.
-pub(super) fn ordered<'a>(
+pub(crate) fn ordered<'a>(
     entries: &'a [(Named, Located)],
     states: &'a [Named],
     table: &'static str,
-) -> Result<Vec<(&'a str, &'a Located)>, ModelError> {
+) -> Result<Vec<(&'a str, &'a Located)>, Error> {
     if let Some((n, _)) = entries
         .iter()
         .find(|(n, _)| !states.iter().any(|s| s.name == n.name))
     {
-        return Err(ModelError::Extra {
+        return Err(Error::Extra {
             name: n.name.clone(),
             table,
             line: n.line,
@@ -133,7 +133,7 @@ pub(super) fn ordered<'a>(
                 .iter()
                 .find(|(n, _)| n.name == s.name)
                 .map(|(_, e)| (s.name.as_str(), e))
-                .ok_or_else(|| ModelError::Missing {
+                .ok_or_else(|| Error::Missing {
                     state: s.name.clone(),
                     table,
                 })
@@ -150,13 +150,13 @@ fn state_list(states: &[Named]) -> String {
 }
 
 /// The starting point of Newton's method: `init` values, 0 for a state without one.
-pub(super) fn initial_point(raw: &RawModel) -> Result<Vec<f64>, ModelError> {
+pub(crate) fn initial_point(raw: &RawModel) -> Result<Vec<f64>, Error> {
     if let Some((n, _)) = raw
         .initial
         .iter()
         .find(|(n, _)| !raw.states.iter().any(|s| s.name == n.name))
     {
-        return Err(ModelError::Extra {
+        return Err(Error::Extra {
             name: n.name.clone(),
             table: "init",
             line: n.line,
@@ -176,12 +176,12 @@ pub(super) fn initial_point(raw: &RawModel) -> Result<Vec<f64>, ModelError> {
 }
 
 /// The default values, each naming a parameter and finite.
-pub(super) fn values(raw: &RawModel) -> Result<Vec<(String, f64)>, ModelError> {
+pub(crate) fn values(raw: &RawModel) -> Result<Vec<(String, f64)>, Error> {
     raw.values
         .iter()
         .map(|(n, v)| {
             if !raw.parameters.iter().any(|p| p.name == n.name) {
-                return Err(ModelError::UnknownParameter {
+                return Err(Error::UnknownParameter {
                     name: n.name.clone(),
                     place: format!("a default value, line {}", n.line),
                     parameters: raw
@@ -193,7 +193,7 @@ pub(super) fn values(raw: &RawModel) -> Result<Vec<(String, f64)>, ModelError> {
                 });
             }
             if !v.is_finite() {
-                return Err(ModelError::File {
+                return Err(Error::File {
                     line: n.line,
                     message: format!(
                         "the value of `{}` is {v}; a finite number is needed",

@@ -3,49 +3,17 @@
 //! conditions hold, then checked against the eigenvalues, with `alpha = d Re(lambda) / d mu`
 //! and Kuznetsov's first Lyapunov coefficient.
 
-use hopf_derive::model::{Model, ModelAnalysis};
+use crate::linear::ModelAnalysis;
+use crate::model::Model;
 use hopf_derive::{liu_quantities, omega_squared_quantities};
 use nalgebra::{Complex, DMatrix};
 
 use super::compiled::CompiledModel;
 use super::quantities::{numeric_quantities, CompiledQuantities, Quantities};
-use crate::compile::{compile, Evaluator, Output, PI};
 use crate::error::{Error, Result};
-use crate::lyapunov::HopfNormalForm;
-use crate::roots::{brent, real_roots};
-
-/// How the first Lyapunov coefficient classifies a Hopf point.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum HopfKind {
-    /// `l1 < 0`: a stable limit cycle is born on the unstable side.
-    Supercritical,
-    /// `l1 > 0`: an unstable limit cycle exists on the stable side.
-    Subcritical,
-    /// `l1 = 0` to rounding (or `alpha = 0`): higher-order terms decide.
-    Degenerate,
-}
-
-impl HopfKind {
-    /// The kind of a Hopf point with normal form `nf` crossing at speed `alpha`.
-    pub fn of(nf: &HopfNormalForm, alpha: f64) -> HopfKind {
-        if nf.is_degenerate() || alpha == 0.0 {
-            HopfKind::Degenerate
-        } else if nf.l1 < 0.0 {
-            HopfKind::Supercritical
-        } else {
-            HopfKind::Subcritical
-        }
-    }
-
-    /// `supercritical`, `subcritical` or `degenerate`.
-    pub fn name(self) -> &'static str {
-        match self {
-            HopfKind::Supercritical => "supercritical",
-            HopfKind::Subcritical => "subcritical",
-            HopfKind::Degenerate => "degenerate",
-        }
-    }
-}
+use hopf_eval::compile::{compile, Evaluator, Output, PI};
+use hopf_eval::roots::{brent, real_roots};
+use hopf_eval::{HopfKind, HopfNormalForm};
 
 /// One Hopf point of a model.
 #[derive(Clone, Debug)]
@@ -210,8 +178,10 @@ impl ModelHopfSolver {
 
     /// Every Hopf point of the search, in increasing order of the parameter.
     pub fn hopf_points(&mut self, search: &HopfSearch) -> Result<Vec<ModelHopfPoint>> {
-        let (_, positive) = liu_quantities(self.n).ok_or(Error::NoComplexPair)?;
-        let (top, bottom) = omega_squared_quantities(self.n).ok_or(Error::NoComplexPair)?;
+        let (_, positive) =
+            liu_quantities(self.n).ok_or(Error::Eval(hopf_eval::Error::NoComplexPair))?;
+        let (top, bottom) =
+            omega_squared_quantities(self.n).ok_or(Error::Eval(hopf_eval::Error::NoComplexPair))?;
         let mut points = Vec::new();
         for mu in self.candidates(search)? {
             let mut values = search.values.clone();
@@ -255,14 +225,14 @@ impl ModelHopfSolver {
         let j = self.compiled.jacobian(&x);
         let forms = self.compiled.forms(&x);
         let normal_form = HopfNormalForm::at(&j, &forms)?;
-        let eigenvalue = crate::eigen::eigenvalues(&j)
+        let eigenvalue = hopf_eval::eigenvalues(&j)
             .into_iter()
             .min_by(|a, b| {
                 (a - Complex::new(0.0, omega))
                     .norm()
                     .total_cmp(&(b - Complex::new(0.0, omega)).norm())
             })
-            .ok_or(Error::NoComplexPair)?;
+            .ok_or(Error::Eval(hopf_eval::Error::NoComplexPair))?;
         let mu = values[parameter];
         let h = 1e-6 * mu.abs().max(1e-3);
         let jacobian_at = |s: &mut CompiledModel, m: f64| -> Result<DMatrix<f64>> {

@@ -1,0 +1,71 @@
+//! `hopf-model`: users' ODE models `x' = f(x, p)` with rational right-hand sides, from a TOML
+//! model file or the usual subset of an XPPAUT `.ode` file.
+//!
+//! The exact side: [`Model`] (read and checked: names, equations, the equilibrium modulo the
+//! `[roots]` relations), its [`Linearisation`] at the equilibrium with denominators cleared and
+//! the Hurwitz analysis of that ([`ModelAnalysis`], by `hopf-derive`), the sign [`Assumption`]s
+//! under which it holds, the [`TaylorTerms`] up to order three, and the [`model_formulas`] that
+//! `hopf-eval` prints as code. The numeric side, on `hopf-eval`: the [`CompiledModel`], every
+//! Hopf point along a parameter with `alpha`, `l1` and an optional simulation just past onset
+//! ([`find_hopf_points`]), and two-parameter stability maps from Routh's signs ([`MapPlan`]). It knows
+//! no command line: names of options are the caller's.
+//!
+//! ```
+//! use hopf_model::{find_hopf_points, HopfQuery, Model};
+//! let model = Model::from_toml(r#"
+//! [model]
+//! name = "Brusselator"
+//! states = ["x", "y"]
+//! parameters = ["a", "b"]
+//! [equations]
+//! x = "a - (b + 1)*x + x^2*y"
+//! y = "b*x - x^2*y"
+//! [equilibrium]
+//! x = "a"
+//! y = "b/a"
+//! [values]
+//! a = 1
+//! "#).unwrap();
+//! let analysis = model.analyse(f64::INFINITY).unwrap();
+//! assert_eq!(analysis.hurwitz.coefficients[1].to_plain(), "a^2 - b + 1");
+//! // The Hopf point b = 1 + a^2 (Strogatz 8.3), supercritical.
+//! let b = model.parameter_index("b", "the query").unwrap();
+//! let values = model.parameter_values(&[], "the query", &[b]).unwrap();
+//! let found = find_hopf_points(&model, &HopfQuery::new(b, values)).unwrap();
+//! assert!((found[0].point.value - 2.0).abs() < 1e-9);
+//! assert_eq!(found[0].point.kind, hopf_eval::HopfKind::Supercritical);
+//! ```
+
+#![deny(missing_docs)]
+
+mod compiled;
+mod error;
+mod formulas;
+mod hopf_points;
+mod integrate;
+mod linear;
+mod map;
+mod map_plan;
+mod model;
+mod onset;
+mod quantities;
+mod source;
+mod taylor;
+mod toml_file;
+mod values;
+mod xpp;
+
+pub use compiled::{CompiledModel, ModelForms};
+pub use error::{AxisProblem, Error, NoEquilibrium, Result, MAX_AXIS_POINTS, MIN_AXIS_POINTS};
+pub use formulas::{model_formulas, Formulas, LiuConditions, ModelFormulas, FORMULAS_MAX_TERMS};
+pub use hopf_points::{HopfSearch, ModelHopfPoint, ModelHopfSolver};
+pub use integrate::{integrate, onset_check, OnsetCheck, Samples};
+pub use linear::{Assumption, Linearisation, ModelAnalysis};
+pub use map::{
+    eigen_map, stability_map, MapEvaluator, MapPoint, PointStatus, StabilityMap, ZERO_TOLERANCE,
+};
+pub use map_plan::{parse_axis, MapPlan, MapRequest, MAX_MAP_POINTS};
+pub use model::{Equilibrium, Model, ModelFormat, RootSymbol, PI_NAME};
+pub use onset::{find_hopf_points, HopfQuery, HopfReport, SEARCH_LIMIT};
+pub use quantities::{numeric_quantities, CompiledQuantities, Quantities};
+pub use taylor::{TaylorTerms, TensorEntry};

@@ -1,0 +1,153 @@
+//! A stability map as a job: its two axes `NAME=LO:HI:N` read and checked against the model
+//! and the point limit, the parameter values, the exact analysis and the compiled evaluator,
+//! then the rows of the whole map or of one shard computed.
+
+use hopf_eval::MapAxis;
+use hopf_jobs::Shard;
+
+use crate::error::{AxisProblem, Error, Result, MAX_AXIS_POINTS, MIN_AXIS_POINTS};
+use crate::map::{stability_map, MapEvaluator, StabilityMap};
+use crate::model::Model;
+
+/// The most grid points a map takes (10^7: a CSV of about 300 MB).
+pub const MAX_MAP_POINTS: usize = 10_000_000;
+
+/// The axis `NAME=LO:HI:N` of a map: the parameter's name as written (trimmed) and the axis.
+/// `place` says where the text comes from, for the error that names an unknown parameter.
+///
+/// ```
+/// let model = hopf_model::Model::from_toml(r#"
+/// [model]
+/// states = ["x"]
+/// parameters = ["a", "b"]
+/// [equations]
+/// x = "a - b*x"
+/// [equilibrium]
+/// x = "a/b"
+/// "#).unwrap();
+/// let (name, axis) = hopf_model::parse_axis(&model, "b=1:2:11", "the axis").unwrap();
+/// assert_eq!((name.as_str(), axis.parameter, axis.count), ("b", 1, 11));
+/// assert!(hopf_model::parse_axis(&model, "b=2:1:11", "the axis").is_err());
+/// ```
+pub fn parse_axis(model: &Model, text: &str, place: &str) -> Result<(String, MapAxis)> {
+    let bad = |problem: AxisProblem| Error::BadAxis {
+        text: text.to_string(),
+        problem,
+    };
+    let (name, range) = text.split_once('=').ok_or(bad(AxisProblem::Form))?;
+    let parameter = model.parameter_index(name.trim(), place)?;
+    let parts: Vec<&str> = range.split(':').collect();
+    let [lo, hi, n] = parts[..] else {
+        return Err(bad(AxisProblem::Form));
+    };
+    let number = |s: &str| s.trim().parse::<f64>().ok().filter(|v| v.is_finite());
+    let (Some(lo), Some(hi)) = (number(lo), number(hi)) else {
+        return Err(bad(AxisProblem::NotFinite));
+    };
+    let count: usize = n
+        .trim()
+        .parse()
+        .ok()
+        .filter(|c| (MIN_AXIS_POINTS..=MAX_AXIS_POINTS).contains(c))
+        .ok_or(bad(AxisProblem::Count))?;
+    if lo >= hi {
+        return Err(bad(AxisProblem::Order));
+    }
+    Ok((
+        name.trim().to_string(),
+        MapAxis {
+            parameter,
+            lo,
+            hi,
+            count,
+        },
+    ))
+}
+
+/// What a map is asked for, as the caller received it.
+#[derive(Clone, Copy, Debug)]
+pub struct MapRequest<'a> {
+    /// The x axis, `NAME=LO:HI:N`.
+    pub x: &'a str,
+    /// The y axis.
+    pub y: &'a str,
+    /// `name=value` assignments of the other parameters (over the model's defaults).
+    pub assignments: &'a [String],
+    /// The term budget of the exact analysis.
+    pub max_terms: f64,
+    /// Where the axes come from, for the error that names an unknown parameter.
+    pub axis_place: &'a str,
+    /// Where the assignments come from, likewise.
+    pub assignment_place: &'a str,
+}
+
+/// A checked map, ready to compute: its axes, the other parameters' values and the compiled
+/// evaluator.
+#[derive(Clone, Debug)]
+pub struct MapPlan {
+    /// The x parameter's name.
+    pub x_name: String,
+    /// The y parameter's name.
+    pub y_name: String,
+    /// The x axis.
+    pub x: MapAxis,
+    /// The y axis.
+    pub y: MapAxis,
+    /// Every parameter's value (`NaN` for the two mapped).
+    pub values: Vec<f64>,
+    evaluator: MapEvaluator,
+}
+
+impl MapPlan {
+    /// Checks the request against `model` (two axes on two different parameters, at most
+    /// [`MAX_MAP_POINTS`] points, an exact equilibrium, a value for every other parameter),
+    /// analyses it within the budget and compiles the map's quantities.
+    pub fn new(model: &Model, request: &MapRequest) -> Result<MapPlan> {
+        let (x_name, x) = parse_axis(model, request.x, request.axis_place)?;
+        let (y_name, y) = parse_axis(model, request.y, request.axis_place)?;
+        if x.parameter == y.parameter {
+            return Err(Error::SameAxes { parameter: x_name });
+        }
+        if x.count * y.count > MAX_MAP_POINTS {
+            return Err(Error::TooManyPoints {
+                x: x.count,
+                y: y.count,
+                limit: MAX_MAP_POINTS,
+            });
+        }
+        model.exact_equilibrium()?;
+        let values = model.parameter_values(
+            request.assignments,
+            request.assignment_place,
+            &[x.parameter, y.parameter],
+        )?;
+        let analysis = model.analyse(request.max_terms)?;
+        let evaluator = MapEvaluator::for_model(model, &analysis)?;
+        Ok(MapPlan {
+            x_name,
+            y_name,
+            x,
+            y,
+            values,
+            evaluator,
+        })
+    }
+
+    /// The rows (indices along y) that `shard` computes.
+    pub fn rows(&self, shard: Shard) -> Vec<usize> {
+        (0..self.y.count).filter(|&j| shard.takes(j)).collect()
+    }
+
+    /// The map over `rows`, in parallel, calling `progress` after each row (see
+    /// [`stability_map`]).
+    pub fn run(&self, rows: &[usize], progress: &(dyn Fn() + Sync)) -> Result<StabilityMap> {
+        stability_map(
+            &self.evaluator,
+            &self.values,
+            &self.x,
+            &self.y,
+            rows,
+            progress,
+        )
+    }
+}
