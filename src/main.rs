@@ -11,6 +11,7 @@ mod plot;
 mod progress;
 mod range;
 mod shard;
+mod shard_legacy;
 mod threads;
 
 use std::process::ExitCode;

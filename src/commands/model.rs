@@ -22,8 +22,9 @@ use crate::files::write_all;
 use crate::map_plot::map_svg;
 use crate::progress::progress_bar;
 use crate::range::shown;
-use crate::shard::{
-    first_difference, parse_shard, read_shard_text, read_shards, shard_file, sidecar_file,
+use crate::shard::parse_shard;
+use crate::shard_legacy::{
+    first_difference, read_shard_text, read_shards, shard_file, sidecar_file,
 };
 use hopf_eval::model::MapPoint;
 use hopf_jobs::Shard;

@@ -102,7 +102,7 @@ pub enum Error {
         message: String,
     },
     /// A shard holds fewer or more rows than its share of the job.
-    #[error("{}: shard {index} of {count} holds {found} rows where its share of the job has {expected}", path.display())]
+    #[error("{}: shard {index} of {count} holds {found} rows where its share of the job has {expected}: {}", path.display(), if found < expected { "the rest is missing; re-run the shard" } else { "it holds rows of another job" })]
     WrongLength {
         /// The shard's CSV file.
         path: PathBuf,

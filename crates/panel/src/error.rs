@@ -12,6 +12,9 @@ pub enum Error {
     /// An error of the exact polynomial layer.
     #[error(transparent)]
     Poly(#[from] hopf_poly::Error),
+    /// An error of a sharded job's files.
+    #[error(transparent)]
+    Jobs(#[from] hopf_jobs::Error),
     /// The number of Galerkin modes is outside what is supported.
     #[error("{modes} modes asked for; the panel model takes 1 to {max} modes")]
     Modes {
@@ -53,6 +56,22 @@ pub enum Error {
     /// No flutter point exists for these inputs.
     #[error("no flutter point: {0}")]
     NoFlutter(String),
+    /// An axis of a stability chart is not one a chart can take.
+    #[error("{why}")]
+    ChartAxis {
+        /// Which axis.
+        axis: crate::regions::ChartAxis,
+        /// Why not.
+        why: String,
+    },
+    /// A stability chart would have too many cells.
+    #[error("{cells} cells, more than the {limit} a chart takes")]
+    TooManyCells {
+        /// Cells asked for.
+        cells: usize,
+        /// The most a chart takes.
+        limit: usize,
+    },
     /// The ODE integrator failed.
     #[error("time integration failed: {0}")]
     Integration(String),

@@ -12,14 +12,21 @@
 //!    flutter, a section that does not close within the budget is non-periodic motion; a cell
 //!    whose integration fails (too fast to follow within the step budget) is `undecided`.
 
+use std::path::Path;
+
 use hopf_derive::Algorithm;
 use hopf_eval::compile::{compile, Evaluator, Output, PI};
+use hopf_eval::format_number;
+use hopf_eval::model::MapAxis;
+use hopf_jobs::{Provenance, Shard};
 use nalgebra::DVector;
+use rayon::prelude::*;
 
 use crate::buckled::{buckled_branch, BuckledBranch};
 use crate::derivation::derive_panel;
 use crate::dynamics::PanelDynamics;
-use crate::error::Result;
+use crate::error::{Error, Result};
+use crate::flutter::{FlutterSolver, Method};
 use crate::lco::{settle, MotionKind, DEFAULT_CHUNK_STEPS};
 
 /// The kind of a cell.
@@ -62,6 +69,20 @@ impl Region {
     /// The region whose CSV word is `name`.
     pub fn from_name(name: &str) -> Option<Region> {
         Region::ALL.into_iter().find(|r| r.name() == name)
+    }
+}
+
+impl DecidedBy {
+    /// Every way of deciding.
+    pub const ALL: [DecidedBy; 3] = [
+        DecidedBy::Criterion,
+        DecidedBy::Continuation,
+        DecidedBy::Simulation,
+    ];
+
+    /// The way whose CSV word is `name`.
+    pub fn from_name(name: &str) -> Option<DecidedBy> {
+        DecidedBy::ALL.into_iter().find(|d| d.name() == name)
     }
 }
 
@@ -240,4 +261,267 @@ impl RegionRow<'_> {
 /// The model of `modes` modes with its dynamics and criterion.
 pub fn chart_parts(modes: usize) -> Result<(PanelDynamics, FlatCriterion)> {
     Ok((PanelDynamics::of_modes(modes)?, FlatCriterion::new(modes)?))
+}
+
+/// The most cells a chart takes (each may need a simulation).
+pub const MAX_CELLS: usize = 1_000_000;
+
+/// A chart to compute: the panel (`modes`, `p2`) and the axes of `p1` (columns) and `R_T`
+/// (rows), checked: each axis of at least 2 finite values, `p1 >= 0`, at most [`MAX_CELLS`].
+#[derive(Clone, Debug)]
+pub struct ChartSpec {
+    /// Galerkin modes.
+    pub modes: usize,
+    /// The aerodynamic damping.
+    pub p2: f64,
+    /// The `p1` values, one per column.
+    pub p1: MapAxis,
+    /// The `R_T` values, one per row.
+    pub r_t: MapAxis,
+}
+
+/// One of a chart's two axes, for errors about it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ChartAxis {
+    /// The columns' `p1`.
+    P1,
+    /// The rows' `R_T`.
+    RT,
+}
+
+impl ChartSpec {
+    /// The chart of `modes` modes at `p2` over the axes, or why it cannot be made.
+    pub fn new(modes: usize, p2: f64, p1: MapAxis, r_t: MapAxis) -> Result<ChartSpec> {
+        let bad = |axis: ChartAxis, why: &str| Error::ChartAxis {
+            axis,
+            why: why.to_string(),
+        };
+        for (name, axis) in [(ChartAxis::P1, &p1), (ChartAxis::RT, &r_t)] {
+            if axis.count < 2 {
+                return Err(bad(name, "a chart needs at least 2 points on each axis"));
+            }
+            if !(axis.lo.is_finite() && axis.hi.is_finite()) {
+                return Err(bad(name, "the values of a chart's axis must be finite"));
+            }
+        }
+        if p1.lo < 0.0 || p1.hi < 0.0 {
+            return Err(bad(ChartAxis::P1, "p1 must not be negative"));
+        }
+        let cells = p1.count.saturating_mul(r_t.count);
+        if cells > MAX_CELLS {
+            return Err(Error::TooManyCells {
+                cells,
+                limit: MAX_CELLS,
+            });
+        }
+        Ok(ChartSpec { modes, p2, p1, r_t })
+    }
+}
+
+/// A chart, or a shard's rows of it: row `j` (its `R_T` index) and its cells, by `p1`.
+#[derive(Clone, Debug)]
+pub struct Chart {
+    /// What was charted.
+    pub spec: ChartSpec,
+    /// The rows computed, in increasing `j`.
+    pub rows: Vec<(usize, Vec<RegionCell>)>,
+}
+
+impl Chart {
+    /// How many cells are of region `r`.
+    pub fn count(&self, r: Region) -> usize {
+        self.rows
+            .iter()
+            .flat_map(|(_, cells)| cells)
+            .filter(|c| c.region == r)
+            .count()
+    }
+}
+
+/// The rows of `spec` that `shard` takes, each row in parallel (a worker per row: the buckled
+/// branch of its `R_T`, then its cells); `progress` is called once per finished row.
+pub fn chart(spec: &ChartSpec, shard: Shard, progress: &(dyn Fn() + Sync)) -> Result<Chart> {
+    let (dynamics, criterion) = chart_parts(spec.modes)?;
+    let (x, y) = (&spec.p1, &spec.r_t);
+    let rows = shard
+        .items(y.count)
+        .collect::<Vec<_>>()
+        .into_par_iter()
+        .map(|j| {
+            let mut row = RegionRow::new(&dynamics, criterion.clone(), spec.p2, y.value(j), x.hi)?;
+            let cells = (0..x.count)
+                .map(|i| row.cell(x.value(i)))
+                .collect::<Result<Vec<_>>>()?;
+            progress();
+            Ok((j, cells))
+        })
+        .collect::<Result<Vec<_>>>()?;
+    Ok(Chart {
+        spec: spec.clone(),
+        rows,
+    })
+}
+
+/// The flat panel's curves across a chart, from the exact criterion at each `R_T` of the rows:
+/// the Hopf curve `(p1_cr, R_T)` and the divergence line `(p1_div, R_T)`, where inside the
+/// chart's `p1` range.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct FlatCurves {
+    /// `(p1_cr, R_T)`.
+    pub hopf: Vec<(f64, f64)>,
+    /// `(p1_div, R_T)`.
+    pub divergence: Vec<(f64, f64)>,
+}
+
+/// The flat panel's Hopf curve and divergence line over the rows of `spec`; an `R_T` without a
+/// flat flutter point contributes no point.
+pub fn flat_curves(spec: &ChartSpec) -> Result<FlatCurves> {
+    let mut solver = FlutterSolver::new(Method::Hurwitz, spec.modes)?;
+    let mut curves = FlatCurves::default();
+    for j in 0..spec.r_t.count {
+        let r_t = spec.r_t.value(j);
+        if let Ok(f) = solver.solve(spec.p2, r_t) {
+            if f.p1_cr <= spec.p1.hi {
+                curves.hopf.push((f.p1_cr, r_t));
+            }
+            if let Some(d) = f.p1_div.filter(|d| *d <= spec.p1.hi) {
+                curves.divergence.push((d, r_t));
+            }
+        }
+    }
+    Ok(curves)
+}
+
+/// The shard files' prefix: `regions.shard-I-of-N.csv`.
+pub const SHARD_PREFIX: &str = "regions";
+
+/// The columns of `regions.csv`.
+pub const COLUMNS: [&str; 5] = ["p1", "R_T", "region", "amplitude", "decided_by"];
+
+/// What produced a chart's shard (`regions.shard-I-of-N.json`): shards merge only when every
+/// field but `shard` agrees.
+#[derive(serde::Serialize, serde::Deserialize, PartialEq, Debug, Clone)]
+#[serde(deny_unknown_fields)]
+pub struct ChartRecord {
+    /// The version of hopf that wrote it.
+    pub hopf: String,
+    /// Galerkin modes.
+    pub modes: usize,
+    /// The aerodynamic damping.
+    pub p2: f64,
+    /// The `p1` axis: first value, last value, count.
+    pub p1: (f64, f64, usize),
+    /// The `R_T` axis: first value, last value, count.
+    pub r_t: (f64, f64, usize),
+    /// `I/N`.
+    pub shard: String,
+}
+
+impl ChartRecord {
+    /// The record of `shard` of `spec`.
+    pub fn of(spec: &ChartSpec, shard: Shard) -> ChartRecord {
+        let ends = |a: &MapAxis| (a.lo, a.hi, a.count);
+        ChartRecord {
+            hopf: env!("CARGO_PKG_VERSION").to_string(),
+            modes: spec.modes,
+            p2: spec.p2,
+            p1: ends(&spec.p1),
+            r_t: ends(&spec.r_t),
+            shard: shard.to_string(),
+        }
+    }
+
+    /// The chart it describes, checked again (a record is read from a file).
+    pub fn spec(&self) -> Result<ChartSpec> {
+        let axis = |(lo, hi, count): (f64, f64, usize)| MapAxis {
+            parameter: 0,
+            lo,
+            hi,
+            count,
+        };
+        ChartSpec::new(self.modes, self.p2, axis(self.p1), axis(self.r_t))
+    }
+}
+
+impl Provenance for ChartRecord {
+    const WRITER: &'static str = "hopf regions";
+
+    fn items(&self) -> usize {
+        self.r_t.2
+    }
+
+    fn rows_per_item(&self) -> usize {
+        self.p1.2
+    }
+}
+
+/// The CSV table of a chart's rows (`regions.csv`, or a shard's table with the header only in
+/// shard 1).
+pub fn table(chart: &Chart, header: bool) -> String {
+    let (x, y) = (&chart.spec.p1, &chart.spec.r_t);
+    let rows = chart.rows.iter().flat_map(|(j, cells)| {
+        cells.iter().enumerate().map(move |(i, c)| {
+            [
+                format_number(x.value(i)),
+                format_number(y.value(*j)),
+                c.region.name().to_string(),
+                format_number(c.amplitude),
+                c.decided_by.name().to_string(),
+            ]
+        })
+    });
+    hopf_jobs::csv::write_rows(header.then_some(&COLUMNS[..]), rows)
+}
+
+/// The shards of a chart in `dir`, merged into the whole chart: every shard of one command,
+/// each cell where the job puts it (its coordinates as written there).
+pub fn merge(dir: &Path) -> Result<(Chart, usize)> {
+    let layout = hopf_jobs::Table {
+        prefix: SHARD_PREFIX,
+        header: &|_: &ChartRecord| COLUMNS.iter().map(|c| c.to_string()).collect(),
+        width: COLUMNS.len(),
+    };
+    let merged = hopf_jobs::merge(dir, &layout, |row, slot, record| {
+        let (nx, [lo_x, hi_x], [lo_y, hi_y]) = (
+            record.p1.2,
+            [record.p1.0, record.p1.1],
+            [record.r_t.0, record.r_t.1],
+        );
+        let at = |lo: f64, hi: f64, count: usize, k: usize| {
+            format_number(
+                MapAxis {
+                    parameter: 0,
+                    lo,
+                    hi,
+                    count,
+                }
+                .value(k),
+            )
+        };
+        let (i, j) = (slot % nx, slot / nx);
+        let f = &row.fields;
+        if f[0] != at(lo_x, hi_x, nx, i) || f[1] != at(lo_y, hi_y, record.r_t.2, j) {
+            return Err(format!(
+                "the cell ({}, {}) stands where the chart has p1 = {}, R_T = {}",
+                f[0],
+                f[1],
+                at(lo_x, hi_x, nx, i),
+                at(lo_y, hi_y, record.r_t.2, j)
+            ));
+        }
+        Ok(RegionCell {
+            region: Region::from_name(&f[2]).ok_or("not a region")?,
+            amplitude: f[3].parse().map_err(|_| "the amplitude is not a number")?,
+            decided_by: DecidedBy::from_name(&f[4]).ok_or("not a way of deciding a cell")?,
+        })
+    })?;
+    let spec = merged.provenance.spec()?;
+    let width = spec.p1.count;
+    let rows = merged
+        .rows
+        .chunks(width)
+        .enumerate()
+        .map(|(j, cells)| (j, cells.to_vec()))
+        .collect();
+    Ok((Chart { spec, rows }, merged.shards))
 }

@@ -2,6 +2,9 @@
 //! checked first (bad input stops the whole sweep before any work), then the flutter points are
 //! solved in parallel (rayon). Steps can be shared out between shards (`I/N`: every N-th step).
 
+use std::path::Path;
+
+use hopf_jobs::{Provenance, Shard};
 use rayon::prelude::*;
 
 use crate::config::{numeric_key_unit, Analysis, ConfigTable, ResolvedPanel};
@@ -29,6 +32,18 @@ impl SweepStatus {
     }
 }
 
+impl SweepRow {
+    /// The reason of the first step when no step of `rows` has a flutter point.
+    pub fn no_flutter_anywhere(rows: &[SweepRow]) -> Option<&str> {
+        let mut reasons = rows.iter().map(|r| match &r.status {
+            SweepStatus::NoHopf(why) => Some(why.as_str()),
+            SweepStatus::Flutter(_) => None,
+        });
+        let first = reasons.next()??;
+        reasons.all(|r| r.is_some()).then_some(first)
+    }
+}
+
 /// One step: its index (0-based, over the whole sweep), the parameter's value, the result.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SweepRow {
@@ -39,8 +54,6 @@ pub struct SweepRow {
     /// What was found.
     pub status: SweepStatus,
 }
-
-pub use hopf_jobs::Shard;
 
 /// `steps` values from `from` to `to`, both included (one step: `from`), each rounded to 13
 /// significant digits so that the decimal steps a user asks for (0.02, 0.04, ..) are the values
@@ -121,4 +134,196 @@ pub fn sweep_panel(
             },
         )
         .collect())
+}
+
+/// The shard files' prefix: `sweep.shard-I-of-N.csv`.
+pub const SHARD_PREFIX: &str = "sweep";
+
+/// The columns of `sweep.csv` after the step and the swept key; `note` (last) says why a step
+/// is `no-hopf`.
+pub const COLUMNS: [&str; 10] = [
+    "U_cr",
+    "q_cr",
+    "p1_cr",
+    "p2_cr",
+    "R_T",
+    "omega",
+    "frequency_hz",
+    "U_div",
+    "status",
+    "note",
+];
+
+/// The header of a sweep of `key`: `step`, the key, then [`COLUMNS`].
+pub fn header(key: &str) -> Vec<String> {
+    ["step", key]
+        .into_iter()
+        .chain(COLUMNS)
+        .map(str::to_string)
+        .collect()
+}
+
+/// A row's CSV fields: the 1-based step, the value, the flutter point's numbers (empty for
+/// `no-hopf`), the status and the note.
+pub fn row_fields(row: &SweepRow) -> Vec<String> {
+    let mut fields = vec![(row.step + 1).to_string(), row.value.to_string()];
+    match &row.status {
+        SweepStatus::Flutter(f) => {
+            let u_div = f.divergence.map_or(String::new(), |d| d.speed.to_string());
+            fields.extend(
+                [
+                    f.speed,
+                    f.dynamic_pressure,
+                    f.p1_cr,
+                    f.p2_cr,
+                    f.r_t,
+                    f.omega,
+                    f.frequency_hz,
+                ]
+                .map(|x| x.to_string()),
+            );
+            fields.push(u_div);
+        }
+        SweepStatus::NoHopf(_) => fields.extend(std::iter::repeat_n(String::new(), 8)),
+    }
+    fields.push(row.status.name().to_string());
+    fields.push(match &row.status {
+        SweepStatus::NoHopf(why) => why.clone(),
+        SweepStatus::Flutter(_) => String::new(),
+    });
+    fields
+}
+
+/// The CSV table of a sweep's rows (`sweep.csv`, or a shard's table with the header only in
+/// shard 1).
+pub fn table(key: &str, rows: &[SweepRow], with_header: bool) -> String {
+    let head = header(key);
+    hopf_jobs::csv::write_rows(
+        with_header.then_some(&head[..]),
+        rows.iter().map(row_fields),
+    )
+}
+
+/// What the sweep's plot needs of one row of its table.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PlottedStep {
+    /// The 1-based step.
+    pub step: usize,
+    /// The swept value.
+    pub value: f64,
+    /// The flutter speed, where there is one.
+    pub u_cr: Option<f64>,
+    /// The divergence speed, where the flat panel is buckled below it.
+    pub u_div: Option<f64>,
+}
+
+/// A sweep's table read back: the swept key, and each row's plotted numbers and fields.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SweepTable {
+    /// The swept configuration key.
+    pub key: String,
+    /// The rows in step order: what is plotted, and the fields as written.
+    pub rows: Vec<(PlottedStep, Vec<String>)>,
+}
+
+impl SweepTable {
+    /// The table of rows just computed.
+    pub fn of(key: &str, rows: &[SweepRow]) -> SweepTable {
+        let fields: Vec<Vec<String>> = rows.iter().map(row_fields).collect();
+        SweepTable {
+            key: key.to_string(),
+            rows: fields
+                .into_iter()
+                .map(|f| (plotted(&f).expect("a row as written reads back"), f))
+                .collect(),
+        }
+    }
+
+    /// The table's CSV text with its header.
+    pub fn to_csv(&self) -> String {
+        let head = header(&self.key);
+        hopf_jobs::csv::write_rows(Some(&head[..]), self.rows.iter().map(|(_, f)| f))
+    }
+}
+
+/// The plotted numbers of a row's fields, or why the row is not a sweep row.
+fn plotted(fields: &[String]) -> std::result::Result<PlottedStep, String> {
+    let number = |s: &str| -> std::result::Result<Option<f64>, String> {
+        if s.is_empty() {
+            Ok(None)
+        } else {
+            s.parse()
+                .map(Some)
+                .map_err(|_| format!("{s:?} is not a number"))
+        }
+    };
+    let status = &fields[fields.len() - 2];
+    if !["flutter", "window", "no-hopf"].contains(&status.as_str()) {
+        return Err(format!("{status:?} is not a status of a sweep row"));
+    }
+    Ok(PlottedStep {
+        step: fields[0]
+            .parse()
+            .map_err(|_| "the step is not a whole number".to_string())?,
+        value: number(&fields[1])?.ok_or("the value is empty")?,
+        u_cr: number(&fields[2])?,
+        u_div: number(&fields[9])?,
+    })
+}
+
+/// What produced a sweep's shard (`sweep.shard-I-of-N.json`, beside its CSV so that `cat` of
+/// the CSVs stays a clean table): shards merge only when every field but `shard` agrees.
+#[derive(serde::Serialize, serde::Deserialize, PartialEq, Debug, Clone)]
+#[serde(deny_unknown_fields)]
+pub struct SweepRecord {
+    /// The version of hopf that wrote it.
+    pub hopf: String,
+    /// The digest of the configuration file's text.
+    pub config: String,
+    /// The swept key.
+    pub param: String,
+    /// The first value.
+    pub from: f64,
+    /// The last value.
+    pub to: f64,
+    /// The number of steps.
+    pub steps: u32,
+    /// Whether the analysis is matched (solves for the Mach number).
+    pub matched: bool,
+    /// `I/N`.
+    pub shard: String,
+}
+
+impl Provenance for SweepRecord {
+    const WRITER: &'static str = "hopf sweep";
+
+    fn items(&self) -> usize {
+        self.steps as usize
+    }
+}
+
+/// The shards of a sweep in `dir`, merged into the whole table, each row checked to be the
+/// step the job puts where it stands.
+pub fn merge(dir: &Path) -> Result<(SweepRecord, SweepTable, usize)> {
+    let layout = hopf_jobs::Table {
+        prefix: SHARD_PREFIX,
+        header: &|r: &SweepRecord| header(&r.param),
+        width: COLUMNS.len() + 2,
+    };
+    let merged = hopf_jobs::merge(dir, &layout, |row, slot, _| {
+        let step = plotted(&row.fields)?;
+        if step.step != slot + 1 {
+            return Err(format!(
+                "step {} stands where the sweep has step {}",
+                step.step,
+                slot + 1
+            ));
+        }
+        Ok((step, row.fields.clone()))
+    })?;
+    let table = SweepTable {
+        key: merged.provenance.param.clone(),
+        rows: merged.rows,
+    };
+    Ok((merged.provenance, table, merged.shards))
 }
