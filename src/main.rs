@@ -12,6 +12,7 @@ mod progress;
 mod range;
 mod schema;
 mod shard;
+mod shard_legacy;
 mod threads;
 
 use std::process::ExitCode;

@@ -23,8 +23,9 @@ use crate::range::shown;
 use crate::schema::model::{
     HopfPointJson, HopfPointsJson, ModelAnalysisJson, SimulationJson, StateValues,
 };
-use crate::shard::{
-    first_difference, parse_shard, read_shard_text, read_shards, shard_file, sidecar_file,
+use crate::shard::parse_shard;
+use crate::shard_legacy::{
+    first_difference, read_shard_text, read_shards, shard_file, sidecar_file,
 };
 
 /// Runs the subcommand.
