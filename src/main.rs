@@ -12,7 +12,6 @@ mod progress;
 mod range;
 mod schema;
 mod shard;
-mod shard_legacy;
 mod threads;
 
 use std::process::ExitCode;

@@ -36,7 +36,8 @@ pub fn run(args: &CodegenArgs) -> Outcome {
 
 /// The model's coefficients, minors and Liu's `omega^2` (numerator and denominator) as code.
 fn model_code(path: &std::path::Path, args: &CodegenArgs, language: Language) -> Outcome {
-    let (name, model) = read_model_file(path)?;
+    let file = read_model_file(path)?;
+    let (name, model) = (&file.name, &file.model);
     let which = match args.what {
         WhatArg::Charpoly => hopf_model::Formulas::Charpoly,
         WhatArg::Hurwitz => hopf_model::Formulas::Hurwitz,
@@ -45,7 +46,7 @@ fn model_code(path: &std::path::Path, args: &CodegenArgs, language: Language) ->
             "--what flutter is the panel's closed form; for a model use charpoly, hurwitz or all",
         )),
     };
-    let formulas = model_formulas(&model, which).map_err(|e| Failure::from_error(&name, &e))?;
+    let formulas = model_formulas(model, which).map_err(|e| Failure::from_error(name, &e))?;
     let cleared = match &formulas.denominator {
         None => String::new(),
         Some(d) => format!("Denominators cleared: these are the quantities of D*J with D = {d} (same signs where D > 0).\n"),

@@ -37,14 +37,23 @@ pub fn read_input_file(path: &Path, what: &str) -> Result<String, Failure> {
     })
 }
 
-/// The model file `path` (TOML, or XPPAUT for `.ode`) read and checked: its name as shown in
-/// messages, and the model.
-pub fn read_model_file(path: &Path) -> Result<(String, Model), Failure> {
+/// A model file as read: its name as shown in messages, its text and the model.
+pub struct ModelFile {
+    /// The path as given.
+    pub name: String,
+    /// The file's text.
+    pub text: String,
+    /// The model read from it.
+    pub model: Model,
+}
+
+/// The model file `path` (TOML, or XPPAUT for `.ode`) read and checked.
+pub fn read_model_file(path: &Path) -> Result<ModelFile, Failure> {
     let name = path.display().to_string();
     let text = read_input_file(path, "model file")?;
     let model = Model::read(&text, ModelFormat::of_path(path))
         .map_err(|e| Failure::from_error(&name, &e))?;
-    Ok((name, model))
+    Ok(ModelFile { name, text, model })
 }
 
 /// The option and value to echo for `values[k]` of what was typed as `text`: the value as

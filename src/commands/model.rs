@@ -3,16 +3,17 @@
 //! two-parameter stability map (`--map` twice). The work is `hopf-model`'s; this module reads
 //! the flags, words the errors that concern them, and renders.
 
+use std::path::PathBuf;
 use std::time::Instant;
 
-use hopf_eval::{format_number, MapAxis};
-use hopf_jobs::Shard;
+use hopf_eval::format_number;
+use hopf_jobs::{shard_files, Shard};
 use hopf_model::{
-    find_hopf_points, parse_axis, Error as ModelError, HopfQuery, HopfReport, MapPlan, MapPoint,
-    MapRequest, Model, ModelAnalysis, PointStatus, StabilityMap,
+    find_hopf_points, map_table, merge_map, Error as ModelError, HopfQuery, HopfReport, MapPlan,
+    MapRecord, MapRequest, Model, ModelAnalysis, PointStatus, StabilityMap, MAP_PREFIX,
 };
 
-use super::inputs::read_model_file;
+use super::inputs::{read_model_file, ModelFile};
 use super::symbolic_report::{json_value, render};
 use crate::cli::{ModelArgs, SymbolicFormat};
 use crate::failure::{Failure, Outcome};
@@ -23,22 +24,20 @@ use crate::range::shown;
 use crate::schema::model::{
     HopfPointJson, HopfPointsJson, ModelAnalysisJson, SimulationJson, StateValues,
 };
-use crate::shard::parse_shard;
-use crate::shard_legacy::{
-    first_difference, read_shard_text, read_shards, shard_file, sidecar_file,
-};
+use crate::shard::{job_failure, parse_shard};
 
 /// Runs the subcommand.
 pub fn run(args: &ModelArgs) -> Outcome {
-    let (name, model) = read_model_file(&args.file)?;
+    let file = read_model_file(&args.file)?;
+    let (name, model) = (&file.name, &file.model);
     if let Some(parameter) = &args.hopf {
-        return hopf(args, &name, &model, parameter);
+        return hopf(args, name, model, parameter);
     }
     if !args.map.is_empty() {
-        return map(args, &name, &model);
+        return map(args, &file);
     }
     if args.merge {
-        return merge(args, &name, &model);
+        return merge(args, &file);
     }
     if args.out.is_some() {
         return Err(Failure::input(
@@ -52,8 +51,8 @@ pub fn run(args: &ModelArgs) -> Outcome {
     }
     let analysis = model
         .analyse(args.max_terms as f64)
-        .map_err(|e| failure(&name, e))?;
-    Ok(report(&name, &model, &analysis, args.format))
+        .map_err(|e| failure(name, e))?;
+    Ok(report(name, model, &analysis, args.format))
 }
 
 /// A model error as this command words it: the options it concerns named as typed, everything
@@ -321,13 +320,14 @@ fn hopf_text(model: &Model, parameter: &str, context: &str, found: &[HopfReport]
     out
 }
 
-fn map(args: &ModelArgs, name: &str, model: &Model) -> Outcome {
+fn map(args: &ModelArgs, file: &ModelFile) -> Outcome {
     if args.map.len() != 2 {
         return Err(Failure::input(format!(
             "--map is given {} time(s); a map needs exactly two, --map X=LO:HI:N --map Y=LO:HI:N",
             args.map.len()
         )));
     }
+    let (name, model) = (file.name.as_str(), &file.model);
     let request = MapRequest {
         x: &args.map[0],
         y: &args.map[1],
@@ -348,232 +348,57 @@ fn map(args: &ModelArgs, name: &str, model: &Model) -> Outcome {
     let out = args.out.as_ref().expect("clap requires --out with --map");
     let others = others_text(model, &plan.values, &[plan.x.parameter, plan.y.parameter]);
     let (x_name, y_name) = (&plan.x_name, &plan.y_name);
-    if shard == Shard::WHOLE {
+    let files = if shard == Shard::WHOLE {
         let title = format!("{}: stability map", model.name);
         let svg = map_svg(&result, &title, x_name, y_name).map_err(Failure::NoResult)?;
-        let csv = map_csv(&result, x_name, y_name, true);
-        write_all(out, &[("map.csv", csv), ("map.svg", svg)]).map_err(Failure::input)?;
-        return Ok(map_summary(
-            &result,
-            seconds,
-            &others,
-            &[out.join("map.csv"), out.join("map.svg")],
-        ));
-    }
-    let provenance = MapProvenance {
-        hopf: env!("CARGO_PKG_VERSION").to_string(),
-        model: name.to_string(),
-        x: args.map[0].clone(),
-        y: args.map[1].clone(),
-        set: args.set.clone(),
-        shard: format!("{}/{}", shard.index, shard.count),
+        let csv = map_table(&result, x_name, y_name, true);
+        [("map.csv".to_string(), csv), ("map.svg".to_string(), svg)]
+    } else {
+        let record = MapRecord::of(name, &file.text, &request, &plan, shard);
+        let table = map_table(&result, x_name, y_name, shard.index == 1);
+        shard_files(MAP_PREFIX, shard, table, &record)
     };
-    let (csv_name, side_name) = (shard_file(PREFIX, shard), sidecar_file(PREFIX, shard));
-    let csv = map_csv(&result, x_name, y_name, shard.index == 1);
-    let sidecar = pretty_json(&provenance);
-    write_all(
-        out,
-        &[(csv_name.as_str(), csv), (side_name.as_str(), sidecar)],
-    )
-    .map_err(Failure::input)?;
-    Ok(map_summary(
-        &result,
-        seconds,
-        &others,
-        &[out.join(csv_name), out.join(side_name)],
-    ))
+    let named: Vec<(&str, String)> = files.iter().map(|(n, t)| (n.as_str(), t.clone())).collect();
+    write_all(out, &named).map_err(Failure::input)?;
+    let paths: Vec<PathBuf> = files.iter().map(|(n, _)| out.join(n)).collect();
+    Ok(map_summary(&result, seconds, &others, &paths))
 }
 
-/// The shard files' prefix: `map.shard-I-of-N.csv`.
-const PREFIX: &str = "map";
-
-/// What produced a map shard, in `map.shard-I-of-N.json`: a merge takes only shards of one
-/// command.
-#[derive(serde::Serialize, serde::Deserialize, PartialEq, Debug)]
-#[serde(deny_unknown_fields)]
-struct MapProvenance {
-    hopf: String,
-    model: String,
-    x: String,
-    y: String,
-    set: Vec<String>,
-    shard: String,
-}
-
-impl MapProvenance {
-    /// The first field in which two shards' records differ, ignoring the shard itself.
-    fn difference(&self, other: &MapProvenance) -> Option<&'static str> {
-        first_difference([
-            ("hopf version", self.hopf == other.hopf),
-            ("model file", self.model == other.model),
-            ("first --map", self.x == other.x),
-            ("second --map", self.y == other.y),
-            ("--set values", self.set == other.set),
-        ])
-    }
-}
+/// What a differing field of a map shard's record is called in messages.
+const RECORD_FIELDS: [(&str, &str); 7] = [
+    ("hopf", "hopf version"),
+    ("model", "model file"),
+    ("model_digest", "model file's text"),
+    ("x", "first --map"),
+    ("y", "second --map"),
+    ("set", "--set values"),
+    ("max_terms", "--max-terms"),
+];
 
 /// `--merge`: the shards in `--out` into `map.csv` and `map.svg`, after checking that they
 /// come from one command on this model and hold every row once.
-fn merge(args: &ModelArgs, name: &str, model: &Model) -> Outcome {
+fn merge(args: &ModelArgs, file: &ModelFile) -> Outcome {
     let dir = args.out.as_ref().expect("clap requires --out with --merge");
-    let (shards, records) = read_shards::<MapProvenance>(dir, PREFIX, "hopf model --map")?;
-    let count = shards.len();
-    let first = &records[0];
-    if first.model != name {
-        return Err(Failure::input(format!(
-            "{}: the shards are a map of {}, not of {name}",
-            dir.display(),
-            first.model
-        )));
-    }
-    let axis = |text: &str| parse_axis(model, text, "--map").map_err(|e| failure(name, e));
-    let (x_name, x) = axis(&first.x)?;
-    let (y_name, y) = axis(&first.y)?;
-    let mut rows: Vec<Option<Vec<MapPoint>>> = vec![None; y.count];
-    for ((shard, path), record) in shards.iter().zip(&records) {
-        if let Some(what) = first.difference(record) {
-            return Err(Failure::input(format!(
-                "{}: shard {} of {count} came from another command than shard 1: its {what} differs; merge the shards of one map only",
-                path.display(),
-                shard.index
-            )));
-        }
-        let text = read_shard_text(path, *shard)?;
-        let mut lines = text.lines();
-        if shard.index == 1 {
-            lines.next();
-        }
-        let mut current: Option<(usize, Vec<MapPoint>)> = None;
-        for (k, line) in lines.enumerate() {
-            let bad = |why: &str| {
-                Failure::input(format!(
-                    "{}: line {}: {why}",
-                    path.display(),
-                    k + 1 + usize::from(shard.index == 1)
-                ))
-            };
-            let (i, j, point) = parse_map_line(line, &x, &y)
-                .ok_or_else(|| bad("not a map row written by hopf model --map"))?;
-            if !shard.takes(j) {
-                return Err(bad(&format!(
-                    "row {} does not belong in shard {} of {count}",
-                    j + 1,
-                    shard.index
-                )));
-            }
-            let (row_j, row) = current.get_or_insert_with(|| (j, Vec::with_capacity(x.count)));
-            if *row_j != j || row.len() != i {
-                return Err(bad("the rows are out of order or incomplete"));
-            }
-            row.push(point);
-            if row.len() == x.count {
-                let (j, row) = current.take().expect("a row");
-                if rows[j].replace(row).is_some() {
-                    return Err(bad(&format!("row {} occurs twice in the shards", j + 1)));
-                }
-            }
-        }
-        if current.is_some() {
-            return Err(Failure::input(format!(
-                "{}: shard {} of {count} ends inside a row",
-                path.display(),
-                shard.index
-            )));
-        }
-    }
-    if let Some(j) = rows.iter().position(Option::is_none) {
-        return Err(Failure::input(format!(
-            "{}: the shards lack row {} of {}; re-run the shard that takes it",
-            dir.display(),
-            j + 1,
-            y.count
-        )));
-    }
-    let result = StabilityMap {
-        rows: rows
-            .into_iter()
-            .enumerate()
-            .map(|(j, r)| (j, r.expect("checked")))
-            .collect(),
-        x,
-        y,
-    };
-    let title = format!("{}: stability map", model.name);
-    let svg = map_svg(&result, &title, &x_name, &y_name).map_err(Failure::NoResult)?;
-    let csv = map_csv(&result, &x_name, &y_name, true);
+    let merged = merge_map(dir, &file.name, &file.text, &file.model).map_err(|e| match e {
+        ModelError::Jobs(e) => job_failure(&e, "map", &RECORD_FIELDS),
+        e => failure(&file.name, e),
+    })?;
+    let (map, x_name, y_name) = (&merged.map, &merged.x_name, &merged.y_name);
+    let title = format!("{}: stability map", file.model.name);
+    let svg = map_svg(map, &title, x_name, y_name).map_err(Failure::NoResult)?;
+    let csv = map_table(map, x_name, y_name, true);
     write_all(dir, &[("map.csv", csv), ("map.svg", svg)]).map_err(Failure::input)?;
     Ok(format!(
-        "merged {count} shards ({} x {} points) into {} and {}\n",
-        result.x.count,
-        result.y.count,
+        "merged {} shards ({} x {} points) into {} and {}\n",
+        merged.shards,
+        map.x.count,
+        map.y.count,
         dir.join("map.csv").display(),
         dir.join("map.svg").display()
     ))
 }
 
-/// One CSV row back into its grid indices and point.
-fn parse_map_line(line: &str, x: &MapAxis, y: &MapAxis) -> Option<(usize, usize, MapPoint)> {
-    let f: Vec<&str> = line.split(',').collect();
-    let [xs, ys, count, status, hopf_side, fold_side, liu] = f[..] else {
-        return None;
-    };
-    let index = |axis: &MapAxis, text: &str| -> Option<usize> {
-        let v: f64 = text.parse().ok()?;
-        let k = ((v - axis.lo) / (axis.hi - axis.lo) * (axis.count - 1) as f64).round();
-        (k >= 0.0 && (k as usize) < axis.count && format_number(axis.value(k as usize)) == text)
-            .then_some(k as usize)
-    };
-    let side = |t: &str| t.parse::<i8>().ok().filter(|s| (-1..=1).contains(s));
-    let point = MapPoint {
-        unstable_roots: if count.is_empty() {
-            None
-        } else {
-            Some(count.parse().ok()?)
-        },
-        status: PointStatus::from_name(status)?,
-        hopf_side: side(hopf_side)?,
-        fold_side: side(fold_side)?,
-        liu_positive: match liu {
-            "1" => true,
-            "0" => false,
-            _ => return None,
-        },
-    };
-    Some((index(x, xs)?, index(y, ys)?, point))
-}
-
-fn map_csv(map: &StabilityMap, x_name: &str, y_name: &str, header: bool) -> String {
-    let mut rows = map.rows.clone();
-    rows.sort_by_key(|(j, _)| *j);
-    let mut s = if header {
-        format!("{x_name},{y_name},unstable_roots,status,hopf_side,fold_side,hopf_conditions\n")
-    } else {
-        String::new()
-    };
-    for (j, row) in &rows {
-        let yv = format_number(map.y.value(*j));
-        for (i, p) in row.iter().enumerate() {
-            let count = p.unstable_roots.map_or(String::new(), |k| k.to_string());
-            s += &format!(
-                "{},{yv},{count},{},{},{},{}\n",
-                format_number(map.x.value(i)),
-                p.status.name(),
-                p.hopf_side,
-                p.fold_side,
-                u8::from(p.liu_positive)
-            );
-        }
-    }
-    s
-}
-
-fn map_summary(
-    map: &StabilityMap,
-    seconds: f64,
-    others: &str,
-    files: &[std::path::PathBuf],
-) -> String {
+fn map_summary(map: &StabilityMap, seconds: f64, others: &str, files: &[PathBuf]) -> String {
     let mut counts: Vec<(String, usize)> = Vec::new();
     for p in map.rows.iter().flat_map(|(_, r)| r) {
         let key = match (p.status, p.unstable_roots) {

@@ -1,6 +1,6 @@
 //! The error type of `hopf-model`: each variant about a model file is one sentence that says
 //! what is wrong, where (line, column, equation) and what is allowed; the errors of the layers
-//! below (`hopf-poly`, `hopf-derive`, `hopf-eval`) are wrapped whole.
+//! below (`hopf-poly`, `hopf-derive`, `hopf-eval`, `hopf-jobs`) are wrapped whole.
 
 /// What can go wrong with a model file, its exact analysis or its numerics.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -15,6 +15,19 @@ pub enum Error {
     /// An error of the numeric layer (compilation, root finding, the normal form).
     #[error(transparent)]
     Eval(#[from] hopf_eval::Error),
+    /// An error of a map's shards (their files, their records, their rows).
+    #[error(transparent)]
+    Jobs(#[from] hopf_jobs::Error),
+    /// The shards to merge are a map of another model file (another name or text).
+    #[error("{}: the shards are a map of {shards_of}, not of {given}", dir.display())]
+    OtherModel {
+        /// The shards' directory.
+        dir: std::path::PathBuf,
+        /// The model file the shards name.
+        shards_of: String,
+        /// The model file given.
+        given: String,
+    },
     /// The file is not valid TOML, or a table or key is wrong.
     #[error("line {line}: {message}")]
     File {
@@ -246,6 +259,7 @@ impl Error {
             Error::Poly(e) => e.kind(),
             Error::Derive(e) => e.kind(),
             Error::Eval(e) => e.kind(),
+            Error::Jobs(e) => e.kind(),
             Error::NoEquilibrium(_) | Error::NoHopfCycle => ErrorKind::NoResult,
             _ => ErrorKind::Input,
         }

@@ -7,7 +7,8 @@
 //! under which it holds, the [`TaylorTerms`] up to order three, and the [`model_formulas`] that
 //! `hopf-eval` prints as code. The numeric side, on `hopf-eval`: the [`CompiledModel`], every
 //! Hopf point along a parameter with `alpha`, `l1` and an optional simulation just past onset
-//! ([`find_hopf_points`]), and two-parameter stability maps from Routh's signs ([`MapPlan`]). It knows
+//! ([`find_hopf_points`]), and two-parameter stability maps from Routh's signs ([`MapPlan`]),
+//! whole or in shards merged by [`merge_map`]. It knows
 //! no command line: names of options are the caller's.
 //!
 //! ```
@@ -45,6 +46,7 @@ mod hopf_points;
 mod integrate;
 mod linear;
 mod map;
+mod map_job;
 mod map_plan;
 mod model;
 mod onset;
@@ -63,6 +65,9 @@ pub use integrate::{integrate, onset_check, OnsetCheck, Samples};
 pub use linear::{Assumption, Linearisation, ModelAnalysis};
 pub use map::{
     eigen_map, stability_map, MapEvaluator, MapPoint, PointStatus, StabilityMap, ZERO_TOLERANCE,
+};
+pub use map_job::{
+    map_table, merge_map, text_digest, AxisRecord, MapRecord, MergedMap, MAP_PREFIX,
 };
 pub use map_plan::{parse_axis, MapPlan, MapRequest, MAX_MAP_POINTS};
 pub use model::{Equilibrium, Model, ModelFormat, RootSymbol, PI_NAME};
