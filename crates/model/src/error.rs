@@ -79,7 +79,7 @@ pub enum Error {
         table: &'static str,
     },
     /// A table has an entry for a name that is not a state.
-    #[error("line {line}: `{name}` in {table} is not a state; the states are {states}")]
+    #[error("line {line}: `{name}` in {table} is not a state; the states are {}", states.join(", "))]
     Extra {
         /// The name.
         name: String,
@@ -88,7 +88,7 @@ pub enum Error {
         /// 1-based line.
         line: usize,
         /// The declared states.
-        states: String,
+        states: Vec<String>,
     },
     /// The given equilibrium does not make a right-hand side vanish.
     #[error("the equilibrium is not one: the equation for `{state}` is {remainder} there, not 0")]
@@ -96,7 +96,7 @@ pub enum Error {
         /// The state whose equation does not vanish.
         state: String,
         /// The reduced value of the right-hand side at the equilibrium.
-        remainder: String,
+        remainder: hopf_poly::RationalFunction,
     },
     /// A denominator vanishes at the equilibrium.
     #[error("a denominator of {place} vanishes at the equilibrium ({denominator} = 0 there)")]
@@ -104,7 +104,7 @@ pub enum Error {
         /// The equation or entry.
         place: String,
         /// The denominator.
-        denominator: String,
+        denominator: hopf_poly::Poly,
     },
     /// The exact analysis was asked for a model whose equilibrium is numeric only.
     #[error("the symbolic analysis needs an exact equilibrium: this model gives only a starting point (XPPAUT `init`); write it as a TOML model with an [equilibrium] table")]
@@ -118,14 +118,16 @@ pub enum Error {
         why: &'static str,
     },
     /// A value given by name names no parameter.
-    #[error("`{name}` ({place}) is not a parameter; the parameters are {parameters}")]
+    #[error("`{name}` ({place}{}) is not a parameter; the parameters are {}", if *is_state { "; it is a state" } else { "" }, parameters.join(", "))]
     UnknownParameter {
         /// The name given.
         name: String,
         /// Where the name was given (`[values]`, or as the front end calls its option).
         place: String,
+        /// Whether the name is a state's.
+        is_state: bool,
         /// The declared parameters.
-        parameters: String,
+        parameters: Vec<String>,
     },
     /// The model's equilibrium does not exist at the point asked.
     #[error("no equilibrium there: {0}")]

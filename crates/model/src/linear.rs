@@ -95,7 +95,7 @@ fn at_equilibrium(
 fn vanishing(place: &str, denominator: &Poly) -> Error {
     Error::VanishingDenominator {
         place: place.to_string(),
-        denominator: denominator.to_string(),
+        denominator: denominator.clone(),
     }
 }
 
@@ -151,7 +151,7 @@ pub(crate) fn check_equilibrium(model: &Model) -> Result<(), Error> {
         if !value.is_zero() {
             return Err(Error::NotAnEquilibrium {
                 state: state.clone(),
-                remainder: value.to_string(),
+                remainder: value,
             });
         }
     }

@@ -172,12 +172,9 @@ impl Model {
             .position(|p| p == name)
             .ok_or_else(|| Error::UnknownParameter {
                 name: name.to_string(),
-                place: if self.states.iter().any(|s| s == name) {
-                    format!("{place}; it is a state")
-                } else {
-                    place.to_string()
-                },
-                parameters: self.parameters.join(", "),
+                place: place.to_string(),
+                is_state: self.states.iter().any(|s| s == name),
+                parameters: self.parameters.clone(),
             })
     }
 

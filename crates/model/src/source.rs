@@ -141,12 +141,8 @@ pub(crate) fn ordered<'a>(
         .collect()
 }
 
-fn state_list(states: &[Named]) -> String {
-    states
-        .iter()
-        .map(|s| s.name.as_str())
-        .collect::<Vec<_>>()
-        .join(", ")
+fn state_list(states: &[Named]) -> Vec<String> {
+    states.iter().map(|s| s.name.clone()).collect()
 }
 
 /// The starting point of Newton's method: `init` values, 0 for a state without one.
@@ -184,12 +180,8 @@ pub(crate) fn values(raw: &RawModel) -> Result<Vec<(String, f64)>, Error> {
                 return Err(Error::UnknownParameter {
                     name: n.name.clone(),
                     place: format!("a default value, line {}", n.line),
-                    parameters: raw
-                        .parameters
-                        .iter()
-                        .map(|p| p.name.as_str())
-                        .collect::<Vec<_>>()
-                        .join(", "),
+                    is_state: false,
+                    parameters: raw.parameters.iter().map(|p| p.name.clone()).collect(),
                 });
             }
             if !v.is_finite() {
