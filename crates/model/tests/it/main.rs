@@ -1,5 +1,7 @@
 //! Integration tests of `hopf-model`, one binary: the exact analysis of model files and their
-//! refusals, and the numerics (Hopf points, `alpha`, `l1`, simulations, maps).
+//! refusals, the numerics (Hopf points, `alpha`, `l1`, simulations, maps), and the library calls
+//! behind `hopf model` (error kinds, parameter values, a map's shards and merge).
 
 mod exact;
+mod jobs;
 mod numeric;
