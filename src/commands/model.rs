@@ -58,31 +58,28 @@ pub fn run(args: &ModelArgs) -> Outcome {
 /// A model error as this command words it: the options it concerns named as typed, everything
 /// else after the file's name, by its kind.
 fn failure(name: &str, e: ModelError) -> Failure {
-    match &e {
-        ModelError::NotAnAssignment { item } => {
-            Failure::input(format!("--set {}: {e}", shown(item)))
-        }
-        ModelError::NotFinite { item, value } => Failure::input(format!(
+    let message = match &e {
+        ModelError::NotAnAssignment { item } => format!("--set {}: {e}", shown(item)),
+        ModelError::NotFinite { item, value } => format!(
             "--set {}: the value {} is not a finite number",
             shown(item),
             shown(value)
-        )),
-        ModelError::NoValue { parameter } => Failure::input(format!(
-            "{e}; give it in [values] or with --set {parameter}=VALUE"
-        )),
-        ModelError::UnknownParameter { .. } => Failure::input(e),
-        ModelError::BadRange { lo, hi } => Failure::input(format!(
+        ),
+        ModelError::NoValue { parameter } => {
+            format!("{e}; give it in [values] or with --set {parameter}=VALUE")
+        }
+        ModelError::UnknownParameter { .. } => e.to_string(),
+        ModelError::BadRange { lo, hi } => format!(
             "--from {} --to {}: {e}",
             format_number(*lo),
             format_number(*hi)
-        )),
-        ModelError::BadAxis { text, .. } => Failure::input(format!("--map {}: {e}", shown(text))),
-        ModelError::SameAxes { parameter } => {
-            Failure::input(format!("--map names {parameter} twice; {e}"))
-        }
-        ModelError::TooManyPoints { .. } => Failure::input(format!("--map {e}")),
-        _ => Failure::from_budgeted_error(name, &e),
-    }
+        ),
+        ModelError::BadAxis { text, .. } => format!("--map {}: {e}", shown(text)),
+        ModelError::SameAxes { parameter } => format!("--map names {parameter} twice; {e}"),
+        ModelError::TooManyPoints { .. } => format!("--map {e}"),
+        _ => return Failure::from_budgeted_error(name, &e),
+    };
+    Failure::from_kind(e.kind(), message)
 }
 
 /// The sentence on the cleared denominator `D`.
