@@ -239,18 +239,16 @@ pub enum AxisProblem {
     #[error("LO and HI must be finite numbers")]
     NotFinite,
     /// The count is not an integer in range.
-    #[error("N must be an integer from {} to {}", MIN_AXIS_POINTS, MAX_AXIS_POINTS)]
+    #[error(
+        "N must be an integer from {} to {}",
+        crate::MIN_AXIS_POINTS,
+        crate::MAX_AXIS_POINTS
+    )]
     Count,
     /// The ends are not in increasing order.
     #[error("LO must be below HI")]
     Order,
 }
-
-/// The fewest points an axis of a map takes.
-pub const MIN_AXIS_POINTS: usize = 2;
-
-/// The most points an axis of a map takes.
-pub const MAX_AXIS_POINTS: usize = 100_000;
 
 impl Error {
     /// What kind of failure this is: a wrapped error's own kind; a missing equilibrium or limit

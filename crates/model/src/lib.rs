@@ -8,8 +8,8 @@
 //! `hopf-eval` prints as code. The numeric side, on `hopf-eval`: the [`CompiledModel`], every
 //! Hopf point along a parameter with `alpha`, `l1` and an optional simulation just past onset
 //! ([`find_hopf_points`]), and two-parameter stability maps from Routh's signs ([`MapPlan`]),
-//! whole or in shards merged by [`merge_map`]. It knows
-//! no command line: names of options are the caller's.
+//! whole or in shards merged by [`merge_map`]. It knows no command line: names of options are
+//! the caller's.
 //!
 //! ```
 //! use hopf_model::{find_hopf_points, HopfQuery, Model};
@@ -43,13 +43,13 @@ mod compiled;
 mod error;
 mod formulas;
 mod hopf_points;
+mod hopf_query;
 mod integrate;
 mod linear;
 mod map;
 mod map_job;
 mod map_plan;
 mod model;
-mod onset;
 mod quantities;
 mod source;
 mod taylor;
@@ -58,9 +58,10 @@ mod values;
 mod xpp;
 
 pub use compiled::{CompiledModel, ModelForms};
-pub use error::{AxisProblem, Error, NoEquilibrium, Result, MAX_AXIS_POINTS, MIN_AXIS_POINTS};
+pub use error::{AxisProblem, Error, NoEquilibrium, Result};
 pub use formulas::{model_formulas, Formulas, LiuConditions, ModelFormulas, FORMULAS_MAX_TERMS};
 pub use hopf_points::{HopfSearch, ModelHopfPoint, ModelHopfSolver};
+pub use hopf_query::{find_hopf_points, HopfQuery, HopfReport, SEARCH_LIMIT};
 pub use integrate::{integrate, onset_check, OnsetCheck, Samples};
 pub use linear::{Assumption, Linearisation, ModelAnalysis};
 pub use map::{
@@ -69,8 +70,9 @@ pub use map::{
 pub use map_job::{
     map_table, merge_map, text_digest, AxisRecord, MapRecord, MergedMap, MAP_PREFIX,
 };
-pub use map_plan::{parse_axis, MapPlan, MapRequest, MAX_MAP_POINTS};
+pub use map_plan::{
+    parse_axis, MapPlan, MapRequest, MAX_AXIS_POINTS, MAX_MAP_POINTS, MIN_AXIS_POINTS,
+};
 pub use model::{Equilibrium, Model, ModelFormat, RootSymbol, PI_NAME};
-pub use onset::{find_hopf_points, HopfQuery, HopfReport, SEARCH_LIMIT};
 pub use quantities::{numeric_quantities, CompiledQuantities, Quantities};
 pub use taylor::{TaylorTerms, TensorEntry};

@@ -5,9 +5,15 @@
 use hopf_eval::MapAxis;
 use hopf_jobs::Shard;
 
-use crate::error::{AxisProblem, Error, Result, MAX_AXIS_POINTS, MIN_AXIS_POINTS};
+use crate::error::{AxisProblem, Error, Result};
 use crate::map::{stability_map, MapEvaluator, StabilityMap};
 use crate::model::Model;
+
+/// The fewest points an axis of a map takes.
+pub const MIN_AXIS_POINTS: usize = 2;
+
+/// The most points an axis of a map takes.
+pub const MAX_AXIS_POINTS: usize = 100_000;
 
 /// The most grid points a map takes (10^7: a CSV of about 300 MB).
 pub const MAX_MAP_POINTS: usize = 10_000_000;
