@@ -96,7 +96,7 @@ pub enum Error {
         /// The state whose equation does not vanish.
         state: String,
         /// The reduced value of the right-hand side at the equilibrium.
-        remainder: hopf_poly::RationalFunction,
+        remainder: Box<hopf_poly::RationalFunction>,
     },
     /// A denominator vanishes at the equilibrium.
     #[error("a denominator of {place} vanishes at the equilibrium ({denominator} = 0 there)")]

@@ -151,7 +151,7 @@ pub(crate) fn check_equilibrium(model: &Model) -> Result<(), Error> {
         if !value.is_zero() {
             return Err(Error::NotAnEquilibrium {
                 state: state.clone(),
-                remainder: value,
+                remainder: Box::new(value),
             });
         }
     }
