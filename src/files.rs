@@ -29,6 +29,32 @@ fn pending(path: &Path, add: bool) {
     }
 }
 
+/// The exclusive lock on `dir/.hopf.lock`, opened without following a link (a link planted
+/// there is refused, so no file outside `dir` is created or truncated) and never truncated.
+fn lock_directory(dir: &Path) -> Result<std::fs::File, String> {
+    use std::os::unix::fs::OpenOptionsExt;
+    let path = dir.join(".hopf.lock");
+    let file = std::fs::OpenOptions::new()
+        .write(true)
+        .create(true)
+        .truncate(false)
+        .custom_flags(libc::O_NOFOLLOW)
+        .open(&path)
+        .map_err(|e| {
+            if e.raw_os_error() == Some(libc::ELOOP) {
+                format!(
+                    "{}: is a symbolic link; the output directory's lock file must be a plain file, so nothing was written",
+                    path.display()
+                )
+            } else {
+                format!("{}: cannot lock the output directory: {e}", dir.display())
+            }
+        })?;
+    file.lock()
+        .map_err(|e| format!("{}: cannot lock the output directory: {e}", dir.display()))?;
+    Ok(file)
+}
+
 /// Writes every `(name, contents)` into `dir`, all or nothing: each goes to a temporary file
 /// created exclusively in `dir` (a unique name, never through a symlink), and only when every
 /// one is written are they renamed into place. The renames run under an exclusive lock on
@@ -63,9 +89,7 @@ pub fn write_all(dir: &Path, files: &[(&str, String)]) -> Result<(), String> {
         }
         written.push((tmp, dir.join(name)));
     }
-    let lock = std::fs::File::create(dir.join(".hopf.lock"))
-        .and_then(|f| f.lock().map(|()| f))
-        .map_err(|e| format!("{}: cannot lock the output directory: {e}", dir.display()))?;
+    let lock = lock_directory(dir)?;
     for (tmp, target) in written {
         let path = tmp.path().to_path_buf();
         let result = tmp.persist(&target);

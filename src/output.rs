@@ -39,15 +39,32 @@ fn describe(e: &std::io::Error) -> String {
     }
 }
 
-/// Whether stdout was closed when the program started: the Rust runtime then opens
-/// `/dev/null` read-write in its place (a shell's `> /dev/null` opens it write-only), so the
-/// output would be lost silently.
+/// Whether fd 1 was closed when the process started, recorded before the Rust runtime
+/// replaces a closed standard stream by `/dev/null` (which it opens read-write, just as
+/// Python's `subprocess.DEVNULL` and `1<>/dev/null` do: only `EBADF` tells the two apart).
+#[cfg(target_os = "linux")]
+static STDOUT_CLOSED_AT_START: std::sync::atomic::AtomicBool =
+    std::sync::atomic::AtomicBool::new(false);
+
+/// Runs from `.init_array`, before `main` and before the runtime touches the standard streams.
+#[cfg(target_os = "linux")]
+extern "C" fn record_closed_stdout() {
+    // SAFETY: F_GETFD on a file descriptor only reads its flags.
+    if unsafe { libc::fcntl(1, libc::F_GETFD) } == -1 {
+        STDOUT_CLOSED_AT_START.store(true, std::sync::atomic::Ordering::Relaxed);
+    }
+}
+
+#[cfg(target_os = "linux")]
+#[used]
+#[unsafe(link_section = ".init_array")]
+static RECORD_CLOSED_STDOUT: extern "C" fn() = record_closed_stdout;
+
+/// Whether stdout was really closed (`>&-`) when the program started, so that the output
+/// would be lost silently.
 #[cfg(target_os = "linux")]
 fn stdout_is_closed() -> bool {
-    // SAFETY: F_GETFL on a file descriptor only reads its status flags.
-    let flags = unsafe { libc::fcntl(1, libc::F_GETFL) };
-    let read_write = flags >= 0 && flags & libc::O_ACCMODE == libc::O_RDWR;
-    read_write && std::fs::read_link("/proc/self/fd/1").is_ok_and(|p| p.as_os_str() == "/dev/null")
+    STDOUT_CLOSED_AT_START.load(std::sync::atomic::Ordering::Relaxed)
 }
 
 #[cfg(not(target_os = "linux"))]

@@ -486,3 +486,192 @@ fn configuration_messages_echo_values_as_typed_and_blame_the_right_key() {
     assert_eq!(run.code, 2);
     assert!(run.stderr.len() < 400, "{} bytes", run.stderr.len());
 }
+
+/// Every `--out` writer, with a small job into `dir` (the commands of the robustness issue).
+fn out_commands(dir: &str) -> Vec<Vec<String>> {
+    let words = |line: &str| -> Vec<String> {
+        line.split_whitespace()
+            .map(|w| w.replace("DIR", dir))
+            .collect()
+    };
+    [
+        "sweep --config examples/paper.toml --param thermal.delta_t --from 0 --to 300 --steps 3 --out DIR",
+        "regions --modes 2 --p2 0.1 --p1 0:250:2 --rt 0:15:2 --out DIR",
+        "lco --modes 2 --p2 0.1 --rt 0 --p1 0 --out DIR",
+        "converge --max-modes 2 --out DIR",
+        "model examples/models/selkov.toml --map a=0:0.14:3 --map b=0.05:1.2:3 --out DIR",
+    ]
+    .iter()
+    .map(|l| words(l))
+    .collect()
+}
+
+#[test]
+fn a_lock_file_planted_as_a_link_is_refused_and_its_target_untouched() {
+    for (k, command) in out_commands("OUT").iter().enumerate() {
+        let base = scratch_dir(&format!("lock-link-{k}"));
+        let (out, victim) = (base.join("out"), base.join("victim"));
+        std::fs::create_dir(&out).unwrap();
+        std::fs::write(&victim, "keep me").unwrap();
+        std::os::unix::fs::symlink("../victim", out.join(".hopf.lock")).unwrap();
+        let args: Vec<String> = command
+            .iter()
+            .map(|w| w.replace("OUT", out.to_str().unwrap()))
+            .collect();
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        let run = hopf(&args);
+        assert_input_error(&run, "is a symbolic link");
+        assert_eq!(
+            std::fs::read_to_string(&victim).unwrap(),
+            "keep me",
+            "{args:?}"
+        );
+        assert_eq!(listing(&out), [".hopf.lock"], "{args:?}: nothing written");
+        // A dangling link creates nothing outside the directory either.
+        std::fs::remove_file(&victim).unwrap();
+        assert_input_error(&hopf(&args), "is a symbolic link");
+        assert!(!victim.exists(), "{args:?}");
+        std::fs::remove_dir_all(&base).ok();
+    }
+}
+
+#[test]
+fn standard_output_on_dev_null_opened_read_write_is_not_closed() {
+    // As Python's subprocess.DEVNULL and many harnesses open it.
+    let out = shell("\"$HOPF\" flutter --p2 1 --rt 0 1<>/dev/null");
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let out = binary()
+        .args(["flutter", "--p2", "1", "--rt", "0"])
+        .stdout(Stdio::null())
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0));
+}
+
+/// Shards named outside `1..=N`, or extra to the job, are refused by name, never a panic.
+#[test]
+fn shard_files_outside_one_to_n_are_refused_by_name() {
+    let jobs: [(&str, &str, Vec<&str>); 2] = [
+        (
+            "sweep",
+            "sweep",
+            vec![
+                "sweep",
+                "--config",
+                "examples/paper.toml",
+                "--param",
+                "thermal.delta_t",
+                "--from",
+                "0",
+                "--to",
+                "300",
+                "--steps",
+                "3",
+            ],
+        ),
+        (
+            "regions",
+            "regions",
+            vec![
+                "regions", "--modes", "2", "--p2", "0.1", "--p1", "0:250:2", "--rt", "0:15:2",
+            ],
+        ),
+    ];
+    for (command, prefix, args) in jobs {
+        for planted in ["1-of-0", "4-of-3", "0-of-3"] {
+            let out = scratch_dir(&format!("names-{command}-{planted}"));
+            for i in 1..=3 {
+                let mut a = args.clone();
+                let shard = format!("{i}/3");
+                a.extend(["--out", out.to_str().unwrap(), "--shard", &shard]);
+                assert_eq!(hopf(&a).code, 0, "{a:?}");
+            }
+            let name = format!("{prefix}.shard-{planted}.csv");
+            std::fs::copy(
+                out.join(format!("{prefix}.shard-1-of-3.csv")),
+                out.join(&name),
+            )
+            .unwrap();
+            std::fs::copy(
+                out.join(format!("{prefix}.shard-1-of-3.json")),
+                out.join(name.replace(".csv", ".json")),
+            )
+            .unwrap();
+            let run = hopf(&[command, "--merge", "--out", out.to_str().unwrap()]);
+            assert_input_error(&run, &name);
+            assert!(run.stderr.contains("not a shard file"), "{}", run.stderr);
+            assert!(!out.join(format!("{prefix}.csv")).exists());
+            std::fs::remove_dir_all(&out).ok();
+        }
+    }
+}
+
+/// R_T values so close that their printed forms repeat: the merge places rows by index.
+#[test]
+fn a_chart_whose_printed_coordinates_repeat_merges() {
+    let base = scratch_dir("narrow-chart");
+    let args = [
+        "regions",
+        "--modes",
+        "2",
+        "--p2",
+        "0.1",
+        "--p1",
+        "0:10:2",
+        "--rt",
+        "1:1.0000000000000004:6",
+    ];
+    let (whole, shards) = (base.join("whole"), base.join("shards"));
+    let mut a = args.to_vec();
+    a.extend(["--out", whole.to_str().unwrap()]);
+    assert_eq!(hopf(&a).code, 0);
+    let csv = std::fs::read_to_string(whole.join("regions.csv")).unwrap();
+    let printed: Vec<&str> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').nth(1).unwrap())
+        .collect();
+    assert!(
+        printed.windows(3).any(|w| w[0] == w[2]),
+        "coordinates repeat: {printed:?}"
+    );
+    for i in 1..=2 {
+        let shard = format!("{i}/2");
+        let mut a = args.to_vec();
+        a.extend(["--out", shards.to_str().unwrap(), "--shard", &shard]);
+        assert_eq!(hopf(&a).code, 0);
+    }
+    let run = hopf(&["regions", "--merge", "--out", shards.to_str().unwrap()]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    assert_eq!(
+        std::fs::read_to_string(shards.join("regions.csv")).unwrap(),
+        csv
+    );
+    std::fs::remove_dir_all(&base).ok();
+}
+
+#[test]
+fn every_value_of_a_chart_range_is_checked() {
+    let out = scratch_dir("chart-range");
+    let o = out.join("o");
+    let run = hopf(&[
+        "regions",
+        "--modes",
+        "2",
+        "--p2",
+        "0.1",
+        "--p1",
+        "10:-10:3",
+        "--rt",
+        "0:1:2",
+        "--out",
+        o.to_str().unwrap(),
+    ]);
+    assert_input_error(&run, "must not be negative");
+    assert!(!o.exists());
+}
