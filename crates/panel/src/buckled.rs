@@ -142,7 +142,9 @@ pub fn buckled_branch(
                 let loss = if norm(&last.q) < 0.1 * size {
                     BuckledLoss::MergesWithFlat { p1: last.p1 }
                 } else {
-                    BuckledLoss::Fold { p1: last.p1 }
+                    BuckledLoss::Fold {
+                        p1: refine_fold(d, &last.q, last.p1, r_t)?.1,
+                    }
                 };
                 return Ok(Some(BuckledBranch {
                     points,
@@ -170,6 +172,53 @@ pub fn buckled_branch(
         h = (h * 1.5).min(h_max);
     }
     Ok(Some(BuckledBranch { points, loss: None }))
+}
+
+/// The fold of the static equations nearest `(q, p1)`: Newton's method on the extended system
+/// `G(q, p1) = 0`, `det dG/dq (q, p1) = 0` (a regular fold is a simple root of it), with a
+/// central-difference Jacobian; `(q, p1)` to 1e-13 relative in `p1`.
+pub fn refine_fold(d: &PanelDynamics, q: &[f64], p1: f64, r_t: f64) -> Result<(Vec<f64>, f64)> {
+    let n = d.modes();
+    let system = |z: &[f64]| -> Result<Vec<f64>> {
+        let (mut r, t) = d.static_residual(&z[..n], z[n], r_t)?;
+        r.push(t.determinant());
+        Ok(r)
+    };
+    let mut z: Vec<f64> = q.iter().copied().chain([p1]).collect();
+    // The determinant's size sets its equation's scale (Newton is invariant to it, but the
+    // stopping rule on the residual is not used: steps decide).
+    for _ in 0..50 {
+        let f = system(&z)?;
+        let mut jacobian = DMatrix::zeros(n + 1, n + 1);
+        for j in 0..=n {
+            let h = 1e-6 * z[j].abs().max(1e-3);
+            let (mut up, mut down) = (z.clone(), z.clone());
+            up[j] += h;
+            down[j] -= h;
+            let (fu, fd) = (system(&up)?, system(&down)?);
+            for i in 0..=n {
+                jacobian[(i, j)] = (fu[i] - fd[i]) / (2.0 * h);
+            }
+        }
+        let step = jacobian
+            .lu()
+            .solve(&DVector::from_vec(f))
+            .ok_or_else(|| Error::Integration("the fold's extended system is singular".into()))?;
+        for (x, s) in z.iter_mut().zip(step.iter()) {
+            *x -= s;
+        }
+        if !z.iter().all(|v| v.is_finite()) {
+            break;
+        }
+        if step[n].abs() <= 1e-13 * z[n].abs().max(1.0)
+            && step.rows(0, n).norm() <= 1e-12 * norm(&z[..n]).max(1e-3)
+        {
+            return Ok((z[..n].to_vec(), z[n]));
+        }
+    }
+    Err(Error::Integration(
+        "Newton's method did not converge on the fold's extended system".into(),
+    ))
 }
 
 /// The `p1` in `[lo, hi]` where `det K(p1)` (the flat panel's static tangent) vanishes, by

@@ -47,15 +47,46 @@ fn the_two_mode_branch_folds_at_nine_eighths_pi_to_the_fourth() {
             .unwrap()
             .unwrap();
         match b.loss {
-            // The continuation's smallest step is 1e-7 p1_max.
+            // Refined by Newton on the extended system, not the continuation's last step.
             Some(BuckledLoss::Fold { p1 }) => {
                 assert!(
-                    (p1 - fold).abs() < 1e-6 * fold,
+                    (p1 - fold).abs() < 1e-12 * fold,
                     "R_T = {r_t}: {p1} vs {fold}"
                 )
             }
             other => panic!("R_T = {r_t}: {other:?}"),
         }
+    }
+}
+
+/// The fold does not depend on `R_T` (the cubic forces act through the tension alone, as for
+/// N = 2); reference values: the independent check of the numeric paths (mpmath at 40-50
+/// digits) that the issue "every printed number right" reports: 114.62572651 for N = 3,
+/// 114.12793806966843 for N = 4, 114.23002458 for N = 5.
+#[test]
+fn the_fold_of_n_modes_is_refined_and_does_not_depend_on_r_t() {
+    for (modes, fold, digits) in [
+        (3, 114.62572651, 1e-10),
+        (4, 114.12793806966843, 1e-14),
+        (5, 114.23002458, 1e-10),
+    ] {
+        let mut folds = Vec::new();
+        for r_t in [45.0, 60.0] {
+            let b = buckled_branch(&dynamics(modes), 0.1, r_t, 1000.0)
+                .unwrap()
+                .unwrap();
+            match b.loss {
+                Some(BuckledLoss::Fold { p1 }) => folds.push(p1),
+                other => panic!("N = {modes}, R_T = {r_t}: {other:?}"),
+            }
+        }
+        for p1 in &folds {
+            assert!(
+                (p1 - fold).abs() < digits * fold,
+                "N = {modes}: {p1} vs {fold}"
+            );
+        }
+        assert!((folds[0] - folds[1]).abs() < 1e-11 * fold, "{folds:?}");
     }
 }
 
