@@ -26,7 +26,7 @@ use crate::buckled::{buckled_branch, BuckledBranch};
 use crate::derivation::derive_panel;
 use crate::dynamics::PanelDynamics;
 use crate::error::{Error, Result};
-use crate::flutter::{FlutterSolver, Method};
+use crate::flutter::{FlutterSolver, Method, MAX_P1};
 use crate::lco::{settle, MotionKind, DEFAULT_CHUNK_STEPS};
 
 /// The kind of a cell.
@@ -306,6 +306,12 @@ impl ChartSpec {
         }
         if p1.lo < 0.0 || p1.hi < 0.0 {
             return Err(bad(ChartAxis::P1, "p1 must not be negative"));
+        }
+        if p1.lo.max(p1.hi) > MAX_P1 {
+            return Err(bad(
+                ChartAxis::P1,
+                &format!("p1 must be at most {MAX_P1:e}, as far as the flutter search goes"),
+            ));
         }
         let cells = p1.count.saturating_mul(r_t.count);
         if cells > MAX_CELLS {
