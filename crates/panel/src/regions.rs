@@ -368,24 +368,37 @@ pub fn chart(spec: &ChartSpec, shard: Shard, progress: &(dyn Fn() + Sync)) -> Re
     })
 }
 
-/// The flat panel's curves across a chart, from the exact criterion at each `R_T` of the rows:
-/// the Hopf curve `(p1_cr, R_T)` and the divergence line `(p1_div, R_T)`, where inside the
-/// chart's `p1` range.
+/// The flat panel's curves across a chart, from the exact criterion on a fine `R_T` grid of
+/// their own ([`CURVE_POINTS`], not the chart's rows): the Hopf curve `(p1_cr, R_T)` and the
+/// divergence line `(p1_div, R_T)`, where inside the chart's `p1` range.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct FlatCurves {
-    /// `(p1_cr, R_T)`.
+    /// `(p1_cr, R_T)`, increasing in `R_T`.
     pub hopf: Vec<(f64, f64)>,
-    /// `(p1_div, R_T)`.
+    /// `(p1_div, R_T)`, increasing in `R_T`.
     pub divergence: Vec<(f64, f64)>,
 }
 
-/// The flat panel's Hopf curve and divergence line over the rows of `spec`; an `R_T` without a
-/// flat flutter point contributes no point.
+/// The `R_T` values at which the chart's curves are solved.
+pub const CURVE_POINTS: usize = 401;
+
+/// The flat panel's Hopf curve and divergence line over the `R_T` range of `spec`; an `R_T`
+/// without a flat flutter point contributes no point. The divergence line starts at
+/// `(0, pi^2)`, where `det K(0) = (pi^4 - pi^2 R_T) ...` vanishes (mode 1 buckles), when the
+/// range holds `pi^2`.
 pub fn flat_curves(spec: &ChartSpec) -> Result<FlatCurves> {
     let mut solver = FlutterSolver::new(Method::Hurwitz, spec.modes)?;
+    let grid = MapAxis {
+        count: CURVE_POINTS,
+        ..spec.r_t.clone()
+    };
+    let pi2 = std::f64::consts::PI.powi(2);
+    let (lo, hi) = (grid.lo.min(grid.hi), grid.lo.max(grid.hi));
     let mut curves = FlatCurves::default();
-    for j in 0..spec.r_t.count {
-        let r_t = spec.r_t.value(j);
+    for r_t in (0..grid.count).map(|j| grid.value(j)) {
+        if (lo..=hi).contains(&pi2) && curves.divergence.is_empty() && r_t > pi2 {
+            curves.divergence.push((0.0, pi2));
+        }
         if let Ok(f) = solver.solve(spec.p2, r_t) {
             if f.p1_cr <= spec.p1.hi {
                 curves.hopf.push((f.p1_cr, r_t));
