@@ -50,9 +50,6 @@ pub enum Command {
     /// Characteristic polynomial and every Hurwitz minor of the N-mode panel Jacobian.
     #[command(after_help = "Example:\n  hopf derive --modes 3 --format json")]
     Derive(DeriveArgs),
-    #[command(
-        after_help = "Examples:\n  hopf model examples/models/brusselator.toml\n  hopf model examples/models/lorenz.toml --hopf r --from 1 --to 100 --format json\n  hopf model examples/models/brusselator.toml --hopf b --set a=1 --simulate\n  hopf model examples/models/selkov.toml --map a=0:0.14:400 --map b=0.05:1.2:400 --out out/selkov\n\nFILE is a TOML model (see examples/models/README.md) or an XPPAUT .ode file (the\nusual subset; its equilibrium comes from Newton's method started at `init`, so the exact\nanalysis and maps need a TOML model). Without --hopf or --map: the exact analysis\n(Jacobian at the equilibrium, characteristic polynomial, Hurwitz minors, Liu's conditions)."
-    )]
     /// Limit cycles of the nonlinear N-mode panel past the flutter point: each p1 integrated
     /// until settled, its amplitude, peak deflection, period and kind of motion.
     #[command(
@@ -62,11 +59,14 @@ pub enum Command {
     /// The stability chart of the heated panel in the (p1, R_T) plane: flat and stable,
     /// buckled and static, limit-cycle flutter, non-periodic motion.
     #[command(
-        after_help = "Example:\n  hopf regions --modes 2 --p2 0.1 --p1 0:400:81 --rt 0:60:61 --out out/regions\n  hopf regions --modes 6 --p2 0.1 --p1 0:400:81 --rt 0:60:61 --out out/r6 --shard 2/4\n  hopf regions --merge --out out/r6\n\nEach cell is decided by the exact criterion (the flat panel's Routh-Hurwitz conditions) where\nit holds, by the continued buckled branch where that is stable, and by simulation elsewhere\n(see `hopf lco --help` for the settling rule). Writes DIR/regions.csv and DIR/regions.svg."
+        after_help = "Examples:\n  hopf regions --modes 2 --p2 0.1 --p1 0:400:81 --rt 0:60:61 --out out/regions\n  hopf regions --modes 6 --p2 0.1 --p1 0:400:81 --rt 0:60:61 --out out/r6 --shard 2/4\n  hopf regions --merge --out out/r6\n\nEach cell is decided by the exact criterion (the flat panel's Routh-Hurwitz conditions) where\nit holds, by the continued buckled branch where that is stable, and by simulation elsewhere\n(see `hopf lco --help` for the settling rule). Writes DIR/regions.csv and DIR/regions.svg."
     )]
     Regions(RegionsArgs),
     /// A user's ODE model: exact Hopf conditions at its equilibrium, Hopf points with alpha and
     /// the first Lyapunov coefficient, or a two-parameter stability map.
+    #[command(
+        after_help = "Examples:\n  hopf model examples/models/brusselator.toml\n  hopf model examples/models/lorenz.toml --hopf r --from 1 --to 100 --format json\n  hopf model examples/models/brusselator.toml --hopf b --set a=1 --simulate\n  hopf model examples/models/selkov.toml --map a=0:0.14:400 --map b=0.05:1.2:400 --out out/selkov\n\nFILE is a TOML model (see examples/models/README.md) or an XPPAUT .ode file (the\nusual subset; its equilibrium comes from Newton's method started at `init`, so the exact\nanalysis and maps need a TOML model). Without --hopf or --map: the exact analysis\n(Jacobian at the equilibrium, characteristic polynomial, Hurwitz minors, Liu's conditions)."
+    )]
     Model(ModelArgs),
 }
 

@@ -1,8 +1,10 @@
 //! End-to-end tests of the `hopf` binary, one test binary for all subcommands.
 
+mod cli_reference;
 mod codegen;
 mod common;
 mod converge;
+mod docs;
 mod flutter;
 mod hurwitz;
 mod lco;
