@@ -40,6 +40,7 @@ struct Mismatch {
     actual: Option<String>,
 }
 
+/// The workspace root, where the commands run.
 fn root() -> &'static Path {
     Path::new(env!("CARGO_MANIFEST_DIR"))
 }
@@ -327,6 +328,111 @@ fn the_console_blocks_of_the_docs_print_what_they_show() {
     );
     assert!(readme_blocks > 0, "README.md has no console block to run");
     assert!(ran > readme_blocks, "docs/ has no console block to run");
+}
+
+/// The lines of `markdown` outside fenced blocks, each with its 1-based number.
+fn prose_lines(markdown: &str) -> Vec<(usize, &str)> {
+    let mut fenced = false;
+    let mut prose = Vec::new();
+    for (k, line) in markdown.lines().enumerate() {
+        if line.trim_start().starts_with("```") {
+            fenced = !fenced;
+        } else if !fenced {
+            prose.push((k + 1, line));
+        }
+    }
+    prose
+}
+
+/// The anchor a heading gets (as GitHub makes it): lower case, punctuation dropped, spaces as
+/// hyphens.
+fn anchor(heading: &str) -> String {
+    heading
+        .trim()
+        .to_lowercase()
+        .chars()
+        .filter(|c| c.is_alphanumeric() || matches!(c, ' ' | '-' | '_'))
+        .map(|c| if c == ' ' { '-' } else { c })
+        .collect()
+}
+
+/// The anchors of the headings of `markdown`.
+fn anchors(markdown: &str) -> Vec<String> {
+    prose_lines(markdown)
+        .into_iter()
+        .filter(|(_, l)| l.starts_with('#'))
+        .map(|(_, l)| anchor(l.trim_start_matches('#')))
+        .collect()
+}
+
+/// The targets of the inline links `[text](target)` in `line`.
+fn link_targets(line: &str) -> Vec<&str> {
+    line.match_indices("](")
+        .filter_map(|(i, _)| {
+            let rest = &line[i + 2..];
+            rest.find(')').map(|end| &rest[..end])
+        })
+        .collect()
+}
+
+/// Why a relative link `target` in `file` does not resolve, if it does not.
+fn broken_link(file: &Path, target: &str) -> Option<String> {
+    let (path, heading) = target.split_once('#').unwrap_or((target, ""));
+    let linked = if path.is_empty() {
+        file.to_path_buf()
+    } else {
+        file.parent().unwrap_or(root()).join(path)
+    };
+    if !linked.exists() {
+        return Some("no such file".into());
+    }
+    let is_markdown = linked.extension().is_some_and(|e| e == "md");
+    if heading.is_empty() || !is_markdown {
+        return None;
+    }
+    let text = std::fs::read_to_string(&linked).unwrap_or_default();
+    (!anchors(&text).iter().any(|a| a == heading)).then(|| format!("no heading #{heading}"))
+}
+
+#[test]
+fn the_relative_links_of_the_docs_resolve() {
+    let mut files = markdown_files();
+    files.extend(["CHANGELOG.md", "CONTRIBUTING.md"].map(|f| root().join(f)));
+    let (mut checked, mut broken) = (0, Vec::new());
+    for file in &files {
+        let text = std::fs::read_to_string(file).expect("a readable Markdown file");
+        for (line, prose) in prose_lines(&text) {
+            for target in link_targets(prose) {
+                if target.contains("://") || target.starts_with("mailto:") {
+                    continue;
+                }
+                checked += 1;
+                if let Some(why) = broken_link(file, target) {
+                    let shown = file.strip_prefix(root()).unwrap_or(file);
+                    broken.push(format!("{}:{line}: ({target}): {why}", shown.display()));
+                }
+            }
+        }
+    }
+    assert!(broken.is_empty(), "broken links:\n{}", broken.join("\n"));
+    assert!(checked > 50, "only {checked} relative links found");
+}
+
+#[test]
+fn headings_become_anchors_and_links_are_found() {
+    assert_eq!(
+        anchor(" `hopf paper --format json`"),
+        "hopf-paper---format-json"
+    );
+    assert_eq!(anchor(" Users' models"), "users-models");
+    assert_eq!(
+        link_targets("see [a](x.md#b) and ![c](d.svg)."),
+        ["x.md#b", "d.svg"]
+    );
+    assert_eq!(
+        anchors("# A\n```sh\n# not a heading\n```\n## B c\n"),
+        ["a", "b-c"]
+    );
 }
 
 #[test]
