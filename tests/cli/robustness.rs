@@ -674,7 +674,16 @@ fn every_value_of_a_chart_range_is_checked() {
     ]);
     assert_input_error(&run, "must not be negative");
     let run = hopf(&[
-        "regions", "--modes", "2", "--p2", "0.1", "--p1", "0:1e308:2", "--rt", "0:1:2", "--out",
+        "regions",
+        "--modes",
+        "2",
+        "--p2",
+        "0.1",
+        "--p1",
+        "0:1e308:2",
+        "--rt",
+        "0:1:2",
+        "--out",
         o.to_str().unwrap(),
     ]);
     assert_input_error(&run, "p1 must be at most 1e7");
