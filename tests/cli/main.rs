@@ -11,3 +11,4 @@ mod panel;
 mod paper;
 mod regions;
 mod robustness;
+mod snapshot_panel;
