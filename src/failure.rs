@@ -36,3 +36,23 @@ impl Failure {
 
 /// What a subcommand returns: the full text to print (written only once it is complete).
 pub type Outcome = Result<String, Failure>;
+
+/// A failure of `kind`: bad input is exit 2, anything else (no result, a bug) exit 1.
+fn of_kind(kind: hopf_poly::ErrorKind, message: String) -> Failure {
+    match kind {
+        hopf_poly::ErrorKind::Input => Failure::Input(message),
+        _ => Failure::NoResult(message),
+    }
+}
+
+impl From<hopf_panel::Error> for Failure {
+    fn from(e: hopf_panel::Error) -> Failure {
+        of_kind(e.kind(), e.to_string())
+    }
+}
+
+impl From<hopf_paper::Error> for Failure {
+    fn from(e: hopf_paper::Error) -> Failure {
+        of_kind(e.kind(), e.to_string())
+    }
+}

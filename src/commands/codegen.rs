@@ -2,26 +2,16 @@
 
 use hopf_eval::compile::codegen::{generate, Language};
 use hopf_eval::compile::{compile, Output, PI};
-use hopf_panel::formulas::{panel_code, Formulas};
+use hopf_panel::formulas::panel_code;
 
-use crate::cli::{CodegenArgs, LanguageArg, WhatArg};
+use crate::cli::{CodegenArgs, WhatArg};
+use crate::convert::{formulas, language};
 use crate::failure::{Failure, Outcome};
 
 /// Generates the file and returns it whole.
 pub fn run(args: &CodegenArgs) -> Outcome {
-    let language = match args.lang {
-        LanguageArg::Rust => Language::Rust,
-        LanguageArg::C => Language::C,
-        LanguageArg::Python => Language::Python,
-        LanguageArg::Julia => Language::Julia,
-        LanguageArg::Latex => Language::Latex,
-    };
-    let (which, what) = match args.what {
-        WhatArg::Charpoly => (Formulas::Charpoly, "charpoly"),
-        WhatArg::Hurwitz => (Formulas::Hurwitz, "hurwitz"),
-        WhatArg::Flutter => (Formulas::Flutter, "flutter"),
-        WhatArg::All => (Formulas::All, "all"),
-    };
+    let language = language(args.lang);
+    let (which, what) = formulas(args.what);
     if let Some(path) = &args.model {
         return model_code(path, args, language);
     }

@@ -3,11 +3,11 @@
 use hopf_derive::{analyse_within, LAMBDA};
 use hopf_poly::{Error as PolyError, PolyMatrix};
 
-use super::symbolic_report::render;
 use crate::cli::HurwitzArgs;
-use crate::commands::derive::algorithm;
-use crate::commands::inputs::read_input_file;
+use crate::convert::algorithm;
 use crate::failure::{Failure, Outcome};
+use crate::inputs::{check_names, read_input_file};
+use crate::symbolic_report::render;
 
 /// Reads the matrix file and reports coefficients, minors and conditions.
 pub fn run(args: &HurwitzArgs) -> Outcome {
@@ -47,32 +47,3 @@ pub fn run(args: &HurwitzArgs) -> Outcome {
 /// The largest matrix `hopf hurwitz` takes (its characteristic polynomial by Berkowitz costs
 /// O(n^4) exact products).
 const MAX_SIZE: usize = 40;
-
-/// Python's keywords: `sympy.sympify` cannot read a string that uses one as a name.
-const PYTHON_KEYWORDS: [&str; 35] = [
-    "False", "None", "True", "and", "as", "assert", "async", "await", "break", "class", "continue",
-    "def", "del", "elif", "else", "except", "finally", "for", "from", "global", "if", "import",
-    "in", "is", "lambda", "nonlocal", "not", "or", "pass", "raise", "return", "try", "while",
-    "with", "yield",
-];
-
-/// SymPy's one-letter built-ins, which `sympify` reads as objects, not symbols.
-const SYMPY_BUILTINS: [&str; 6] = ["E", "I", "S", "N", "O", "Q"];
-
-/// Refuses variable names that the JSON's SymPy strings could not carry back.
-pub(crate) fn check_names(file: &str, names: &[String]) -> Result<(), Failure> {
-    for n in names {
-        let why = if PYTHON_KEYWORDS.contains(&n.as_str()) {
-            "it is a Python keyword"
-        } else if SYMPY_BUILTINS.contains(&n.as_str()) {
-            "it is a SymPy built-in (E, I, S, N, O, Q)"
-        } else {
-            continue;
-        };
-        return Err(Failure::input(format!(
-            "{file}: the variable name `{n}` is not allowed: {why}, so the SymPy strings of the JSON \
-             output could not be read back; rename it"
-        )));
-    }
-    Ok(())
-}

@@ -13,18 +13,17 @@ use hopf_eval::model::{
 };
 use serde_json::{json, Value};
 
-use super::hurwitz::check_names;
-use super::inputs::read_input_file;
-use super::symbolic_report::{json_value, render};
 use crate::cli::{ModelArgs, SymbolicFormat};
 use crate::failure::{Failure, Outcome};
 use crate::files::write_all;
+use crate::inputs::{check_names, read_input_file};
 use crate::map_plot::map_svg;
 use crate::progress::progress_bar;
 use crate::range::shown;
 use crate::shard::{
     first_difference, parse_shard, read_shard_text, read_shards, shard_file, sidecar_file,
 };
+use crate::symbolic_report::{json_value, render};
 use hopf_eval::model::MapPoint;
 use hopf_jobs::Shard;
 

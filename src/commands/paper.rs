@@ -3,78 +3,42 @@
 
 use std::io::IsTerminal;
 
-use hopf_paper::example::Derivation;
-use hopf_paper::identities::symbolic_checks;
-use hopf_paper::report::numeric_checks;
-use hopf_paper::{Check, Figure, Section, Status};
-use serde_json::{json, Map, Value};
+use hopf_paper::reproduction::SECTIONS;
+use hopf_paper::{reproduce, Error, Figure, Reproduction};
 
 use crate::cli::{PaperArgs, ReportFormat};
 use crate::failure::{Failure, Outcome};
+use crate::schema::paper::PaperJson;
+use crate::schema::to_json_text;
 
 /// Runs every check and renders the report.
 pub fn run(args: &PaperArgs) -> Outcome {
-    let internal = |e: &dyn std::fmt::Display| {
-        Failure::NoResult(format!("the paper reproduction failed: {e}"))
-    };
-    let mut checks = symbolic_checks().map_err(|e| internal(&e))?;
-    let derivation = Derivation::new().map_err(|e| internal(&e))?;
-    checks.extend(numeric_checks(&derivation).map_err(|e| internal(&e))?);
-    let unexplained: Vec<&str> = checks
-        .iter()
-        .filter(|c| c.is_unexplained_difference())
-        .map(|c| c.id.as_str())
-        .collect();
-    if !unexplained.is_empty() {
-        return Err(Failure::NoResult(format!(
-            "checks differ from the paper without explanation: {}",
-            unexplained.join(", ")
-        )));
-    }
+    let report = reproduce().map_err(|e| match e {
+        Error::UnexplainedDifferences { .. } => Failure::from(e),
+        other => Failure::NoResult(format!("the paper reproduction failed: {other}")),
+    })?;
     let format = args.format.unwrap_or(if std::io::stdout().is_terminal() {
         ReportFormat::Text
     } else {
         ReportFormat::Markdown
     });
     Ok(match format {
-        ReportFormat::Text => text(&checks, text_width()),
-        ReportFormat::Markdown => markdown(&checks),
-        ReportFormat::Json => json_report(&checks),
+        ReportFormat::Text => text(&report, text_width()),
+        ReportFormat::Markdown => markdown(&report),
+        ReportFormat::Json => to_json_text(&PaperJson::of(&report)),
     })
 }
 
-/// The sections in report order.
-const SECTIONS: [Section; 6] = [
-    Section::Symbolic,
-    Section::Numerical,
-    Section::Table2,
-    Section::Fit,
-    Section::Nonlinear,
-    Section::Conditions,
-];
-
-/// The statuses in report order.
-const STATUSES: [Status; 4] = [
-    Status::Identical,
-    Status::Equivalent,
-    Status::Matches,
-    Status::Differs,
-];
-
-/// How many checks have each status, in the order of [`STATUSES`].
-fn summary(checks: &[Check]) -> [(Status, usize); 4] {
-    STATUSES.map(|s| (s, checks.iter().filter(|c| c.status == s).count()))
-}
-
 /// The closing line of the text and Markdown reports.
-fn summary_line(checks: &[Check]) -> String {
-    let counts: Vec<String> = summary(checks)
+fn summary_line(report: &Reproduction) -> String {
+    let counts: Vec<String> = report
+        .summary
         .iter()
         .map(|(s, n)| format!("{n} {}", s.as_str()))
         .collect();
     format!(
         "{} checks: {} (each difference explained).\n",
-        checks.len(),
+        report.checks.len(),
         counts.join(", ")
     )
 }
@@ -114,7 +78,7 @@ fn wrap(text: &str, width: usize, indent: usize) -> String {
     lines.join(&format!("\n{}", " ".repeat(indent)))
 }
 
-fn text(checks: &[Check], width: usize) -> String {
+fn text(report: &Reproduction, width: usize) -> String {
     let mut out = wrap(
         "Cao & Yao (2019), \"Hopf Bifurcation of Heated Panels Flutter in Supersonic Flow\", reproduced by hopf. \
          Each check gives what the paper prints, what hopf derives or computes, the relative difference and a \
@@ -130,7 +94,7 @@ fn text(checks: &[Check], width: usize) -> String {
             section.title(),
             "=".repeat(section.title().len())
         );
-        for c in checks.iter().filter(|c| c.section == section) {
+        for c in report.in_section(section) {
             let mut ours = plain_figure(&c.ours);
             for (k, v) in &c.extra {
                 ours += &format!(" ({k}: {})", plain_figure(v));
@@ -152,7 +116,7 @@ fn text(checks: &[Check], width: usize) -> String {
         }
     }
     out.push('\n');
-    out += &summary_line(checks);
+    out += &summary_line(report);
     out
 }
 
@@ -162,46 +126,6 @@ fn plain_figure(f: &Figure) -> String {
         Figure::Text(t) => t.clone(),
         other => figure_text(other),
     }
-}
-
-fn figure_json(f: &Figure) -> Value {
-    match f {
-        Figure::Null => Value::Null,
-        Figure::Number(x) => json!(x),
-        Figure::Pairs(ps) => json!(ps),
-        Figure::Text(t) => json!(t),
-    }
-}
-
-fn json_report(checks: &[Check]) -> String {
-    let list: Vec<Value> = checks
-        .iter()
-        .map(|c| {
-            let mut m = Map::new();
-            m.insert("id".into(), json!(c.id));
-            m.insert("section".into(), json!(c.section.title()));
-            m.insert("paper".into(), figure_json(&c.paper));
-            m.insert("ours".into(), figure_json(&c.ours));
-            m.insert(
-                "rel_diff".into(),
-                c.rel_diff.map_or(Value::Null, |x| json!(x)),
-            );
-            m.insert("status".into(), json!(c.status.as_str()));
-            m.insert("note".into(), json!(c.note));
-            for (k, v) in &c.extra {
-                m.insert(k.clone(), figure_json(v));
-            }
-            Value::Object(m)
-        })
-        .collect();
-    let summary: Map<String, Value> = summary(checks)
-        .iter()
-        .map(|(s, n)| (s.as_str().to_string(), json!(n)))
-        .collect();
-    let mut s = serde_json::to_string_pretty(&json!({ "checks": list, "summary": summary }))
-        .expect("JSON values serialise");
-    s.push('\n');
-    s
 }
 
 fn number_text(x: f64) -> String {
@@ -235,7 +159,7 @@ fn cell(s: &str) -> String {
     s.replace('|', "\\|").replace('\n', " ")
 }
 
-fn markdown(checks: &[Check]) -> String {
+fn markdown(report: &Reproduction) -> String {
     let mut out = String::from(
         "# Cao & Yao (2019), \"Hopf Bifurcation of Heated Panels Flutter in Supersonic Flow\", reproduced by hopf\n\n\
          Each row gives what the paper prints, what hopf derives or computes, the relative difference and a status:\n\
@@ -247,7 +171,7 @@ fn markdown(checks: &[Check]) -> String {
             "\n## {}\n\n| id | paper | ours | rel. diff | status | note |\n|---|---|---|---|---|---|\n",
             section.title()
         );
-        for c in checks.iter().filter(|c| c.section == section) {
+        for c in report.in_section(section) {
             let mut ours = figure_text(&c.ours);
             for (k, v) in &c.extra {
                 ours += &format!(" ({k}: {})", figure_text(v));
@@ -264,6 +188,6 @@ fn markdown(checks: &[Check]) -> String {
         }
     }
     out.push('\n');
-    out += &summary_line(checks);
+    out += &summary_line(report);
     out
 }

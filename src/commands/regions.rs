@@ -11,10 +11,10 @@ use hopf_panel::{FlutterSolver, Method};
 use plotters::style::{Color, RGBColor};
 use rayon::prelude::*;
 
-use super::inputs::validate_values;
 use crate::cli::RegionsArgs;
 use crate::failure::{Failure, Outcome};
 use crate::files::write_all;
+use crate::inputs::validate_values;
 use crate::map_plot::{grid_svg, Grid};
 use crate::plot::Swatch;
 use crate::progress::progress_bar;

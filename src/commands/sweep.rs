@@ -16,10 +16,10 @@ const PREFIX: &str = "sweep";
 use hopf_panel::Method;
 
 use crate::cli::SweepArgs;
-use crate::commands::flutter::analysis;
-use crate::commands::panel_config::LoadedConfig;
+use crate::convert::analysis;
 use crate::failure::{Failure, Outcome};
 use crate::files::write_all;
+use crate::panel_config::LoadedConfig;
 use crate::plot::{line_plot_svg, Plot, Series, Shade};
 use crate::progress::progress_bar;
 

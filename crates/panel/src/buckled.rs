@@ -4,6 +4,7 @@
 //! `omega` and `l1`), by a real eigenvalue through zero (a fold or branch point), or by merging
 //! with the flat state.
 
+use hopf_eval::model::HopfKind;
 use hopf_eval::{spectral_abscissa, HopfNormalForm};
 use nalgebra::{DMatrix, DVector};
 
@@ -32,6 +33,8 @@ pub enum BuckledLoss {
         omega: f64,
         /// Kuznetsov's first Lyapunov coefficient there (quadratic terms `B = C(x*, ., .)`).
         l1: f64,
+        /// Super- or subcritical by `l1`, or degenerate where `l1` vanishes to rounding.
+        kind: HopfKind,
     },
     /// A real eigenvalue crosses zero (or the branch turns back): a fold or branch point.
     Fold {
@@ -229,10 +232,13 @@ fn locate_loss(
     if crossing.im.abs() > 1e-6 * (1.0 + crossing.norm()) {
         let forms = d.forms_at(&q);
         let nf = HopfNormalForm::at(&a, &forms)?;
+        // The abscissa changes sign across the bracket, so the pair crosses: only a vanishing
+        // l1 makes the point degenerate.
         Ok(BuckledLoss::Hopf {
             p1,
             omega: nf.omega,
             l1: nf.l1,
+            kind: HopfKind::of(&nf, 1.0),
         })
     } else {
         Ok(BuckledLoss::Fold { p1 })

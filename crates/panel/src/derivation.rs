@@ -2,11 +2,51 @@
 //! generic derivation: pi is removed by weighted homogeneity (pi 1, p1 4, p2 2, R_T 2,
 //! lambda 2) before the minors and restored after them.
 
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
-use hopf_derive::{derive, Algorithm, Derivation, Homogeneity};
+use hopf_derive::{derive, Algorithm, Derivation, Homogeneity, HurwitzAnalysis};
 
-use crate::error::Result;
+use crate::error::{Error, Result};
+
+/// The largest number of modes the Bareiss oracle is offered for (12 s at 6 modes, growing
+/// about twentyfold a mode; the modular route gives the same polynomials).
+pub const MAX_BAREISS_MODES: usize = 6;
+
+/// The Hurwitz analysis of the N-mode panel with the time each stage took.
+#[derive(Clone, Debug)]
+pub struct PanelAnalysis {
+    /// Coefficients, minors and Liu's conditions.
+    pub analysis: HurwitzAnalysis,
+    /// Each stage's name and duration, in order.
+    pub stages: Vec<(String, Duration)>,
+}
+
+/// The panel's characteristic polynomial, Hurwitz minors and Liu's conditions with `omega^2`
+/// ([`derive_panel`], then [`HurwitzAnalysis`]); the Bareiss route is offered up to
+/// [`MAX_BAREISS_MODES`] modes.
+///
+/// ```
+/// use hopf_derive::Algorithm;
+/// let a = hopf_panel::analyse_panel(2, Algorithm::Auto).unwrap();
+/// assert_eq!(a.analysis.coefficients.len(), 5);
+/// ```
+pub fn analyse_panel(modes: usize, algorithm: Algorithm) -> Result<PanelAnalysis> {
+    if algorithm == Algorithm::Bareiss && modes > MAX_BAREISS_MODES {
+        return Err(Error::BareissModes {
+            modes,
+            max: MAX_BAREISS_MODES,
+        });
+    }
+    let derivation = derive_panel(modes, algorithm)?;
+    let mut stages = derivation.stages.clone();
+    let started = Instant::now();
+    let analysis = HurwitzAnalysis::from(derivation);
+    stages.push((
+        "Liu's conditions and omega^2 (its numerator multiplied out)".to_string(),
+        started.elapsed(),
+    ));
+    Ok(PanelAnalysis { analysis, stages })
+}
 use crate::model::PanelModel;
 
 /// The weights under which every entry of `lambda I - A` of the panel is homogeneous:

@@ -1,7 +1,14 @@
 //! The error type of `hopf-panel`.
 
+use hopf_poly::ErrorKind;
+
+use crate::bounds::{PointBound, Quantity};
+use crate::flutter::Method;
+use hopf_eval::format_number;
+
 /// What can go wrong with the panel: its model, physical inputs, configurations and solvers.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum Error {
     /// An error of the symbolic layer.
     #[error(transparent)]
@@ -50,12 +57,136 @@ pub enum Error {
     /// condition of a Hopf point fails for every `p1`.
     #[error("{0}")]
     CriterionDoesNotApply(String),
-    /// No flutter point exists for these inputs.
+    /// A dimensionless input of the panel is outside its bounds (see [`crate::check_point_values`]).
+    #[error("{quantity} = {value}{bound}")]
+    PointOutOfBounds {
+        /// Which input.
+        quantity: Quantity,
+        /// Its position in the list of values checked (0 for a single value).
+        index: usize,
+        /// The value given.
+        value: f64,
+        /// The bound it breaks.
+        bound: PointBound,
+    },
+    /// More values than a run takes.
+    #[error("{count} values, more than the {max} a run takes")]
+    TooManyValues {
+        /// The number given.
+        count: usize,
+        /// The most taken.
+        max: usize,
+    },
+    /// The Bareiss oracle is asked for more modes than it is offered for.
+    #[error("the Bareiss oracle is offered up to {max} modes, not {modes}")]
+    BareissModes {
+        /// The number asked for.
+        modes: usize,
+        /// The largest offered ([`crate::MAX_BAREISS_MODES`]).
+        max: usize,
+    },
+    /// The flutter search at `p2`, `R_T` found no Hopf point of the flat panel.
+    #[error("no flutter point: at p2 = {}, R_T = {}: {source}", format_number(*.p2), format_number(*.r_t))]
+    NoFlutter {
+        /// The aerodynamic damping.
+        p2: f64,
+        /// The thermal load.
+        r_t: f64,
+        /// What the search said.
+        source: hopf_eval::Error,
+    },
+    /// An eigenvalue scan at `p2`, `R_T` found no stability boundary (it may step over a narrow
+    /// stable window that the Hurwitz route finds).
+    #[error(
+        "no flutter point: at p2 = {}, R_T = {}: the {} scan found no stability boundary for p1 up to \
+         {limit:e}; it resolves stable windows down to about 9 % relative width \
+         (method hurwitz finds every one)",
+        format_number(*.p2), format_number(*.r_t), .method.name()
+    )]
+    NoScanBoundary {
+        /// The aerodynamic damping.
+        p2: f64,
+        /// The thermal load.
+        r_t: f64,
+        /// The scanning method.
+        method: Method,
+        /// The largest p1 scanned.
+        limit: f64,
+    },
+    /// No number of modes of a convergence study has a flutter point.
+    #[error("no flutter point for any N from 1 to {max_modes} at p2 = {p2}, R_T = {r_t}")]
+    NoStudyFlutter {
+        /// The largest N.
+        max_modes: usize,
+        /// The aerodynamic damping.
+        p2: f64,
+        /// The thermal load.
+        r_t: f64,
+    },
+    /// The 2-mode closed form has no real value at `p2`, `R_T`.
+    #[error("no flutter point: the closed form has no real value at p2 = {}, R_T = {}", format_number(*.p2), format_number(*.r_t))]
+    NoClosedFormValue {
+        /// The aerodynamic damping.
+        p2: f64,
+        /// The thermal load.
+        r_t: f64,
+    },
+    /// No flutter speed of a physical panel: why, in words.
     #[error("no flutter point: {0}")]
-    NoFlutter(String),
+    NoFlutterSpeed(String),
     /// The ODE integrator failed.
     #[error("time integration failed: {0}")]
     Integration(String),
+}
+
+impl Error {
+    /// What kind of failure this is: bad input, a valid input without a result, or a bug.
+    pub fn kind(&self) -> ErrorKind {
+        match self {
+            Error::Derive(e) => derive_kind(e),
+            Error::Eval(e) => eval_kind(e),
+            Error::Poly(e) => e.kind(),
+            Error::Modes { .. }
+            | Error::ClosedFormNeedsTwoModes(_)
+            | Error::OutOfRange { .. }
+            | Error::Config { .. }
+            | Error::CriterionDoesNotApply(_)
+            | Error::PointOutOfBounds { .. }
+            | Error::TooManyValues { .. }
+            | Error::BareissModes { .. } => ErrorKind::Input,
+            Error::NotPolynomialInPi(_) => ErrorKind::Internal,
+            Error::NoFlutter { .. }
+            | Error::NoScanBoundary { .. }
+            | Error::NoClosedFormValue { .. }
+            | Error::NoStudyFlutter { .. }
+            | Error::NoFlutterSpeed(_)
+            | Error::Integration(_) => ErrorKind::NoResult,
+        }
+    }
+}
+
+/// The kind of a derivation error (a term budget passed is bad input; a reconstruction that
+/// does not settle or check is a bug).
+fn derive_kind(e: &hopf_derive::Error) -> ErrorKind {
+    match e {
+        hopf_derive::Error::Poly(e) => e.kind(),
+        hopf_derive::Error::NotSettled { .. } | hopf_derive::Error::CheckFailed => {
+            ErrorKind::Internal
+        }
+        _ => ErrorKind::Input,
+    }
+}
+
+/// The kind of a numeric error: a search without a result is no result.
+fn eval_kind(e: &hopf_eval::Error) -> ErrorKind {
+    match e {
+        hopf_eval::Error::Derive(e) => derive_kind(e),
+        hopf_eval::Error::Poly(e) => e.kind(),
+        hopf_eval::Error::UnknownVariable(_) | hopf_eval::Error::NotLinear { .. } => {
+            ErrorKind::Internal
+        }
+        _ => ErrorKind::NoResult,
+    }
 }
 
 fn located(line: Option<usize>, message: &str) -> String {

@@ -194,14 +194,12 @@ impl FlutterSolver {
                     _ => eigen_brent(&family, RANGE),
                 }
                 .map_err(|e| match e {
-                    hopf_eval::Error::NoBoundary { .. } => Error::NoFlutter(format!(
-                        "at p2 = {}, R_T = {}: the {} scan found no stability boundary for p1 up to \
-                         {MAX_P1:e}; it resolves stable windows down to about 9 % relative width \
-                         (method hurwitz finds every one)",
-                        format_number(p2),
-                        format_number(r_t),
-                        method.name()
-                    )),
+                    hopf_eval::Error::NoBoundary { .. } => Error::NoScanBoundary {
+                        p2,
+                        r_t,
+                        method: *method,
+                        limit: MAX_P1,
+                    },
                     other => no_flutter(other, p2, r_t),
                 })?
             }
@@ -217,13 +215,14 @@ impl FlutterSolver {
 /// A failed search as the panel's error: no Hopf point (or no boundary) is "no flutter point",
 /// a failing `p1`-free condition is `CriterionDoesNotApply`.
 fn no_flutter(e: hopf_eval::Error, p2: f64, r_t: f64) -> Error {
-    let (p2, r_t) = (format_number(p2), format_number(r_t));
     match e {
         hopf_eval::Error::NoBoundary { .. } | hopf_eval::Error::NoHopfPoint { .. } => {
-            Error::NoFlutter(format!("at p2 = {p2}, R_T = {r_t}: {e}"))
+            Error::NoFlutter { p2, r_t, source: e }
         }
         hopf_eval::Error::CriterionDoesNotApply { .. } => Error::CriterionDoesNotApply(format!(
-            "at p2 = {p2}, R_T = {r_t} the criterion does not apply to the flat panel: {e}"
+            "at p2 = {}, R_T = {} the criterion does not apply to the flat panel: {e}",
+            format_number(p2),
+            format_number(r_t)
         )),
         other => other.into(),
     }
@@ -235,11 +234,7 @@ fn closed_form(p2: f64, r_t: f64) -> Result<HopfPoint> {
     let mu = panel_2mode::flutter_p1_cr(0.0, p2, r_t);
     let omega = panel_2mode::flutter_omega(0.0, p2, r_t);
     if !mu.is_finite() || !omega.is_finite() {
-        return Err(Error::NoFlutter(format!(
-            "the closed form has no real value at p2 = {}, R_T = {}",
-            format_number(p2),
-            format_number(r_t)
-        )));
+        return Err(Error::NoClosedFormValue { p2, r_t });
     }
     Ok(HopfPoint { mu, omega })
 }

@@ -1,13 +1,14 @@
-//! Parallel sweeps of a flutter solver over many `(p2, R_T)` points (rayon).
+//! Parallel solves of a flutter solver over many `(p2, R_T)` points (rayon), and the flutter
+//! grid over the product of `p2` and `R_T` values.
 
 use rayon::prelude::*;
 
 use crate::error::Result;
-use crate::flutter::{FlutterPoint, FlutterSolver};
+use crate::flutter::{FlutterPoint, FlutterSolver, Method};
 
 /// Solves at every point in parallel, one solver clone per worker; `progress` is called once per
 /// finished point. Results are in the order of `points`.
-pub fn sweep(
+pub fn solve_grid(
     solver: &FlutterSolver,
     points: &[(f64, f64)],
     progress: &(dyn Fn() + Sync),
@@ -23,4 +24,46 @@ pub fn sweep(
             },
         )
         .collect()
+}
+
+/// One point of a flutter grid: where, and the flutter point or why there is none.
+#[derive(Clone, Debug)]
+pub struct GridPoint {
+    /// The aerodynamic damping.
+    pub p2: f64,
+    /// The thermal load.
+    pub r_t: f64,
+    /// The flutter point there.
+    pub flutter: Result<FlutterPoint>,
+}
+
+/// The flutter points of the `modes`-mode panel by `method` at every `(p2, R_T)` of the
+/// product of `p2` and `r_t` (p2 outer), checked by [`crate::check_point_values`] first and
+/// solved in parallel; `progress` is called once per point.
+///
+/// ```
+/// use hopf_panel::{grid::flutter_grid, Method};
+/// let grid = flutter_grid(Method::Hurwitz, 2, &[0.1], &[0.0, 5.0], &|| {}).unwrap();
+/// assert_eq!(grid.len(), 2);
+/// assert!(grid.iter().all(|g| g.flutter.is_ok()));
+/// ```
+pub fn flutter_grid(
+    method: Method,
+    modes: usize,
+    p2: &[f64],
+    r_t: &[f64],
+    progress: &(dyn Fn() + Sync),
+) -> Result<Vec<GridPoint>> {
+    crate::check_point_values(Some(modes), p2, r_t)?;
+    let solver = FlutterSolver::new(method, modes)?;
+    let points: Vec<(f64, f64)> = p2
+        .iter()
+        .flat_map(|&a| r_t.iter().map(move |&b| (a, b)))
+        .collect();
+    let solved = solve_grid(&solver, &points, progress);
+    Ok(points
+        .into_iter()
+        .zip(solved)
+        .map(|((p2, r_t), flutter)| GridPoint { p2, r_t, flutter })
+        .collect())
 }

@@ -19,8 +19,13 @@ use rayon::prelude::*;
 
 use crate::buckled::buckled_branch;
 use crate::dynamics::{FlutterNormalForm, PanelDynamics};
-use crate::error::Result;
+use crate::error::{Error, Result};
+use crate::flutter::{FlutterSolver, Method};
+use crate::point::near_onset;
 use crate::simulate::simulate_to;
+
+/// The most p1 values one run of [`lco_run`] takes (each is a long integration).
+pub const MAX_P1_VALUES: usize = 10_000;
 
 /// How the panel moves once settled.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -249,4 +254,82 @@ pub fn lco_sweep(
             Ok(point)
         })
         .collect()
+}
+
+/// One p1 value of a run: its settled motion (or why its integration failed) and, in the
+/// near-onset window, the normal form's prediction.
+#[derive(Clone, Debug)]
+pub struct LcoRow {
+    /// The aerodynamic pressure.
+    pub p1: f64,
+    /// The settled motion, or the integration's error.
+    pub motion: Result<LcoPoint>,
+    /// The normal form's `q1` amplitude where `p1` is near onset
+    /// ([`crate::point::near_onset`]) and a cycle is predicted.
+    pub predicted: Option<f64>,
+}
+
+/// A run of [`lco_run`]: the flat flutter point (if any) and one row per p1 value.
+#[derive(Clone, Debug)]
+pub struct LcoRun {
+    /// The flat panel's flutter point and its normal form (`None`: no flat flutter point).
+    pub onset: Option<Onset>,
+    /// The rows, in the order of the p1 values.
+    pub rows: Vec<LcoRow>,
+}
+
+impl LcoRun {
+    /// How many rows are undecided (their integration failed).
+    pub fn undecided(&self) -> usize {
+        self.rows.iter().filter(|r| r.motion.is_err()).count()
+    }
+}
+
+/// The limit cycles of the `modes`-mode panel at `p2`, `R_T` for each of `p1s` (at most
+/// [`MAX_P1_VALUES`], each finite and not negative), each chunk of the integration within
+/// `max_chunk_steps` steps, with the flat flutter point by the Hurwitz route and the normal
+/// form's prediction near onset; `progress` is called after each p1.
+pub fn lco_run(
+    modes: usize,
+    p2: f64,
+    r_t: f64,
+    p1s: &[f64],
+    max_chunk_steps: u32,
+    progress: &(dyn Fn() + Sync),
+) -> Result<LcoRun> {
+    crate::check_point_values(None, &[p2], &[r_t])?;
+    if p1s.len() > MAX_P1_VALUES {
+        return Err(Error::TooManyValues {
+            count: p1s.len(),
+            max: MAX_P1_VALUES,
+        });
+    }
+    crate::bounds::check_p1_values(p1s)?;
+    let d = PanelDynamics::of_modes(modes)?;
+    let onset = FlutterSolver::new(Method::Hurwitz, modes)?
+        .solve(p2, r_t)
+        .ok()
+        .and_then(|f| {
+            Some(Onset {
+                p1_cr: f.p1_cr,
+                form: d.flutter_normal_form(f.p1_cr, p2, r_t).ok()?,
+            })
+        });
+    let outcomes = lco_sweep(&d, p2, r_t, p1s, max_chunk_steps, progress)?;
+    let rows = p1s
+        .iter()
+        .zip(outcomes)
+        .map(|(&p1, motion)| {
+            let predicted = match (&motion, &onset) {
+                (Ok(p), Some(o)) if near_onset(p.p1, o.p1_cr) => o.predicted(p.p1),
+                _ => None,
+            };
+            LcoRow {
+                p1,
+                motion,
+                predicted,
+            }
+        })
+        .collect();
+    Ok(LcoRun { onset, rows })
 }

@@ -17,6 +17,7 @@
 #![deny(missing_docs)]
 
 pub mod atmosphere;
+mod bounds;
 pub mod buckled;
 mod closed_form;
 pub mod config;
@@ -34,14 +35,16 @@ pub mod lco;
 mod model;
 pub mod nonlinear;
 mod physical;
+pub mod point;
 pub mod regions;
 pub mod si_flutter;
 pub mod simulate;
 pub mod sweep;
 mod trig;
 
+pub use bounds::{check_p1_values, check_point_values, PointBound, Quantity, MIN_P2};
 pub use closed_form::TwoModeFlutter;
-pub use derivation::derive_panel;
+pub use derivation::{analyse_panel, derive_panel, PanelAnalysis, MAX_BAREISS_MODES};
 pub use error::{Error, Result};
 pub use flutter::{
     criterion_r_t_bound, criterion_r_t_limit, FlutterPoint, FlutterSolver, Method, MAX_P1,

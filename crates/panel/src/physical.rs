@@ -131,11 +131,13 @@ pub fn flutter_speed(alpha: f64, gamma: f64, c0: f64, c2: f64) -> Result<f64> {
     let b = c2 * gamma * gamma;
     let discriminant = b * b + 4.0 * a * c0;
     if discriminant.is_nan() || discriminant < 0.0 || a <= 0.0 {
-        return Err(Error::NoFlutter("Delta_3 = 0 has no real root in U".into()));
+        return Err(Error::NoFlutterSpeed(
+            "Delta_3 = 0 has no real root in U".into(),
+        ));
     }
     let y = (b + discriminant.sqrt()) / (2.0 * a);
     if y.is_nan() || y <= 0.0 {
-        return Err(Error::NoFlutter(
+        return Err(Error::NoFlutterSpeed(
             "Delta_3 = 0 has no positive root in U^2".into(),
         ));
     }

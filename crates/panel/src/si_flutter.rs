@@ -100,7 +100,7 @@ fn panel_flutter(
     let (mach, speed) = match analysis {
         Analysis::Unmatched => {
             let mach = panel.mach.ok_or_else(|| {
-                Error::NoFlutter("the unmatched analysis needs a Mach number".into())
+                Error::NoFlutterSpeed("the unmatched analysis needs a Mach number".into())
             })?;
             let (alpha, gamma) = scales(panel, mach)?;
             let margin = |u: f64| Ok(solver.solve(gamma * u, panel.r_t)?.p1_cr - alpha * u * u);
@@ -198,7 +198,7 @@ fn first_crossing(
         )
     };
     if f(start)? <= 0.0 {
-        return Err(Error::NoFlutter(format!(
+        return Err(Error::NoFlutterSpeed(format!(
             "the flat panel is already past its stability boundary at the lowest {} searched",
             at(start)
         )));
@@ -211,7 +211,7 @@ fn first_crossing(
             return brent(&mut f, lo, hi, TOLERANCE);
         }
         if hi >= limit {
-            return Err(Error::NoFlutter(format!(
+            return Err(Error::NoFlutterSpeed(format!(
                 "no stability boundary up to {}",
                 at(limit)
             )));

@@ -1,7 +1,10 @@
 //! The error type of `hopf-paper`.
 
+use hopf_poly::ErrorKind;
+
 /// What can go wrong while checking the paper.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum Error {
     /// An error of the symbolic layer.
     #[error(transparent)]
@@ -27,6 +30,23 @@ pub enum Error {
     /// is not unique.
     #[error("A - i w I has rank below n - 1 at the Hopf point")]
     DegenerateEigenvector,
+    /// Checks differ from the paper without a note that explains why.
+    #[error("checks differ from the paper without explanation: {}", .ids.join(", "))]
+    UnexplainedDifferences {
+        /// The checks' ids.
+        ids: Vec<String>,
+    },
+}
+
+impl Error {
+    /// What kind of failure this is: a check that differs unexplained is no result; anything
+    /// else is a bug, since the paper's inputs are fixed.
+    pub fn kind(&self) -> ErrorKind {
+        match self {
+            Error::UnexplainedDifferences { .. } => ErrorKind::NoResult,
+            _ => ErrorKind::Internal,
+        }
+    }
 }
 
 /// Result alias of `hopf-paper`.

@@ -29,7 +29,7 @@ pub fn paper_panel() -> Panel {
 
 /// The symbolic results the numbers are computed from.
 #[derive(Clone, Debug)]
-pub struct Derivation {
+pub struct ExampleDerivation {
     /// The 2-mode closed forms.
     pub flutter: TwoModeFlutter,
     /// Eigenvectors and `alpha'` at the Hopf point.
@@ -38,12 +38,12 @@ pub struct Derivation {
     pub model: PanelModel,
 }
 
-impl Derivation {
+impl ExampleDerivation {
     /// Derives everything once.
-    pub fn new() -> Result<Derivation> {
+    pub fn new() -> Result<ExampleDerivation> {
         let flutter = TwoModeFlutter::derive()?;
         let eigen = HopfEigenvectors::derive(&flutter)?;
-        Ok(Derivation {
+        Ok(ExampleDerivation {
             flutter,
             eigen,
             model: PanelModel::new(2)?,
@@ -73,7 +73,7 @@ pub struct FlutterState {
 
 /// Solves `Delta_3 = 0` in U with `p1`, `p2` from Eq. 5 under `theory`.
 pub fn flutter_state(
-    d: &Derivation,
+    d: &ExampleDerivation,
     panel: &Panel,
     flow: &Flow,
     r_t: f64,
@@ -101,7 +101,7 @@ pub fn flutter_state(
 
 /// Every printed figure of Sec. 4.2 recomputed at a flutter state, by id.
 pub fn figures(
-    d: &Derivation,
+    d: &ExampleDerivation,
     panel: &Panel,
     state: &FlutterState,
 ) -> Result<Vec<(&'static str, f64)>> {
@@ -164,7 +164,7 @@ fn printed_value(id: &str) -> f64 {
 
 /// Fits air density and temperature rise to the printed a1, a2, a4, Delta_2 and U_cr, each
 /// residual in units of its last printed digit (hypersonic piston theory, as in Eq. 26).
-pub fn fit_example(d: &Derivation) -> Result<FittedExample> {
+pub fn fit_example(d: &ExampleDerivation) -> Result<FittedExample> {
     let panel = paper_panel();
     let flow_with = |density: f64| Flow {
         density,
@@ -223,7 +223,7 @@ pub enum DampingConvention {
 
 /// The eigenvalues with positive imaginary part of `A` at `p1` under a damping convention.
 pub fn table2_eigenvalues(
-    d: &Derivation,
+    d: &ExampleDerivation,
     ex: &FittedExample,
     p1: f64,
     convention: DampingConvention,

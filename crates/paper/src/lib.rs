@@ -20,8 +20,10 @@ pub mod example;
 pub mod identities;
 mod read;
 pub mod report;
+pub mod reproduction;
 pub mod transcription;
 
 pub use check::{agrees_to_printed_digits, relative_difference, Check, Figure, Section, Status};
 pub use error::{Error, Result};
 pub use read::{read, read_matrix, read_poly};
+pub use reproduction::{reproduce, Reproduction};

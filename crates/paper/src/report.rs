@@ -9,8 +9,8 @@ use hopf_panel::{PanelPoint, PistonTheory};
 use crate::check::{agrees_to_printed_digits, relative_difference, Check, Figure, Section, Status};
 use crate::error::Result;
 use crate::example::{
-    figures, fit_example, flutter_state, table2_eigenvalues, value, DampingConvention, Derivation,
-    FittedExample, FIT_TARGETS,
+    figures, fit_example, flutter_state, table2_eigenvalues, value, DampingConvention,
+    ExampleDerivation, FittedExample, FIT_TARGETS,
 };
 use crate::read::read;
 use crate::transcription::example as ex;
@@ -35,7 +35,7 @@ fn printed(id: &str) -> (&'static str, f64) {
 }
 
 /// Every numeric check, with the derivation done once.
-pub fn numeric_checks(d: &Derivation) -> Result<Vec<Check>> {
+pub fn numeric_checks(d: &ExampleDerivation) -> Result<Vec<Check>> {
     let fitted = fit_example(d)?;
     let all = figures(d, &fitted.panel, &fitted.state)?;
     let get = |id: &str| {
@@ -59,7 +59,7 @@ pub fn numeric_checks(d: &Derivation) -> Result<Vec<Check>> {
 }
 
 fn numbers(
-    d: &Derivation,
+    d: &ExampleDerivation,
     fitted: &FittedExample,
     get: &dyn Fn(&str) -> f64,
 ) -> Result<Vec<Check>> {
@@ -132,7 +132,7 @@ fn numbers(
 /// `alpha'` against the print: our symbolic Re(W B V), an eigenvalue finite difference, and the
 /// paper's own Eq. 32 at its rounded inputs.
 fn alpha_prime_verdict(
-    d: &Derivation,
+    d: &ExampleDerivation,
     fitted: &FittedExample,
     ours: f64,
     agrees: bool,
@@ -190,7 +190,7 @@ fn nearest_order(paper: &[[f64; 2]], ours: &[[f64; 2]]) -> Vec<[f64; 2]> {
         .collect()
 }
 
-fn table2(d: &Derivation, fitted: &FittedExample) -> Result<Vec<Check>> {
+fn table2(d: &ExampleDerivation, fitted: &FittedExample) -> Result<Vec<Check>> {
     let mut out = Vec::new();
     for (id, p1_printed, rows) in ex::TABLE2 {
         // The middle row is the flutter point itself, printed as 234.99.
@@ -356,7 +356,7 @@ fn nonlinear_checks(n: &NonlinearAnalysis) -> Vec<Check> {
 
 /// The conditions the paper states briefly: `R_T < 17 pi^2 / 5`, and (not in the paper) the
 /// buckled window for `pi^2 < R_T`.
-fn conditions(d: &Derivation, fitted: &FittedExample) -> Result<Vec<Check>> {
+fn conditions(d: &ExampleDerivation, fitted: &FittedExample) -> Result<Vec<Check>> {
     let f = &d.flutter;
     // a3 / p2 = Q is linear in R_T: its root is the limit.
     let q = f.coefficients[3].div_exact(&f.coefficients[1].scale(&hopf_poly::ratio(1, 2)))?;
@@ -422,7 +422,7 @@ fn conditions(d: &Derivation, fitted: &FittedExample) -> Result<Vec<Check>> {
 /// Liu's conditions for any n (`a4 > 0`, `Delta_1 > 0`, `Delta_2 > 0`, `Delta_3 = 0`): the two
 /// are equivalent because `Delta_3 = a3 Delta_2 - a1^2 a4` identically, checked here on the
 /// derived polynomials.
-fn theorem2_and_liu(d: &Derivation) -> Result<Check> {
+fn theorem2_and_liu(d: &ExampleDerivation) -> Result<Check> {
     let (a, m) = (&d.flutter.coefficients, &d.flutter.minors);
     let identity = &(&a[3] * &m[1]) - &(&(&a[1] * &a[1]) * &a[4]);
     let holds = identity == m[2];

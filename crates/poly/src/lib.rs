@@ -27,6 +27,7 @@ mod parse;
 mod poly;
 mod print;
 mod rational_function;
+mod sympy_names;
 mod transform;
 mod vars;
 
@@ -38,5 +39,6 @@ pub use num_rational::BigRational;
 pub use poly::{ratio, rational, Poly, MAX_EXPONENT};
 pub use print::{latex_name, Syntax};
 pub use rational_function::RationalFunction;
+pub use sympy_names::sympy_unreadable_name;
 pub use transform::rational_to_f64;
 pub use vars::VarMap;

@@ -2,28 +2,10 @@
 //! coefficients, minors, and Liu's Hopf conditions with omega^2.
 
 use hopf_derive::{omega_squared_quantities, HopfConditions, HurwitzAnalysis};
-use hopf_poly::Poly;
-use serde::Serialize;
 
 use crate::cli::SymbolicFormat;
-
-/// The JSON shape that scripts read: every polynomial in SymPy syntax.
-#[derive(Serialize)]
-struct SymbolicJson {
-    variables: Vec<String>,
-    charpoly: Vec<String>,
-    hurwitz: Vec<String>,
-    hopf: Option<HopfJson>,
-}
-
-/// Liu's conditions in JSON: `zero` must vanish, each of `positive` must be positive, and
-/// `omega_squared` is `[numerator, denominator]`.
-#[derive(Serialize)]
-struct HopfJson {
-    zero: String,
-    positive: Vec<String>,
-    omega_squared: Option<[String; 2]>,
-}
+use crate::schema::hurwitz::HurwitzJson;
+use crate::schema::to_json_text;
 
 /// The report of `analysis` in `format`; `title` heads the text and LaTeX forms.
 pub fn render(
@@ -39,32 +21,14 @@ pub fn render(
     }
 }
 
-/// The JSON report as a value, for callers that add keys.
+/// The JSON report as a value, for callers that add keys (a document can instead embed
+/// [`HurwitzJson`] with `#[serde(flatten)]`).
 pub fn json_value(analysis: &HurwitzAnalysis, variables: &[String]) -> serde_json::Value {
-    serde_json::to_value(symbolic_json(analysis, variables)).expect("strings serialise")
+    serde_json::to_value(HurwitzJson::of(analysis, variables)).expect("strings serialise")
 }
 
 fn json(analysis: &HurwitzAnalysis, variables: &[String]) -> String {
-    let mut s = serde_json::to_string_pretty(&symbolic_json(analysis, variables))
-        .expect("strings serialise");
-    s.push('\n');
-    s
-}
-
-fn symbolic_json(analysis: &HurwitzAnalysis, variables: &[String]) -> SymbolicJson {
-    SymbolicJson {
-        variables: variables.to_vec(),
-        charpoly: analysis.coefficients.iter().map(Poly::to_sympy).collect(),
-        hurwitz: analysis.minors.iter().map(Poly::to_sympy).collect(),
-        hopf: analysis.hopf.as_ref().map(|h| HopfJson {
-            zero: h.zero.to_sympy(),
-            positive: h.positive.iter().map(|(_, p)| p.to_sympy()).collect(),
-            omega_squared: h
-                .omega_squared
-                .as_ref()
-                .map(|w| [w.numerator().to_sympy(), w.denominator().to_sympy()]),
-        }),
-    }
+    to_json_text(&HurwitzJson::of(analysis, variables))
 }
 
 /// `omega^2 = a4 * Delta_1 / Delta_2` in words for degree `n`.

@@ -1,10 +1,12 @@
-//! What several subcommands share: reading input files (size-capped), checks of the
-//! dimensionless inputs, and CSV fields.
+//! What several subcommands share: reading input files (size-capped), the flag words of the
+//! panel's input checks, the SymPy name check, and CSV fields.
 
 use std::io::Read;
 use std::path::Path;
 
 use hopf_eval::format_number;
+use hopf_panel::{check_point_values, Error, Quantity};
+use hopf_poly::sympy_unreadable_name;
 
 use crate::failure::Failure;
 use crate::range::shown;
@@ -51,36 +53,45 @@ pub fn echo(option: &str, text: &str, values: &[f64], k: usize) -> String {
     }
 }
 
-/// The smallest p2 the dimensionless commands take: below it the eigenvalue baselines cannot
-/// resolve the crossing (real parts near `-p2/2` drown in rounding; at p2 = 1e-10 they are off
-/// by 2e-6 relative), so no method is offered a point some method would get wrong.
-pub const MIN_P2: f64 = 1e-6;
+/// Checks `p2` and `R_T` values as typed (`p2_text`, `r_t_text`) by
+/// [`hopf_panel::check_point_values`] with no mode-dependent bound.
+pub fn validate_values(p2: (&str, &[f64]), r_t: (&str, &[f64])) -> Result<(), Failure> {
+    validate_for_modes(None, p2, r_t)
+}
 
-/// p2 from [`MIN_P2`] and finite, R_T finite; `p2_text`, `r_t_text` as typed.
-pub fn validate_values(
+/// [`validate_values`] with the bound of `modes` modes (the 2-mode `R_T` limit).
+pub fn validate_for_modes(
+    modes: Option<usize>,
     (p2_text, p2): (&str, &[f64]),
     (r_t_text, r_t): (&str, &[f64]),
 ) -> Result<(), Failure> {
-    if let Some(k) = p2.iter().position(|&x| !(x.is_finite() && x > 0.0)) {
-        return Err(Failure::input(format!(
-            "{} is not allowed: the aerodynamic damping p2 must be positive and finite",
-            echo("--p2", p2_text, p2, k)
-        )));
+    check_point_values(modes, p2, r_t).map_err(|e| match e {
+        Error::PointOutOfBounds {
+            quantity,
+            index,
+            bound,
+            ..
+        } => {
+            let typed = match quantity {
+                Quantity::P2 => echo("--p2", p2_text, p2, index),
+                _ => echo("--rt", r_t_text, r_t, index),
+            };
+            Failure::Input(format!("{typed}{bound}"))
+        }
+        other => Failure::from(other),
+    })
+}
+
+/// Refuses variable names that the JSON's SymPy strings could not carry back
+/// ([`hopf_poly::sympy_unreadable_name`]); `file` names the input.
+pub fn check_names(file: &str, names: &[String]) -> Result<(), Failure> {
+    match sympy_unreadable_name(names) {
+        Some((name, why)) => Err(Failure::input(format!(
+            "{file}: the variable name `{name}` is not allowed: {why}, so the SymPy strings of the JSON \
+             output could not be read back; rename it"
+        ))),
+        None => Ok(()),
     }
-    if let Some(k) = p2.iter().position(|&x| x < MIN_P2) {
-        return Err(Failure::input(format!(
-            "{} is not allowed: p2 must be at least {MIN_P2:e}, below which the eigenvalue \
-             baselines cannot resolve the flutter point",
-            echo("--p2", p2_text, p2, k)
-        )));
-    }
-    if let Some(k) = r_t.iter().position(|x| !x.is_finite()) {
-        return Err(Failure::input(format!(
-            "{} is not allowed: R_T must be finite",
-            echo("--rt", r_t_text, r_t, k)
-        )));
-    }
-    Ok(())
 }
 
 /// A CSV field: the number (see [`format_number`]), or empty.

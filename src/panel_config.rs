@@ -6,8 +6,8 @@ use std::path::{Path, PathBuf};
 use hopf_panel::config::{line_of_key, ConfigTable};
 use hopf_panel::Error;
 
-use crate::commands::inputs::read_input_file;
 use crate::failure::Failure;
+use crate::inputs::read_input_file;
 use crate::range::shown;
 
 /// A configuration file, read and parsed (its values not yet checked).
