@@ -7,4 +7,5 @@ mod config;
 mod flutter;
 mod lco;
 mod model;
+mod point;
 mod regions;
