@@ -213,7 +213,7 @@ fn buckled_text(branch: Option<&BuckledBranch>) -> String {
     let mut out = format!(
         "  Buckled equilibrium (R_T > pi^2): at p1 = 0, q1 = {:.10} (mode 1 alone; q1^2 = (R_T - pi^2)/(3 pi^2)), {}\n",
         q[0],
-        if b.points[0].abscissa < 0.0 { "stable" } else { "unstable" }
+        if b.stable_at_zero() { "stable" } else { "unstable" }
     );
     out += &match &b.loss {
         None => format!(

@@ -75,7 +75,7 @@ impl BuckledJson {
     pub fn of(b: &BuckledBranch) -> BuckledJson {
         BuckledJson {
             q_at_p1_0: b.points[0].q.clone(),
-            stable_at_p1_0: b.points[0].abscissa < 0.0,
+            stable_at_p1_0: b.stable_at_zero(),
             continued_to_p1: b.points.last().map(|p| p.p1),
             loss: b.loss.as_ref().map(|loss| match *loss {
                 BuckledLoss::Hopf { p1, omega, l1, .. } => BuckledLossJson::Hopf { p1, omega, l1 },

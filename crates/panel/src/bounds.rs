@@ -73,6 +73,15 @@ impl fmt::Display for PointBound {
     }
 }
 
+/// Why an `R_T` at or above the 2-mode limit is refused, in every message that refuses it.
+pub(crate) const TWO_MODE_R_T_REASON: &str =
+    "a3 = p2 (17 pi^4 - 5 pi^2 R_T) <= 0 for every p1, so the criterion does not apply to the 2-mode flat panel";
+
+/// The 2-mode limit ([`criterion_r_t_limit`]) when `r_t` is at or above it with `modes` modes.
+pub(crate) fn beyond_r_t_limit(modes: usize, r_t: f64) -> Option<f64> {
+    criterion_r_t_limit(modes).filter(|&limit| r_t >= limit)
+}
+
 /// Checks every `(p2, R_T)` value before any work: p2 from [`MIN_P2`] and finite, R_T finite
 /// and, with `modes = Some(2)`, below [`criterion_r_t_limit`] (`None`: no mode-dependent
 /// bound, as for a chart whose solver decides per point). The first value out of bounds gives
@@ -100,14 +109,16 @@ pub fn check_point_values(modes: Option<usize>, p2: &[f64], r_t: &[f64]) -> Resu
     if let Some(k) = r_t.iter().position(|x| !x.is_finite()) {
         return Err(out(Quantity::RT, r_t, k, PointBound::RtFinite));
     }
-    if let Some(limit) = modes.and_then(criterion_r_t_limit) {
-        if let Some(k) = r_t.iter().position(|&x| x >= limit) {
-            return Err(out(
-                Quantity::RT,
-                r_t,
-                k,
-                PointBound::RtBelowTwoModeLimit(limit),
-            ));
+    if let Some(modes) = modes {
+        for (k, &x) in r_t.iter().enumerate() {
+            if let Some(limit) = beyond_r_t_limit(modes, x) {
+                return Err(out(
+                    Quantity::RT,
+                    r_t,
+                    k,
+                    PointBound::RtBelowTwoModeLimit(limit),
+                ));
+            }
         }
     }
     Ok(())

@@ -57,6 +57,14 @@ pub struct BuckledBranch {
     pub loss: Option<BuckledLoss>,
 }
 
+impl BuckledBranch {
+    /// Whether the buckled state is stable at `p1 = 0` (every eigenvalue in the open left
+    /// half-plane).
+    pub fn stable_at_zero(&self) -> bool {
+        self.points[0].abscissa < 0.0
+    }
+}
+
 /// The static equilibrium at `p1` nearest `q`: Newton's method on the static equations.
 pub fn refine(d: &PanelDynamics, q: &[f64], p1: f64, r_t: f64) -> Result<Vec<f64>> {
     let mut q = q.to_vec();

@@ -5,8 +5,8 @@
 use serde::Deserialize;
 
 use crate::atmosphere::standard_atmosphere;
+use crate::bounds::{beyond_r_t_limit, TWO_MODE_R_T_REASON};
 use crate::error::{Error, Result};
-use crate::flutter::criterion_r_t_limit;
 use crate::model::MAX_MODES;
 use crate::physical::{Panel, PistonTheory};
 
@@ -330,10 +330,9 @@ impl PanelConfig {
                 })
             }
         };
-        if let Some(bound) = criterion_r_t_limit(modes).filter(|&b| r_t >= b) {
+        if let Some(bound) = beyond_r_t_limit(modes, r_t) {
             return Err(Error::CriterionDoesNotApply(format!(
-                "{source}{r_t:.6}, which is not below 17 pi^2/5 = {bound:.4}: there \
-                 a3 = p2 (17 pi^4 - 5 pi^2 R_T) <= 0 for every p1, so the criterion does not apply to the 2-mode flat panel"
+                "{source}{r_t:.6}, which is not below 17 pi^2/5 = {bound:.4}: there {TWO_MODE_R_T_REASON}"
             )));
         }
         Ok(r_t)

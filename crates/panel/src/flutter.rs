@@ -11,6 +11,7 @@ use hopf_eval::{
 };
 use hopf_poly::PolyMatrix;
 
+use crate::bounds::{beyond_r_t_limit, TWO_MODE_R_T_REASON};
 use crate::derivation::derive_model;
 use crate::error::{Error, Result};
 use crate::generated::panel_2mode;
@@ -170,10 +171,9 @@ impl FlutterSolver {
 
     /// The flutter point at `p2`, `R_T`.
     pub fn solve(&mut self, p2: f64, r_t: f64) -> Result<FlutterPoint> {
-        if let Some(bound) = criterion_r_t_limit(self.modes).filter(|&b| r_t >= b) {
+        if let Some(bound) = beyond_r_t_limit(self.modes, r_t) {
             return Err(Error::CriterionDoesNotApply(format!(
-                "R_T = {} is not below 17 pi^2/5 = {bound:.4}: there a3 = p2 (17 pi^4 - 5 pi^2 R_T) <= 0 \
-                 for every p1, so the criterion does not apply to the 2-mode flat panel",
+                "R_T = {} is not below 17 pi^2/5 = {bound:.4}: there {TWO_MODE_R_T_REASON}",
                 format_number(r_t)
             )));
         }
