@@ -54,7 +54,8 @@ pub fn echo(option: &str, text: &str, values: &[f64], k: usize) -> String {
 }
 
 /// Checks `p2` and `R_T` values as typed (`p2_text`, `r_t_text`) by
-/// [`hopf_panel::check_point_values`] with no mode-dependent bound.
+/// [`hopf_panel::check_point_values`] with no mode-dependent bound; the message names the
+/// flag and the value as typed.
 pub fn validate_values(p2: (&str, &[f64]), r_t: (&str, &[f64])) -> Result<(), Failure> {
     validate_for_modes(None, p2, r_t)
 }
@@ -67,17 +68,17 @@ pub fn validate_for_modes(
 ) -> Result<(), Failure> {
     check_point_values(modes, p2, r_t).map_err(|e| match e {
         Error::PointOutOfBounds {
-            quantity,
+            quantity: Quantity::P2,
             index,
             bound,
             ..
-        } => {
-            let typed = match quantity {
-                Quantity::P2 => echo("--p2", p2_text, p2, index),
-                _ => echo("--rt", r_t_text, r_t, index),
-            };
-            Failure::Input(format!("{typed}{bound}"))
-        }
+        } => Failure::Input(format!("{}{bound}", echo("--p2", p2_text, p2, index))),
+        Error::PointOutOfBounds {
+            quantity: Quantity::RT,
+            index,
+            bound,
+            ..
+        } => Failure::Input(format!("{}{bound}", echo("--rt", r_t_text, r_t, index))),
         other => Failure::from(other),
     })
 }

@@ -120,7 +120,7 @@ pub struct ConvergenceStudy {
 }
 
 /// The convergence study at `p2`, `R_T` for N = 1..=`max_modes` with its stability map;
-/// `Err(NoFlutter)`-kind ([`Error::NoStudyFlutter`]) when no N has a flutter point. The inputs
+/// [`Error::NoStudyFlutter`] when no N has a flutter point. The inputs
 /// are checked by [`crate::check_point_values`] first.
 pub fn convergence_study(max_modes: usize, p2: f64, r_t: f64) -> Result<ConvergenceStudy> {
     crate::check_point_values(None, &[p2], &[r_t])?;

@@ -7,17 +7,20 @@ use hopf_panel::{
 };
 use hopf_poly::ErrorKind;
 
+/// The values checked, and the quantity, index and bound of the error expected.
+type Case = (
+    Option<usize>,
+    Vec<f64>,
+    Vec<f64>,
+    Quantity,
+    usize,
+    PointBound,
+);
+
 #[test]
 fn every_bound_names_its_value_and_position() {
     let limit = criterion_r_t_limit(2).unwrap();
-    let cases: [(
-        Option<usize>,
-        Vec<f64>,
-        Vec<f64>,
-        Quantity,
-        usize,
-        PointBound,
-    ); 4] = [
+    let cases: [Case; 4] = [
         (
             None,
             vec![0.1, 0.0],
