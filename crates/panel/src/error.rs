@@ -131,12 +131,58 @@ pub enum Error {
         /// The thermal load.
         r_t: f64,
     },
-    /// No flutter speed of a physical panel: why, in words.
+    /// No flutter speed of a physical panel.
     #[error("no flutter point: {0}")]
-    NoFlutterSpeed(String),
+    NoFlutterSpeed(NoFlutterSpeed),
     /// The ODE integrator failed.
     #[error("time integration failed: {0}")]
     Integration(String),
+}
+
+/// Why a physical panel has no flutter speed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum NoFlutterSpeed {
+    /// The unmatched analysis was given no Mach number.
+    #[error("the unmatched analysis needs a Mach number")]
+    NoMach,
+    /// `p1(U)^2 = c0 + c2 p2(U)^2` has no real root in `U`.
+    #[error("Delta_3 = 0 has no real root in U")]
+    NoRealRoot,
+    /// It has no positive root in `U^2`.
+    #[error("Delta_3 = 0 has no positive root in U^2")]
+    NoPositiveRoot,
+    /// The flat panel is unstable already at the start of the search.
+    #[error("the flat panel is already past its stability boundary at the lowest {} searched", Searched(.variable, *.value, .unit))]
+    PastBoundaryAtStart {
+        /// The searched variable (`flow speed`, `Mach number`).
+        variable: &'static str,
+        /// Where the search starts.
+        value: f64,
+        /// Its unit (empty for none).
+        unit: &'static str,
+    },
+    /// No stability boundary up to the end of the search.
+    #[error("no stability boundary up to {}", Searched(.variable, *.limit, .unit))]
+    NoBoundaryUpTo {
+        /// The searched variable.
+        variable: &'static str,
+        /// Where the search ends.
+        limit: f64,
+        /// Its unit (empty for none).
+        unit: &'static str,
+    },
+}
+
+/// A value of a searched variable in words: `flow speed = 1.0000 m/s`.
+struct Searched<'a>(&'a str, f64, &'a str);
+
+impl std::fmt::Display for Searched<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let Searched(variable, value, unit) = self;
+        let gap = if unit.is_empty() { "" } else { " " };
+        write!(f, "{variable} = {value:.4}{gap}{unit}")
+    }
 }
 
 impl Error {

@@ -48,7 +48,7 @@ mod trig;
 pub use bounds::{check_p1_values, check_point_values, PointBound, Quantity, MIN_P2};
 pub use closed_form::TwoModeFlutter;
 pub use derivation::{analyse_panel, derive_panel, PanelAnalysis, MAX_BAREISS_MODES};
-pub use error::{Error, Result};
+pub use error::{Error, NoFlutterSpeed, Result};
 pub use flutter::{
     criterion_r_t_bound, criterion_r_t_limit, FlutterPoint, FlutterSolver, Method, MAX_P1,
 };

@@ -1,7 +1,7 @@
 //! A panel in physical units (Eq. 1-5): bending stiffness, time scale, `R_T`, and the
 //! aerodynamic coefficients `p1(U)`, `p2(U)` by full or hypersonic piston theory.
 
-use crate::error::{Error, Result};
+use crate::error::{Error, NoFlutterSpeed, Result};
 
 /// Material and geometry of the panel, SI units.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -131,15 +131,11 @@ pub fn flutter_speed(alpha: f64, gamma: f64, c0: f64, c2: f64) -> Result<f64> {
     let b = c2 * gamma * gamma;
     let discriminant = b * b + 4.0 * a * c0;
     if discriminant.is_nan() || discriminant < 0.0 || a <= 0.0 {
-        return Err(Error::NoFlutterSpeed(
-            "Delta_3 = 0 has no real root in U".into(),
-        ));
+        return Err(Error::NoFlutterSpeed(NoFlutterSpeed::NoRealRoot));
     }
     let y = (b + discriminant.sqrt()) / (2.0 * a);
     if y.is_nan() || y <= 0.0 {
-        return Err(Error::NoFlutterSpeed(
-            "Delta_3 = 0 has no positive root in U^2".into(),
-        ));
+        return Err(Error::NoFlutterSpeed(NoFlutterSpeed::NoPositiveRoot));
     }
     Ok(y.sqrt())
 }

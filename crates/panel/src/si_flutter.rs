@@ -7,7 +7,7 @@ use hopf_eval::roots::brent;
 use hopf_eval::TOLERANCE;
 
 use crate::config::{Analysis, ResolvedPanel};
-use crate::error::{Error, Result};
+use crate::error::{Error, NoFlutterSpeed, Result};
 use crate::flutter::{FlutterSolver, Method};
 use crate::physical::{Flow, PistonTheory};
 
@@ -99,9 +99,9 @@ fn panel_flutter(
     let a = panel.air.speed_of_sound;
     let (mach, speed) = match analysis {
         Analysis::Unmatched => {
-            let mach = panel.mach.ok_or_else(|| {
-                Error::NoFlutterSpeed("the unmatched analysis needs a Mach number".into())
-            })?;
+            let mach = panel
+                .mach
+                .ok_or_else(|| Error::NoFlutterSpeed(NoFlutterSpeed::NoMach))?;
             let (alpha, gamma) = scales(panel, mach)?;
             let margin = |u: f64| Ok(solver.solve(gamma * u, panel.r_t)?.p1_cr - alpha * u * u);
             (
@@ -182,26 +182,21 @@ fn divergence(
 }
 
 /// The first root of `f` above `start`, where `f` turns from positive to non-positive: steps
-/// `start + 2^k` (k = 0, 1, ..) bracket it, Brent's method refines it. `what` and `unit` name the
+/// `start + 2^k` (k = 0, 1, ..) bracket it, Brent's method refines it. `variable` and `unit` name the
 /// variable in the error when there is no sign change up to `limit`.
 fn first_crossing(
     mut f: impl FnMut(f64) -> Result<f64>,
     start: f64,
     limit: f64,
-    what: &str,
-    unit: &str,
+    variable: &'static str,
+    unit: &'static str,
 ) -> Result<f64> {
-    let at = |x: f64| {
-        format!(
-            "{what} = {x:.4}{}{unit}",
-            if unit.is_empty() { "" } else { " " }
-        )
-    };
     if f(start)? <= 0.0 {
-        return Err(Error::NoFlutterSpeed(format!(
-            "the flat panel is already past its stability boundary at the lowest {} searched",
-            at(start)
-        )));
+        return Err(Error::NoFlutterSpeed(NoFlutterSpeed::PastBoundaryAtStart {
+            variable,
+            value: start,
+            unit,
+        }));
     }
     let mut lo = start;
     let mut step = 1.0;
@@ -211,10 +206,11 @@ fn first_crossing(
             return brent(&mut f, lo, hi, TOLERANCE);
         }
         if hi >= limit {
-            return Err(Error::NoFlutterSpeed(format!(
-                "no stability boundary up to {}",
-                at(limit)
-            )));
+            return Err(Error::NoFlutterSpeed(NoFlutterSpeed::NoBoundaryUpTo {
+                variable,
+                limit,
+                unit,
+            }));
         }
         lo = hi;
         step *= 2.0;
