@@ -101,7 +101,7 @@ fn panel_flutter(
         Analysis::Unmatched => {
             let mach = panel
                 .mach
-                .ok_or_else(|| Error::NoFlutterSpeed(NoFlutterSpeed::NoMach))?;
+                .ok_or(Error::NoFlutterSpeed(NoFlutterSpeed::NoMach))?;
             let (alpha, gamma) = scales(panel, mach)?;
             let margin = |u: f64| Ok(solver.solve(gamma * u, panel.r_t)?.p1_cr - alpha * u * u);
             (
