@@ -13,11 +13,10 @@ use hopf_model::{
     MapRecord, MapRequest, Model, ModelAnalysis, PointStatus, StabilityMap, MAP_PREFIX,
 };
 
-use super::inputs::{read_model_file, ModelFile};
-use super::symbolic_report::{json_value, render};
 use crate::cli::{ModelArgs, SymbolicFormat};
 use crate::failure::{Failure, Outcome};
 use crate::files::write_all;
+use crate::inputs::{read_model_file, ModelFile};
 use crate::map_plot::map_svg;
 use crate::progress::progress_bar;
 use crate::range::shown;
@@ -25,6 +24,7 @@ use crate::schema::model::{
     HopfPointJson, HopfPointsJson, ModelAnalysisJson, SimulationJson, StateValues,
 };
 use crate::shard::{job_failure, parse_shard};
+use crate::symbolic_report::{json_value, render};
 
 /// Runs the subcommand.
 pub fn run(args: &ModelArgs) -> Outcome {

@@ -12,10 +12,10 @@ use hopf_panel::regions::{
 };
 use plotters::style::{Color, RGBColor};
 
-use super::inputs::validate_values;
 use crate::cli::RegionsArgs;
 use crate::failure::{Failure, Outcome};
 use crate::files::write_all;
+use crate::inputs::validate_values;
 use crate::map_plot::{grid_svg, Grid};
 use crate::plot::Swatch;
 use crate::progress::progress_bar;

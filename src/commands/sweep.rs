@@ -13,10 +13,10 @@ use hopf_panel::sweep::{
 use hopf_panel::Method;
 
 use crate::cli::SweepArgs;
-use crate::commands::flutter::analysis;
-use crate::commands::panel_config::LoadedConfig;
+use crate::convert::analysis;
 use crate::failure::{Failure, Outcome};
 use crate::files::write_all;
+use crate::panel_config::LoadedConfig;
 use crate::plot::{line_plot_svg, Plot, Series, Shade};
 use crate::progress::progress_bar;
 use crate::shard::{job_failure, parse_shard};

@@ -15,3 +15,4 @@ mod paper;
 mod regions;
 mod robustness;
 mod snapshot_model;
+mod snapshot_panel;

@@ -101,6 +101,14 @@ pub enum Error {
         /// What is wrong with it.
         message: String,
     },
+    /// The worker threads could not be started.
+    #[error("cannot start {threads} worker threads: {message}")]
+    Workers {
+        /// Threads asked for.
+        threads: usize,
+        /// The system's reason.
+        message: String,
+    },
     /// A shard holds fewer or more rows than its share of the job.
     #[error("{}: shard {index} of {count} holds {found} rows where its share of the job has {expected}: {}", path.display(), if found < expected { "the rest is missing; re-run the shard" } else { "it holds rows of another job" })]
     WrongLength {

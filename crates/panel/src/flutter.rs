@@ -11,6 +11,7 @@ use hopf_eval::{
 };
 use hopf_poly::PolyMatrix;
 
+use crate::bounds::{beyond_r_t_limit, TWO_MODE_R_T_REASON};
 use crate::derivation::derive_model;
 use crate::error::{Error, Result};
 use crate::generated::panel_2mode;
@@ -170,10 +171,9 @@ impl FlutterSolver {
 
     /// The flutter point at `p2`, `R_T`.
     pub fn solve(&mut self, p2: f64, r_t: f64) -> Result<FlutterPoint> {
-        if let Some(bound) = criterion_r_t_limit(self.modes).filter(|&b| r_t >= b) {
+        if let Some(bound) = beyond_r_t_limit(self.modes, r_t) {
             return Err(Error::CriterionDoesNotApply(format!(
-                "R_T = {} is not below 17 pi^2/5 = {bound:.4}: there a3 = p2 (17 pi^4 - 5 pi^2 R_T) <= 0 \
-                 for every p1, so the criterion does not apply to the 2-mode flat panel",
+                "R_T = {} is not below 17 pi^2/5 = {bound:.4}: there {TWO_MODE_R_T_REASON}",
                 format_number(r_t)
             )));
         }
@@ -194,14 +194,12 @@ impl FlutterSolver {
                     _ => eigen_brent(&family, RANGE),
                 }
                 .map_err(|e| match e {
-                    hopf_eval::Error::NoBoundary { .. } => Error::NoFlutter(format!(
-                        "at p2 = {}, R_T = {}: the {} scan found no stability boundary for p1 up to \
-                         {MAX_P1:e}; it resolves stable windows down to about 9 % relative width \
-                         (method hurwitz finds every one)",
-                        format_number(p2),
-                        format_number(r_t),
-                        method.name()
-                    )),
+                    hopf_eval::Error::NoBoundary { .. } => Error::NoScanBoundary {
+                        p2,
+                        r_t,
+                        method: *method,
+                        limit: MAX_P1,
+                    },
                     other => no_flutter(other, p2, r_t),
                 })?
             }
@@ -217,13 +215,14 @@ impl FlutterSolver {
 /// A failed search as the panel's error: no Hopf point (or no boundary) is "no flutter point",
 /// a failing `p1`-free condition is `CriterionDoesNotApply`.
 fn no_flutter(e: hopf_eval::Error, p2: f64, r_t: f64) -> Error {
-    let (p2, r_t) = (format_number(p2), format_number(r_t));
     match e {
         hopf_eval::Error::NoBoundary { .. } | hopf_eval::Error::NoHopfPoint { .. } => {
-            Error::NoFlutter(format!("at p2 = {p2}, R_T = {r_t}: {e}"))
+            Error::NoFlutter { p2, r_t, source: e }
         }
         hopf_eval::Error::CriterionDoesNotApply { .. } => Error::CriterionDoesNotApply(format!(
-            "at p2 = {p2}, R_T = {r_t} the criterion does not apply to the flat panel: {e}"
+            "at p2 = {}, R_T = {} the criterion does not apply to the flat panel: {e}",
+            format_number(p2),
+            format_number(r_t)
         )),
         other => other.into(),
     }
@@ -235,11 +234,7 @@ fn closed_form(p2: f64, r_t: f64) -> Result<HopfPoint> {
     let mu = panel_2mode::flutter_p1_cr(0.0, p2, r_t);
     let omega = panel_2mode::flutter_omega(0.0, p2, r_t);
     if !mu.is_finite() || !omega.is_finite() {
-        return Err(Error::NoFlutter(format!(
-            "the closed form has no real value at p2 = {}, R_T = {}",
-            format_number(p2),
-            format_number(r_t)
-        )));
+        return Err(Error::NoClosedFormValue { p2, r_t });
     }
     Ok(HopfPoint { mu, omega })
 }

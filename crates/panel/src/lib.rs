@@ -7,7 +7,10 @@
 //! [`TwoModeFlutter`] (the 2-mode closed forms); SI physics ([`Panel`], [`Flow`],
 //! [`PistonTheory`], the ISA [`atmosphere`]), TOML [`config`]urations, [`si_flutter`] (flutter
 //! speeds) and [`sweep`]s; the convergence study ([`convergence`]); the cubic forces, the
-//! Lyapunov coefficient and time integration ([`nonlinear`], [`simulate`]).
+//! Lyapunov coefficient and time integration ([`nonlinear`], [`simulate`]). The front ends'
+//! calls: [`check_point_values`] (the bounds of `p2`, `R_T`), [`point::analyse_point`],
+//! [`grid::flutter_grid`], [`lco::lco_run`], [`convergence::convergence_study`] and
+//! [`analyse_panel`]; every [`Error`] says its [`Error::kind`].
 //!
 //! ```
 //! let model = hopf_panel::PanelModel::new(2).unwrap();
@@ -17,6 +20,7 @@
 #![deny(missing_docs)]
 
 pub mod atmosphere;
+mod bounds;
 pub mod buckled;
 mod closed_form;
 pub mod config;
@@ -34,15 +38,17 @@ pub mod lco;
 mod model;
 pub mod nonlinear;
 mod physical;
+pub mod point;
 pub mod regions;
 pub mod si_flutter;
 pub mod simulate;
 pub mod sweep;
 mod trig;
 
+pub use bounds::{check_p1_values, check_point_values, PointBound, Quantity, MIN_P2};
 pub use closed_form::TwoModeFlutter;
-pub use derivation::derive_panel;
-pub use error::{Error, Result};
+pub use derivation::{analyse_panel, derive_panel, PanelAnalysis, MAX_BAREISS_MODES};
+pub use error::{Error, NoFlutterSpeed, Result};
 pub use flutter::{
     criterion_r_t_bound, criterion_r_t_limit, FlutterPoint, FlutterSolver, Method, MAX_P1,
 };
