@@ -88,8 +88,13 @@ impl Poly {
         Ok(self.scale(&c.recip()))
     }
 
-    /// `self^e` by repeated squaring. Refuses exponents that overflow a variable's degree and
-    /// powers whose size would be unreasonable (`Err(TooLarge)`).
+    /// `self^e` by repeated squaring (`self^0` is one, also for the zero polynomial).
+    ///
+    /// # Errors
+    ///
+    /// [`Error::ExponentOverflow`] when a degree would pass [`MAX_EXPONENT`];
+    /// [`Error::TooLarge`] when the power would be unreasonably large: more than about 5e6 terms
+    /// or 5e9 machine-word operations by estimate, or a constant of more than 2^20 bits.
     pub fn pow(&self, e: u32) -> Result<Poly> {
         if e == 0 {
             return Ok(self.one());
@@ -220,8 +225,12 @@ impl Neg for &Poly {
     }
 }
 
-/// Multiplication through the operator panics only if an exponent overflows 65535; use
-/// `checked_mul` where the degrees come from user input.
+/// The product by [`MulMethod::Auto`](crate::MulMethod::Auto) (see [`Poly::mul_with`]).
+///
+/// # Panics
+///
+/// When a degree of the product would pass [`MAX_EXPONENT`]; use [`Poly::checked_mul`] where
+/// the degrees come from user input.
 impl Mul<&Poly> for &Poly {
     type Output = Poly;
     fn mul(self, rhs: &Poly) -> Poly {

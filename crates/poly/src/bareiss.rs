@@ -26,7 +26,13 @@ fn eliminate(m: &mut [Vec<Poly>], k: usize, previous_pivot: &Poly) -> Result<()>
 
 impl PolyMatrix {
     /// The determinant by fraction-free Bareiss elimination, exchanging rows when a pivot is
-    /// zero. Every division is exact.
+    /// zero. Every division is exact (the matrix is first scaled to integer coefficients).
+    ///
+    /// # Errors
+    ///
+    /// [`Error::NotSquare`](crate::Error::NotSquare) for a non-square matrix,
+    /// [`Error::ExponentOverflow`](crate::Error::ExponentOverflow) when an intermediate degree
+    /// would pass [`MAX_EXPONENT`](crate::MAX_EXPONENT).
     pub fn det_bareiss(&self) -> Result<Poly> {
         let n = self.require_square()?;
         let (scaled, l) = self.integer_scaled();
@@ -52,7 +58,7 @@ impl PolyMatrix {
     ///
     /// Without row exchanges the `k`-th Bareiss pivot is `D_k`, so one pass gives them all.
     /// If some `D_k` vanishes the pass cannot go on; the remaining minors are then computed one
-    /// by one with pivoting.
+    /// by one with pivoting. Errors as [`PolyMatrix::det_bareiss`].
     pub fn leading_principal_minors(&self) -> Result<Vec<Poly>> {
         let n = self.require_square()?;
         let (scaled, l) = self.integer_scaled();

@@ -13,6 +13,12 @@ impl PolyMatrix {
     /// `M_k = [[a, R], [C, M_(k+1)]]`, the coefficient vector of `M_k` is a lower-triangular
     /// Toeplitz matrix with first column `(1, -a, -R C, -R M C, -R M^2 C, ...)` times that of
     /// `M_(k+1)`.
+    ///
+    /// # Errors
+    ///
+    /// [`Error::NotSquare`](crate::Error::NotSquare) for a non-square matrix,
+    /// [`Error::ExponentOverflow`](crate::Error::ExponentOverflow) when an intermediate degree
+    /// would pass [`MAX_EXPONENT`](crate::MAX_EXPONENT).
     pub fn charpoly_berkowitz(&self) -> Result<Vec<Poly>> {
         self.require_square()?;
         let (scaled, l) = self.integer_scaled();
@@ -78,6 +84,7 @@ impl PolyMatrix {
     }
 
     /// The determinant by Berkowitz: `(-1)^n` times the constant coefficient of `det(x I - M)`.
+    /// Errors as [`PolyMatrix::charpoly_berkowitz`].
     pub fn det_berkowitz(&self) -> Result<Poly> {
         let n = self.require_square()?;
         let c = self.charpoly_berkowitz()?;

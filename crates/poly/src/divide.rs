@@ -11,12 +11,30 @@ use crate::pack::Packing;
 use crate::poly::Poly;
 
 impl Poly {
-    /// The exact quotient `self / divisor`.
+    /// The exact quotient `self / divisor`: the polynomial `q` with `q * divisor == self`. The
+    /// two may have different variable maps: the quotient is over their union.
     ///
-    /// `Err(DivisionByZero)` for a zero divisor, `Err(NotDivisible)` when a remainder is left.
     /// Works term by term from the leading term (lexicographic order), keeping the running
     /// remainder in an ordered map of packed keys, so the cost is about
     /// `terms(quotient) * terms(divisor)` coefficient operations.
+    ///
+    /// # Errors
+    ///
+    /// [`Error::DivisionByZero`] for a zero divisor, [`Error::NotDivisible`] when `divisor` does
+    /// not divide `self` (a remainder would be left).
+    ///
+    /// ```
+    /// use hopf_poly::{Error, Poly};
+    /// let p = Poly::parse("x^3 - y^3").unwrap();
+    /// let q = p.div_exact(&Poly::parse("x - y").unwrap()).unwrap();
+    /// assert_eq!(q.to_plain(), "x^2 + x*y + y^2");
+    /// // Rational coefficients divide exactly too.
+    /// let r = Poly::parse("x^2/4 - 1").unwrap().div_exact(&Poly::parse("x + 2").unwrap());
+    /// assert_eq!(r.unwrap().to_plain(), "1/4*x - 1/2");
+    /// // x^3 - y^3 = (x + y)(x^2 - x y + y^2) - 2 y^3: a remainder, so no quotient.
+    /// assert_eq!(p.div_exact(&Poly::parse("x + y").unwrap()), Err(Error::NotDivisible));
+    /// assert_eq!(p.div_exact(&p.zero()), Err(Error::DivisionByZero));
+    /// ```
     pub fn div_exact(&self, divisor: &Poly) -> Result<Poly> {
         if divisor.is_zero() {
             return Err(Error::DivisionByZero);

@@ -1,7 +1,7 @@
 //! The error type of `hopf-poly`.
 
 /// Everything that can go wrong in exact polynomial work. Library code returns these instead of
-/// panicking on user input.
+/// panicking on user input; [`Error::kind`] says which are bad input and which are bugs.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 #[non_exhaustive]
 pub enum Error {
@@ -29,7 +29,8 @@ pub enum Error {
         /// The exponent that was asked for.
         exponent: u64,
     },
-    /// A computation would produce an unreasonably large result (terms or digits).
+    /// A computation would produce an unreasonably large result (terms or digits); the text
+    /// says what was refused and the estimate.
     #[error("result too large: {0}")]
     TooLarge(String),
     /// A matrix row has a different number of entries from the first row.
@@ -92,7 +93,8 @@ pub enum ErrorKind {
 }
 
 impl Error {
-    /// What kind of failure this is.
+    /// What kind of failure this is: [`ErrorKind::Internal`] for [`Error::NodesCoincide`] (the
+    /// callers choose the nodes), [`ErrorKind::Input`] for every other variant.
     pub fn kind(&self) -> ErrorKind {
         match self {
             Error::NodesCoincide { .. } => ErrorKind::Internal,

@@ -6,7 +6,8 @@ use crate::poly::Poly;
 
 impl PolyMatrix {
     /// The determinant by cofactor expansion along the first row (exponential time; use it to
-    /// check the fast methods on small matrices).
+    /// check the fast methods on small matrices). Errors as
+    /// [`PolyMatrix::det_bareiss`].
     pub fn det_laplace(&self) -> Result<Poly> {
         let n = self.require_square()?;
         if n == 1 {

@@ -5,11 +5,16 @@
 //! Text goes in through [`Poly::parse`] and out through [`Poly::print`] in plain, SymPy or
 //! LaTeX [`Syntax`]. Nothing here knows about panels or flutter.
 //!
+//! Fallible functions return this crate's [`Error`] (each says its [`ErrorKind`]); panics are
+//! kept for broken preconditions that the documentation names (an index out of range).
+//!
 //! ```
 //! use hopf_poly::Poly;
 //! let p = Poly::parse("(x + 1/2)^2 - x^2").unwrap();
 //! assert_eq!(p.to_plain(), "x + 1/4");
 //! ```
+
+#![deny(missing_docs)]
 
 mod arith;
 mod bareiss;

@@ -7,9 +7,11 @@ use crate::error::{Error, Result};
 use crate::poly::Poly;
 use crate::vars::VarMap;
 
-/// A dense row-major matrix of polynomials.
+/// A dense row-major matrix of polynomials: made by [`PolyMatrix::from_rows`],
+/// [`PolyMatrix::from_fn`] or read by [`PolyMatrix::parse_text`]; determinants by Bareiss,
+/// Berkowitz or Laplace expansion.
 ///
-/// **Invariant:** every entry is written over the same `VarMap` (`vars`).
+/// **Invariant:** `rows * cols` entries, every one written over the same `VarMap` (`vars`).
 #[derive(Clone, Debug)]
 pub struct PolyMatrix {
     rows: usize,
@@ -19,8 +21,13 @@ pub struct PolyMatrix {
 }
 
 impl PolyMatrix {
-    /// A matrix from rows of entries; the entries' variable maps are merged into one.
-    /// `Err(EmptyMatrix)` for no rows, `Err(RaggedMatrix)` for rows of unequal length.
+    /// A matrix from rows of entries; the entries' variable maps are merged into one (their
+    /// union, in order of first appearance).
+    ///
+    /// # Errors
+    ///
+    /// [`Error::EmptyMatrix`] for no rows or an empty first row, [`Error::RaggedMatrix`] for the
+    /// first row whose length differs from the first row's.
     pub fn from_rows(rows: Vec<Vec<Poly>>) -> Result<PolyMatrix> {
         let first = rows.first().ok_or(Error::EmptyMatrix)?;
         let cols = first.len();
@@ -52,8 +59,11 @@ impl PolyMatrix {
         })
     }
 
-    /// The `n x n` matrix `f(r, c)` over `vars` (each entry is rewritten over `vars`, which
-    /// must contain every variable used).
+    /// The `n x n` matrix `f(r, c)` (0-based) over `vars`: each entry is rewritten over `vars`.
+    ///
+    /// # Panics
+    ///
+    /// When an entry uses a variable that `vars` lacks.
     pub fn from_fn(n: usize, vars: &VarMap, mut f: impl FnMut(usize, usize) -> Poly) -> PolyMatrix {
         let entries = (0..n * n)
             .map(|k| {
@@ -96,7 +106,7 @@ impl PolyMatrix {
         &self.entries
     }
 
-    /// `Err(NotSquare)` unless the matrix is square.
+    /// The size `n` of a square `n x n` matrix; [`Error::NotSquare`] otherwise.
     pub fn require_square(&self) -> Result<usize> {
         if self.rows == self.cols {
             Ok(self.rows)
@@ -108,7 +118,8 @@ impl PolyMatrix {
         }
     }
 
-    /// The same matrix over a larger variable map.
+    /// The same matrix over another variable map; [`Error::UnknownVariable`] when an entry uses
+    /// a variable that `vars` lacks.
     pub fn with_vars(&self, vars: &VarMap) -> Result<PolyMatrix> {
         let entries = self
             .entries
@@ -122,7 +133,8 @@ impl PolyMatrix {
         })
     }
 
-    /// Each entry mapped through `f` (which must keep the variable map).
+    /// Each entry mapped through `f`, which must return polynomials over the matrix's variable
+    /// map (the invariant; unchecked).
     pub fn map(&self, f: impl FnMut(&Poly) -> Poly) -> PolyMatrix {
         PolyMatrix {
             entries: self.entries.iter().map(f).collect(),
@@ -131,7 +143,8 @@ impl PolyMatrix {
         }
     }
 
-    /// Each entry mapped through the fallible `f` (which must keep the variable map).
+    /// Each entry mapped through the fallible `f` (which must keep the variable map, as for
+    /// [`PolyMatrix::map`]); the first error is returned.
     pub fn try_map<E>(
         &self,
         f: impl FnMut(&Poly) -> std::result::Result<Poly, E>,
@@ -147,12 +160,14 @@ impl PolyMatrix {
         })
     }
 
-    /// The leading principal `k x k` submatrix.
+    /// The leading principal `k x k` submatrix (the top-left block). Panics if `k` exceeds the
+    /// number of rows or columns.
     pub fn leading(&self, k: usize) -> PolyMatrix {
         PolyMatrix::from_fn(k, &self.vars, |r, c| self.get(r, c).clone())
     }
 
-    /// The matrix without row `r` and column `c`.
+    /// The matrix without row `r` and column `c` (0-based, in range), for a square matrix of
+    /// size at least 1.
     pub fn minor_matrix(&self, r: usize, c: usize) -> PolyMatrix {
         let n = self.rows - 1;
         PolyMatrix::from_fn(n, &self.vars, |i, j| {

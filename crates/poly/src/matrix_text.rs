@@ -26,9 +26,42 @@ fn word_column(text: &str, word: &str) -> Option<usize> {
 }
 
 impl PolyMatrix {
-    /// Reads a matrix: each non-blank line (after removing a `#` comment) is a row, entries are
-    /// separated by commas. Entries may not use any name in `reserved`. Errors name the 1-based
-    /// line and column.
+    /// Reads a square matrix: each non-blank line (after removing a `#` comment) is a row,
+    /// entries are separated by commas, and each entry is a polynomial in the syntax of
+    /// [`Poly::parse`]. The variable map lists the names in order of first use (row by row).
+    /// Entries may not use any name in `reserved` (the caller's own variable, such as the
+    /// characteristic polynomial's).
+    ///
+    /// # Errors
+    ///
+    /// - [`Error::Parse`], with the 1-based line and column in `text`: an entry that is not a
+    ///   polynomial, a reserved name (at the name), or a row with a different number of entries
+    ///   from the first row (at column 1 of that row);
+    /// - [`Error::EmptyMatrix`] when no line has an entry;
+    /// - [`Error::NotSquare`] when the rows agree in length but the matrix is not square.
+    ///
+    /// ```
+    /// use hopf_poly::{Error, PolyMatrix};
+    /// // A damped oscillator x'' + mu x' + x = 0 as a first-order system.
+    /// let m = PolyMatrix::parse_text("0, 1\n-1, -mu  # damping mu\n", &["lambda"]).unwrap();
+    /// assert_eq!((m.rows(), m.cols()), (2, 2));
+    /// assert_eq!(m.vars().names(), ["mu"]);
+    /// // det(lambda I - m) = lambda^2 + mu lambda + 1.
+    /// let c: Vec<String> = m.charpoly_berkowitz().unwrap().iter().map(|p| p.to_plain()).collect();
+    /// assert_eq!(c, ["1", "mu", "1"]);
+    /// // A ragged matrix: the error is at the start of the short row.
+    /// let Err(Error::Parse { line, column, message }) = PolyMatrix::parse_text("1, 2\n3\n", &[])
+    /// else {
+    ///     panic!("row 2 is short")
+    /// };
+    /// assert_eq!((line, column), (2, 1));
+    /// assert!(message.starts_with("row 2 has 1 entries but the first row has 2"), "{message}");
+    /// // A reserved name, at its column.
+    /// assert!(matches!(
+    ///     PolyMatrix::parse_text("0, 1\n-1, lambda", &["lambda"]),
+    ///     Err(Error::Parse { line: 2, column: 5, .. })
+    /// ));
+    /// ```
     pub fn parse_text(text: &str, reserved: &[&str]) -> Result<PolyMatrix> {
         let mut rows: Vec<Vec<Poly>> = Vec::new();
         let mut first_len = None;

@@ -17,7 +17,8 @@ pub struct Prime {
 }
 
 impl Prime {
-    /// The prime `p` (odd, below 2^63; not checked for primality).
+    /// The prime `p` (odd and below 2^63, checked in debug builds; not checked for primality:
+    /// the arithmetic is only meaningful for a prime).
     pub fn new(p: u64) -> Prime {
         debug_assert!(!p.is_multiple_of(2) && p < 1 << 63);
         // Newton iteration for p^-1 mod 2^64.
@@ -231,7 +232,7 @@ pub struct CrtBasis {
 }
 
 impl CrtBasis {
-    /// Adds the next prime (distinct from the others).
+    /// Adds the next prime. Panics if it equals one of the others.
     pub fn push(&mut self, p: Prime) {
         let radix: Vec<u64> = self.primes.iter().map(|q| q.value() % p.value()).collect();
         let product = radix.iter().fold(1 % p.value(), |acc, &q| p.mul(acc, q));
@@ -265,7 +266,8 @@ pub struct Crt {
 }
 
 impl Crt {
-    /// Adds the residue `r` modulo the next prime of the basis (the basis must already hold it).
+    /// Adds the residue `r` (reduced) modulo the next prime of the basis. Panics if the basis
+    /// does not hold that prime yet.
     pub fn push(&mut self, r: u64, basis: &CrtBasis) {
         let k = self.digits.len();
         let p = basis.primes[k];

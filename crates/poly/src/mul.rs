@@ -12,8 +12,8 @@ use crate::error::{Error, Result};
 use crate::pack::Packing;
 use crate::poly::{Poly, MAX_EXPONENT};
 
-/// How to multiply two polynomials. `Auto` picks by size; the others exist for benchmarks and
-/// tests that compare the methods.
+/// How to multiply two polynomials, for [`Poly::mul_with`]. `Auto` picks by size; the others
+/// exist for benchmarks and tests that compare the methods. Every method gives the same product.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum MulMethod {
     /// Choose by the number of terms and the density of the product.
@@ -32,12 +32,41 @@ const MAX_DENSE_ENTRIES: u64 = 1 << 22;
 const SCHOOLBOOK_PRODUCTS: usize = 64;
 
 impl Poly {
-    /// The product, or `Err(ExponentOverflow)` when a degree would pass 65535.
+    /// The product by [`MulMethod::Auto`], or `Err(ExponentOverflow)` when a degree would pass
+    /// [`MAX_EXPONENT`] (the `*` operator panics there instead).
     pub fn checked_mul(&self, other: &Poly) -> Result<Poly> {
         self.mul_with(other, MulMethod::Auto)
     }
 
-    /// The product by the given method.
+    /// The product by the given method. The factors may have different variable maps: the
+    /// product is over their union.
+    ///
+    /// Factors with fractions are multiplied as integer polynomials and the product divided by
+    /// the denominators once; one-term factors shift the other's exponents; `Dense` falls back
+    /// to `Heap` when its buffer would pass 2^22 entries.
+    ///
+    /// # Errors
+    ///
+    /// [`Error::ExponentOverflow`] when a degree of the product would pass [`MAX_EXPONENT`].
+    ///
+    /// ```
+    /// use hopf_poly::{Error, MulMethod, Poly};
+    /// let a = Poly::parse("(1 + x)^3").unwrap();
+    /// let b = Poly::parse("(1 - x)^3").unwrap();
+    /// // (1 + x)^3 (1 - x)^3 = (1 - x^2)^3, expanded.
+    /// for method in [MulMethod::Auto, MulMethod::Schoolbook, MulMethod::Dense, MulMethod::Heap] {
+    ///     assert_eq!(a.mul_with(&b, method).unwrap().to_plain(), "-x^6 + 3*x^4 - 3*x^2 + 1");
+    /// }
+    /// // The operator is `mul_with(.., Auto)`; maps are merged, fractions kept exact.
+    /// let p = Poly::parse("x/2 + 1").unwrap() * Poly::parse("y/3 - 1").unwrap();
+    /// assert_eq!(p.to_plain(), "1/6*x*y - 1/2*x + 1/3*y - 1");
+    /// // A degree above 65535 is an error here, where the operator would panic.
+    /// let high = Poly::parse("x^40000 + 1").unwrap();
+    /// assert!(matches!(
+    ///     high.checked_mul(&high),
+    ///     Err(Error::ExponentOverflow { exponent: 80000, .. })
+    /// ));
+    /// ```
     pub fn mul_with(&self, other: &Poly, method: MulMethod) -> Result<Poly> {
         let (a, b) = Poly::aligned(self, other);
         let (a, b) = (a.as_ref(), b.as_ref());

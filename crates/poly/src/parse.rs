@@ -536,24 +536,47 @@ fn integer_exponent(c: Option<BigRational>) -> std::result::Result<u32, String> 
 impl Poly {
     /// Reads a polynomial from text; variables appear in the map in order of first use.
     ///
+    /// The syntax: `+ - * /`, `^` or `**` for powers, parentheses, exact integers, fractions and
+    /// decimals (`0.25` is `1/4`, `1e-3` is `1/1000`), identifiers (`[A-Za-z_][A-Za-z0-9_]*`).
+    /// Division is by constants only, and an exponent is a constant non-negative integer of at
+    /// most [`MAX_EXPONENT`].
+    ///
+    /// # Errors
+    ///
+    /// Every failure is [`Error::Parse`] with the 1-based line and column (in characters) of the
+    /// offending token: an unknown character, a missing operand or `)`, a function call,
+    /// division by a polynomial with variables or by zero, a power whose exponent is not a
+    /// constant non-negative integer, a degree above [`MAX_EXPONENT`], a power too large to form,
+    /// a decimal exponent above `e4096`, nesting deeper than 256.
+    ///
     /// ```
     /// use hopf_poly::{Error, Poly};
     /// let p = Poly::parse("(p1 + 1/3)^2 - p1^2").unwrap();
     /// assert_eq!(p.to_plain(), "2/3*p1 + 1/9");
+    /// // `**` is `^`, decimals are exact, and the map lists the names in order of first use.
+    /// let q = Poly::parse("y**2 + 0.25*x").unwrap();
+    /// assert_eq!(q.vars().names(), ["y", "x"]);
+    /// assert_eq!(q.to_plain(), "y^2 + 1/4*x");
     /// // Errors carry the line and column.
     /// assert!(matches!(Poly::parse("x + $"), Err(Error::Parse { line: 1, column: 5, .. })));
+    /// let Err(Error::Parse { line, column, message }) = Poly::parse("x^2 +\n  3/y") else {
+    ///     panic!("dividing by a variable is not a polynomial")
+    /// };
+    /// assert_eq!((line, column), (2, 4));
+    /// assert!(message.contains("division is allowed only by a constant"), "{message}");
     /// ```
     pub fn parse(text: &str) -> Result<Poly> {
         Poly::parse_in(text, &VarMap::empty())
     }
 
-    /// Reads a polynomial whose variable map starts with `vars` (new names are appended).
+    /// Reads a polynomial whose variable map starts with `vars` (new names are appended, in
+    /// order of first use). Errors as [`Poly::parse`].
     pub fn parse_in(text: &str, vars: &VarMap) -> Result<Poly> {
         Poly::parse_at(text, vars, 1, 1)
     }
 
-    /// Like `parse_in`, with positions in errors counted from `line`, `column` (for text cut out
-    /// of a larger file).
+    /// Like [`Poly::parse_in`], with positions in errors counted from `line`, `column` (both
+    /// 1-based: where `text` starts in a larger file).
     pub fn parse_at(text: &str, vars: &VarMap, line: usize, column: usize) -> Result<Poly> {
         let (p, vars): (Poly, VarMap) = parse_algebra(text, vars, (line, column), false)?;
         Ok(p.with_vars(&vars)

@@ -19,7 +19,15 @@ pub const MAX_EXPONENT: u32 = u16::MAX as u32;
 /// `exps[i * n .. (i + 1) * n]` with `n = vars.len()`.
 ///
 /// **Invariant:** terms are in strictly decreasing lexicographic order of their exponent vectors
-/// (variable 0 most significant), and no coefficient is zero. `check_invariants` verifies it.
+/// (variable 0 most significant), and no coefficient is zero, so each polynomial has one
+/// representation over a given map. [`Poly::check_invariants`] verifies it (debug builds check
+/// it after every operation).
+///
+/// Equality is as polynomials: two polynomials over different maps are equal when they agree
+/// after writing both over the union of the maps (unused variables do not count).
+///
+/// Read one with [`Poly::parse`]; `+`, `-`, `*` work on references and values (see
+/// [`Poly::mul_with`] for multiplication, [`Poly::div_exact`] for exact division).
 #[derive(Clone, Debug)]
 pub struct Poly {
     pub(crate) vars: VarMap,
@@ -60,7 +68,8 @@ impl Poly {
     }
 
     /// A polynomial from unordered terms `(coefficient, exponents)`; like terms are combined and
-    /// zero terms dropped. Every exponent vector must have `vars.len()` entries.
+    /// zero terms dropped. Every exponent vector must have `vars.len()` entries (checked in
+    /// debug builds).
     pub fn from_terms(vars: &VarMap, mut terms: Vec<(BigRational, Vec<u16>)>) -> Poly {
         let n = vars.len();
         debug_assert!(terms.iter().all(|(_, e)| e.len() == n));
@@ -108,7 +117,8 @@ impl Poly {
         Poly::var_in(&self.vars, index)
     }
 
-    /// The variable called `name`, adding it to the map if it is new.
+    /// The variable called `name` as a polynomial, over this map with `name` appended if it is
+    /// new.
     pub fn var_named(&self, name: &str) -> Poly {
         let vars = self.vars.with_var(name);
         let index = vars.index_of(name).expect("just added");
@@ -149,18 +159,20 @@ impl Poly {
         self.constant_value().is_some()
     }
 
-    /// The coefficient of term `i`.
+    /// The coefficient of term `i` (terms in the order of the invariant). Panics if `i` is not
+    /// below [`Poly::nterms`].
     pub fn coefficient(&self, i: usize) -> &BigRational {
         &self.coeffs[i]
     }
 
-    /// The exponent vector of term `i`.
+    /// The exponent vector of term `i`, one entry per variable of the map. Panics if `i` is not
+    /// below [`Poly::nterms`].
     pub fn exponents(&self, i: usize) -> &[u16] {
         let n = self.vars.len();
         &self.exps[i * n..(i + 1) * n]
     }
 
-    /// The terms in order, as `(coefficient, exponents)`.
+    /// The terms in order (decreasing lexicographic), as `(coefficient, exponents)`.
     pub fn terms(&self) -> impl Iterator<Item = (&BigRational, &[u16])> + '_ {
         (0..self.nterms()).map(move |i| (&self.coeffs[i], self.exponents(i)))
     }
@@ -170,7 +182,8 @@ impl Poly {
         &self.coeffs
     }
 
-    /// Degree in variable `index` (0 for the zero polynomial).
+    /// Degree in variable `index` (0 for the zero polynomial). `index` must be below
+    /// [`Poly::nvars`].
     pub fn degree(&self, index: usize) -> u32 {
         (0..self.nterms())
             .map(|i| u32::from(self.exponents(i)[index]))
@@ -183,7 +196,7 @@ impl Poly {
         self.vars.index_of(name).map_or(0, |i| self.degree(i))
     }
 
-    /// Degrees in every variable.
+    /// Degrees in every variable, in map order.
     pub fn degrees(&self) -> Vec<u32> {
         let mut d = vec![0u32; self.nvars()];
         for (_, e) in self.terms() {
@@ -214,7 +227,8 @@ impl Poly {
             .collect()
     }
 
-    /// Checks the representation invariant; returns a description of the first violation.
+    /// Checks the representation invariant (see [`Poly`]); returns a description of the first
+    /// violation. Always `Ok` for a polynomial made by this crate.
     pub fn check_invariants(&self) -> std::result::Result<(), String> {
         let n = self.vars.len();
         if self.exps.len() != self.coeffs.len() * n {
@@ -245,7 +259,8 @@ impl Poly {
         }
     }
 
-    /// The same polynomial written over `target`, which must contain every variable used.
+    /// The same polynomial written over `target`; [`Error::UnknownVariable`] when `target` lacks
+    /// a variable the polynomial uses (unused ones may be dropped).
     pub fn with_vars(&self, target: &VarMap) -> Result<Poly> {
         if self.vars.same_as(target) {
             return Ok(Poly {
@@ -303,7 +318,7 @@ pub fn rational(n: i64) -> BigRational {
     BigRational::from_integer(BigInt::from(n))
 }
 
-/// A rational `n / d` (d non-zero).
+/// A rational `n / d` in lowest terms. Panics if `d` is zero.
 pub fn ratio(n: i64, d: i64) -> BigRational {
     BigRational::new(BigInt::from(n), BigInt::from(d))
 }

@@ -13,7 +13,9 @@ use crate::vars::VarMap;
 
 /// `numerator / denominator`, the denominator a non-zero polynomial.
 ///
-/// Equality is as functions: `a/b == c/d` iff `a d == b c`.
+/// **Invariant:** the denominator is not zero, and numerator and denominator share one variable
+/// map. The quotient is not reduced (no multivariate gcd); [`RationalFunction::cancel`] removes
+/// known factors. Equality is as functions: `a/b == c/d` iff `a d == b c`.
 #[derive(Clone, Debug)]
 pub struct RationalFunction {
     numerator: Poly,
@@ -42,7 +44,9 @@ impl RationalFunction {
         }
     }
 
-    /// Reads text: `+ - * / ^`, parentheses, numbers, identifiers; any non-zero divisor.
+    /// Reads text in the syntax of [`Poly::parse`], with division by any non-zero polynomial.
+    /// Every failure is [`Error::Parse`] with the 1-based line and column (division by zero
+    /// among them).
     pub fn parse(text: &str) -> Result<RationalFunction> {
         let (f, vars): (RationalFunction, VarMap) =
             parse_algebra(text, &VarMap::empty(), (1, 1), false)?;
@@ -79,6 +83,7 @@ impl RationalFunction {
 
     /// The partial derivative by the variable called `name` (zero if absent):
     /// `(n' d - n d') / d^2`, with `d^2` kept as `d` where `d` is constant.
+    /// [`Error::ExponentOverflow`] when a degree would pass [`MAX_EXPONENT`](crate::MAX_EXPONENT).
     pub fn derivative_by(&self, name: &str) -> Result<RationalFunction> {
         let (n, d) = (&self.numerator, &self.denominator);
         if d.is_constant() {
@@ -93,7 +98,8 @@ impl RationalFunction {
     /// denominator cancelled (as often as it divides), the rational content cancelled, and the
     /// denominator made primitive with a positive leading coefficient. Without a multivariate
     /// gcd this is what keeps quotients small: the candidates are the factors the caller knows
-    /// (the divisors written in the input, the variables).
+    /// (the divisors written in the input, the variables). [`Error::UnknownVariable`] when a
+    /// candidate uses a variable the function's map lacks.
     pub fn cancel(&self, candidates: &[Poly]) -> Result<RationalFunction> {
         let mut n = self.numerator.clone();
         let mut d = self.denominator.clone();
@@ -127,7 +133,8 @@ impl RationalFunction {
         &self.denominator
     }
 
-    /// The same function over a larger variable map.
+    /// The same function over another variable map; [`Error::UnknownVariable`] when `vars`
+    /// lacks a variable the function uses.
     pub fn with_vars(&self, vars: &VarMap) -> Result<RationalFunction> {
         Ok(RationalFunction {
             numerator: self.numerator.with_vars(vars)?,
@@ -135,7 +142,8 @@ impl RationalFunction {
         })
     }
 
-    /// `self + other`.
+    /// `self + other` (over the union of the maps); [`Error::ExponentOverflow`] when a degree
+    /// would pass [`MAX_EXPONENT`](crate::MAX_EXPONENT).
     pub fn add(&self, other: &RationalFunction) -> Result<RationalFunction> {
         if self.denominator == other.denominator {
             return RationalFunction::new(
@@ -158,12 +166,12 @@ impl RationalFunction {
         }
     }
 
-    /// `self - other`.
+    /// `self - other`; errors as [`RationalFunction::add`].
     pub fn sub(&self, other: &RationalFunction) -> Result<RationalFunction> {
         self.add(&other.neg())
     }
 
-    /// `self * other`.
+    /// `self * other`; errors as [`RationalFunction::add`].
     pub fn mul(&self, other: &RationalFunction) -> Result<RationalFunction> {
         RationalFunction::new(
             self.numerator.checked_mul(&other.numerator)?,
@@ -171,7 +179,8 @@ impl RationalFunction {
         )
     }
 
-    /// `self / other`; `Err(DivisionByZero)` if `other` is zero.
+    /// `self / other`; [`Error::DivisionByZero`] if `other` is zero, otherwise errors as
+    /// [`RationalFunction::add`].
     pub fn div(&self, other: &RationalFunction) -> Result<RationalFunction> {
         RationalFunction::new(
             self.numerator.checked_mul(&other.denominator)?,
@@ -179,12 +188,14 @@ impl RationalFunction {
         )
     }
 
-    /// `self^e`.
+    /// `self^e`; errors as [`Poly::pow`].
     pub fn pow(&self, e: u32) -> Result<RationalFunction> {
         RationalFunction::new(self.numerator.pow(e)?, self.denominator.pow(e)?)
     }
 
-    /// `value` put in place of the variable called `name` (unchanged if absent).
+    /// `value` put in place of the variable called `name` (unchanged if absent);
+    /// [`Error::DivisionByZero`] when the denominator becomes zero, otherwise errors as
+    /// [`RationalFunction::add`].
     pub fn substitute_by(&self, name: &str, value: &RationalFunction) -> Result<RationalFunction> {
         let Some(index) = self.numerator.vars().index_of(name) else {
             return Ok(self.clone());
@@ -204,7 +215,8 @@ impl RationalFunction {
         over(&self.numerator)?.div(&over(&self.denominator)?)
     }
 
-    /// Floating-point value with values given by name.
+    /// Floating-point value with values given by name, as [`Poly::eval_f64_named`] for the
+    /// numerator and the denominator (infinite or NaN where the denominator vanishes).
     pub fn eval_f64_named(&self, values: &[(&str, f64)]) -> Result<f64> {
         Ok(self.numerator.eval_f64_named(values)? / self.denominator.eval_f64_named(values)?)
     }

@@ -9,7 +9,8 @@ use crate::error::{Error, Result};
 use crate::poly::Poly;
 
 impl Poly {
-    /// The partial derivative with respect to variable number `index`.
+    /// The partial derivative with respect to variable number `index` (below
+    /// [`Poly::nvars`]), over the same map.
     pub fn derivative(&self, index: usize) -> Poly {
         let n = self.nvars();
         let mut out = self.zero();
@@ -35,8 +36,9 @@ impl Poly {
             .map_or_else(|| self.zero(), |i| self.derivative(i))
     }
 
-    /// The coefficients of `self` as a polynomial in variable `index`: element `k` is the
-    /// coefficient of `x^k` (free of `x`, over the same variable map).
+    /// The coefficients of `self` as a polynomial in variable `index` (below [`Poly::nvars`]):
+    /// element `k` is the coefficient of `x^k` (free of `x`, over the same variable map), for
+    /// `k` from 0 to the degree in `x`.
     pub fn coefficients_in(&self, index: usize) -> Vec<Poly> {
         let mut parts: Vec<Vec<(BigRational, Vec<u16>)>> =
             vec![Vec::new(); self.degree(index) as usize + 1];
@@ -59,7 +61,9 @@ impl Poly {
         }
     }
 
-    /// `self` with `value` put in place of variable number `index` (Horner in that variable).
+    /// `self` with `value` put in place of variable number `index` (Horner in that variable),
+    /// over the union of the two maps; [`Error::ExponentOverflow`] when a degree would pass
+    /// [`MAX_EXPONENT`](crate::MAX_EXPONENT).
     pub fn substitute(&self, index: usize, value: &Poly) -> Result<Poly> {
         let parts = self.coefficients_in(index);
         let mut acc = parts.last().cloned().unwrap_or_else(|| self.zero());
@@ -69,7 +73,8 @@ impl Poly {
         Ok(acc)
     }
 
-    /// `self` with `value` in place of the variable called `name` (unchanged if absent).
+    /// `self` with `value` in place of the variable called `name` (unchanged if absent); errors
+    /// as [`Poly::substitute`].
     pub fn substitute_by(&self, name: &str, value: &Poly) -> Result<Poly> {
         match self.vars.index_of(name) {
             Some(i) => self.substitute(i, value),
@@ -106,7 +111,8 @@ impl Poly {
         self.scale(&self.content().recip())
     }
 
-    /// Exact value at rational `values`, one per variable in map order.
+    /// Exact value at rational `values`, one per variable in map order;
+    /// [`Error::ArityMismatch`] for another number of values.
     pub fn eval_exact(&self, values: &[BigRational]) -> Result<BigRational> {
         self.check_arity(values.len())?;
         let mut sum = BigRational::zero();
@@ -122,7 +128,8 @@ impl Poly {
         Ok(sum)
     }
 
-    /// Floating-point value at `values`, one per variable in map order.
+    /// Floating-point value at `values`, one per variable in map order (each coefficient rounded
+    /// to `f64`, then the terms summed); [`Error::ArityMismatch`] for another number of values.
     pub fn eval_f64(&self, values: &[f64]) -> Result<f64> {
         self.check_arity(values.len())?;
         Ok(self
@@ -138,7 +145,9 @@ impl Poly {
             .sum())
     }
 
-    /// Floating-point value with values given by name; every used variable must be named.
+    /// Floating-point value with values given by name: [`Error::MissingValue`] for a variable the
+    /// polynomial uses that `values` does not name. Unused variables may be left out and extra
+    /// names are ignored.
     pub fn eval_f64_named(&self, values: &[(&str, f64)]) -> Result<f64> {
         let used = self.degrees();
         let mut point = vec![0.0; self.nvars()];
@@ -164,7 +173,8 @@ impl Poly {
     }
 }
 
-/// The nearest `f64` to a rational (correctly rounded for ordinary sizes).
+/// The nearest `f64` to a rational (correctly rounded for ordinary sizes; infinite or zero
+/// beyond `f64`'s range).
 pub fn rational_to_f64(c: &BigRational) -> f64 {
     num_traits::ToPrimitive::to_f64(c).unwrap_or(f64::NAN)
 }

@@ -4,12 +4,14 @@ use std::sync::Arc;
 
 /// An ordered list of variable names, shared by every polynomial made from one another.
 ///
-/// Variable `0` is the most significant in the term order (lexicographic).
+/// Variable `0` is the most significant in the term order (lexicographic). **Invariant:** the
+/// names are distinct. Cloning shares the list; equality compares the names in order.
 #[derive(Clone, Debug)]
 pub struct VarMap(Arc<[String]>);
 
 impl VarMap {
-    /// A map over the given names, in that order. Names must be distinct.
+    /// A map over the given names, in that order. Names must be distinct (checked in debug
+    /// builds).
     pub fn new<S: AsRef<str>>(names: &[S]) -> VarMap {
         let names: Vec<String> = names.iter().map(|n| n.as_ref().to_string()).collect();
         debug_assert!(
