@@ -7,6 +7,7 @@ mod failure;
 mod files;
 mod map_plot;
 mod output;
+mod palette;
 mod plot;
 mod progress;
 mod range;

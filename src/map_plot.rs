@@ -6,6 +6,7 @@
 use hopf_eval::model::{MapAxis, MapPoint, PointStatus, StabilityMap};
 use plotters::prelude::*;
 
+use crate::palette::{FOLD_CURVE, HOPF_CURVE, NO_EQUILIBRIUM, STABILITY_RAMP, UNDECIDED};
 use crate::plot::{framed_svg, plot_error, Swatch};
 
 /// Most blocks drawn along an axis.
@@ -75,22 +76,10 @@ pub fn grid_svg(grid: &Grid) -> Result<String, String> {
     })
 }
 
-const SHADES: [RGBColor; 5] = [
-    RGBColor(199, 233, 192),
-    RGBColor(253, 208, 162),
-    RGBColor(252, 146, 114),
-    RGBColor(222, 45, 38),
-    RGBColor(165, 15, 21),
-];
-const NO_EQUILIBRIUM: RGBColor = RGBColor(210, 210, 210);
-const UNDECIDED: RGBColor = RGBColor(90, 90, 90);
-const HOPF: RGBColor = RGBColor(31, 119, 180);
-const FOLD: RGBColor = RGBColor(20, 20, 20);
-
 fn colour(p: &MapPoint) -> RGBColor {
     match (p.status, p.unstable_roots) {
         (PointStatus::NoEquilibrium, _) => NO_EQUILIBRIUM,
-        (_, Some(k)) => SHADES[(k as usize).min(SHADES.len() - 1)],
+        (_, Some(k)) => STABILITY_RAMP[(k as usize).min(STABILITY_RAMP.len() - 1)],
         _ => UNDECIDED,
     }
 }
@@ -120,10 +109,10 @@ pub fn map_svg(
             let (x, y) = (map.x.value(i), map.y.value(j));
             let mut edge = |q: MapPoint, segment: Vec<(f64, f64)>| {
                 if p.hopf_side * q.hopf_side < 0 && p.liu_positive && q.liu_positive {
-                    lines.push((segment.clone(), HOPF));
+                    lines.push((segment.clone(), HOPF_CURVE));
                 }
                 if p.fold_side * q.fold_side < 0 {
-                    lines.push((segment, FOLD));
+                    lines.push((segment, FOLD_CURVE));
                 }
             };
             if let Some(&i2) = xs.get(a + 1) {
@@ -134,21 +123,24 @@ pub fn map_svg(
             }
         }
     }
-    let mut legend: Vec<(String, Swatch)> = (0..SHADES.len())
+    let mut legend: Vec<(String, Swatch)> = (0..STABILITY_RAMP.len())
         .map(|k| {
             let label = match k {
                 0 => "0 unstable roots (stable)".to_string(),
-                k if k == SHADES.len() - 1 => format!("{k} or more unstable roots"),
+                k if k == STABILITY_RAMP.len() - 1 => format!("{k} or more unstable roots"),
                 k => format!("{k} unstable roots"),
             };
-            (label, Swatch::Fill(SHADES[k].to_rgba()))
+            (label, Swatch::Fill(STABILITY_RAMP[k].to_rgba()))
         })
         .collect();
     legend.push((
         "Hopf curve: Delta_(n-1) = 0 with Liu's other conditions".into(),
-        Swatch::Line(HOPF),
+        Swatch::Line(HOPF_CURVE),
     ));
-    legend.push(("fold or branch curve: a_n = 0".into(), Swatch::Line(FOLD)));
+    legend.push((
+        "fold or branch curve: a_n = 0".into(),
+        Swatch::Line(FOLD_CURVE),
+    ));
     legend.push((
         "no equilibrium".into(),
         Swatch::Fill(NO_EQUILIBRIUM.to_rgba()),

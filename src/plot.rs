@@ -3,6 +3,8 @@
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
+use crate::palette;
+
 /// One named line of points.
 pub struct Series {
     /// Legend label.
@@ -26,14 +28,6 @@ pub struct Shade {
     /// What the region is.
     pub label: String,
 }
-
-const COLOURS: [RGBColor; 5] = [
-    RGBColor(31, 119, 180),
-    RGBColor(214, 39, 40),
-    RGBColor(44, 160, 44),
-    RGBColor(148, 103, 189),
-    RGBColor(255, 127, 14),
-];
 
 /// What one plot shows: axes, lines, an optional vertical marker and shaded regions.
 pub struct Plot<'a> {
@@ -138,7 +132,7 @@ pub fn framed_svg(
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, (WIDTH, HEIGHT)).into_drawing_area();
-        root.fill(&WHITE).map_err(plot_error)?;
+        root.fill(&palette::BACKGROUND).map_err(plot_error)?;
         let (plot_area, legend_area) = root.split_horizontally(PLOT_WIDTH);
         let mut chart = ChartBuilder::on(&plot_area)
             .caption(title, ("sans-serif", 18))
@@ -175,7 +169,7 @@ pub fn line_plot_svg(plot: &Plot) -> Result<String, String> {
         mesh.draw().map_err(plot_error)?;
         let mut legend: Vec<(String, Swatch)> = Vec::new();
         for region in plot.shades {
-            let fill = RGBColor(150, 150, 150).mix(0.35);
+            let fill = palette::SHADE;
             chart
                 .draw_series(std::iter::once(Polygon::new(
                     region.polygon.clone(),
@@ -187,7 +181,7 @@ pub fn line_plot_svg(plot: &Plot) -> Result<String, String> {
             }
         }
         for (k, s) in plot.series.iter().enumerate() {
-            let colour = COLOURS[k % COLOURS.len()];
+            let colour = palette::SERIES[k % palette::SERIES.len()];
             chart
                 .draw_series(LineSeries::new(
                     s.points.iter().copied(),
@@ -200,14 +194,13 @@ pub fn line_plot_svg(plot: &Plot) -> Result<String, String> {
             legend.push((s.name.clone(), Swatch::Line(colour)));
         }
         if let Some(m) = plot.marker {
-            let grey = RGBColor(60, 60, 60);
             chart
                 .draw_series(LineSeries::new(
                     vec![(m.x, y0), (m.x, y1)],
-                    grey.stroke_width(3),
+                    palette::MARKER.stroke_width(3),
                 ))
                 .map_err(plot_error)?;
-            legend.push((m.label.clone(), Swatch::Line(grey)));
+            legend.push((m.label.clone(), Swatch::Line(palette::MARKER)));
         }
         Ok(legend)
     })
@@ -218,7 +211,7 @@ pub fn draw_legend<DB: DrawingBackend>(
     area: &DrawingArea<DB, plotters::coord::Shift>,
     entries: &[(String, Swatch)],
 ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
-    let style = ("sans-serif", 14).into_font().color(&BLACK);
+    let style = ("sans-serif", 14).into_font().color(&palette::TEXT);
     let mut y = 60;
     for (label, swatch) in entries {
         match *swatch {
