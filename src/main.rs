@@ -9,6 +9,7 @@ mod files;
 mod inputs;
 mod map_plot;
 mod output;
+mod palette;
 mod panel_config;
 mod plot;
 mod progress;
