@@ -208,3 +208,28 @@ fn every_source_file_says_what_it_is() {
     }
     assert!(missing.is_empty(), "files without a //! line:\n{}", missing.join("\n"));
 }
+
+#[test]
+fn the_architecture_picture_names_every_crate() {
+    let text = std::fs::read_to_string(root().join("ARCHITECTURE.md")).unwrap();
+    let picture: String = text
+        .split("```")
+        .nth(1)
+        .expect("ARCHITECTURE.md opens with its picture")
+        .to_string();
+    for package in workspace_dependencies().keys() {
+        if package == "hopf-benches" {
+            continue;
+        }
+        assert!(
+            picture.split_whitespace().any(|w| w == package),
+            "ARCHITECTURE.md's picture lacks {package}"
+        );
+        if package != "hopf" {
+            assert!(
+                text.contains(&format!("**`{package}`**")),
+                "ARCHITECTURE.md has no section on {package}"
+            );
+        }
+    }
+}
