@@ -8,7 +8,11 @@
 //! - **static**: every state's range over the chunk is below `1e-9 (1 + |mean|)`;
 //! - **periodic**: the Poincare section (the successive maxima of `q1`) closes with some period
 //!   `k <= 4` (`|max_i - max_(i+k)| <= 1e-4` of the range of `q1`) and the range changed by
-//!   less than `1e-4` of itself since the previous chunk;
+//!   less than `1e-4` of itself since the previous chunk; a period `k > 1` only once the same
+//!   `k` has closed in [`CONFIRM_CHUNKS`] consecutive chunks and the spread of the maxima (their
+//!   largest less their smallest) has stopped shrinking (changed by less than 1% of itself from
+//!   chunk to chunk), since a transient that dies out into a period-1 cycle can close a section of
+//!   period 3 or 4 for a while;
 //! - otherwise the next chunk; after 200 chunks the motion is **non-periodic** (the section does
 //!   not close).
 //!
@@ -97,28 +101,75 @@ const TOLERANCE: f64 = 1e-10;
 /// needs a few thousand).
 pub const DEFAULT_CHUNK_STEPS: u32 = 1_000_000;
 const CLOSE: f64 = 1e-4;
+/// Consecutive chunks in which a section of period `k > 1` must close, its maxima's spread
+/// steady, before the motion is called periodic with that period.
+pub const CONFIRM_CHUNKS: usize = 3;
+/// How much the maxima's spread may change from one chunk to the next, relative to itself, for a
+/// section of period `k > 1` to count as steady (a dying transient shrinks it by tens of percent
+/// a chunk).
+const STEADY: f64 = 0.01;
+
+/// A section of period `k > 1` seen closing: in how many consecutive chunks, and the spread of
+/// the maxima in the last.
+#[derive(Clone, Copy)]
+struct Candidate {
+    period: usize,
+    chunks: usize,
+    spread: f64,
+}
+
+/// The largest maximum less the smallest.
+fn spread(m: &[(f64, f64)]) -> f64 {
+    let (lo, hi) = m
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), (_, v)| {
+            (l.min(*v), h.max(*v))
+        });
+    hi - lo
+}
+
+/// Whether a section that closed with `period` in this chunk (maxima `m`, range `range`) is
+/// settled: at once for period 1; for `k > 1` when `previous` saw the same `k` close with a
+/// steady spread in the chunks before, [`CONFIRM_CHUNKS`] in all. Returns the candidate to carry.
+fn confirm(period: usize, m: &[(f64, f64)], previous: Option<Candidate>) -> (bool, Candidate) {
+    let spread = spread(m);
+    let chunks = match previous {
+        Some(c) if c.period == period && (spread - c.spread).abs() <= STEADY * c.spread => {
+            c.chunks + 1
+        }
+        _ => 1,
+    };
+    let candidate = Candidate {
+        period,
+        chunks,
+        spread,
+    };
+    (period == 1 || chunks >= CONFIRM_CHUNKS, candidate)
+}
 
 /// The local maxima of `q1` in a sampled run, each refined by the parabola through its three
-/// samples (so that the sampling step does not blur the section).
-fn maxima(samples: &[f64]) -> Vec<(usize, f64)> {
+/// samples (so that the sampling step blurs neither the section nor the period): its position
+/// in samples and its value.
+fn maxima(samples: &[f64]) -> Vec<(f64, f64)> {
     samples
         .windows(3)
         .enumerate()
         .filter(|(_, w)| w[1] > w[0] && w[1] >= w[2])
         .map(|(i, w)| {
             let curvature = w[0] - 2.0 * w[1] + w[2];
-            let peak = if curvature < 0.0 {
-                w[1] - (w[0] - w[2]).powi(2) / (8.0 * curvature)
+            if curvature < 0.0 {
+                let offset = 0.5 * (w[0] - w[2]) / curvature;
+                let peak = w[1] - (w[0] - w[2]).powi(2) / (8.0 * curvature);
+                ((i + 1) as f64 + offset, peak)
             } else {
-                w[1]
-            };
-            (i + 1, peak)
+                ((i + 1) as f64, w[1])
+            }
         })
         .collect()
 }
 
 /// The period `k <= 4` with which the maxima repeat, if any.
-fn section_period(m: &[(usize, f64)], range: f64) -> Option<usize> {
+fn section_period(m: &[(f64, f64)], range: f64) -> Option<usize> {
     (1..=4).find(|&k| {
         m.len() > 2 * k + 2
             && m.windows(k + 1)
@@ -154,6 +205,7 @@ pub fn settle(
         .collect();
     let mut x = x0;
     let mut previous_range = f64::NAN;
+    let mut candidate: Option<Candidate> = None;
     for k in 1..=MAX_CHUNKS {
         let run = simulate_to(
             &a,
@@ -198,11 +250,16 @@ pub fn settle(
             return Ok(done(MotionKind::Static, None));
         }
         let m = maxima(&q1);
-        if let Some(p) = section_period(&m, range) {
-            if (range - previous_range).abs() <= CLOSE * range {
-                let spacing = (m[m.len() - 1].0 - m[0].0) as f64 * dt / (m.len() - 1) as f64;
+        let closed = section_period(&m, range);
+        if let Some(p) = closed {
+            let (settled, seen) = confirm(p, &m, candidate);
+            candidate = Some(seen);
+            if settled && (range - previous_range).abs() <= CLOSE * range {
+                let spacing = (m[m.len() - 1].0 - m[0].0) * dt / (m.len() - 1) as f64;
                 return Ok(done(MotionKind::Periodic, Some(p as f64 * spacing)));
             }
+        } else {
+            candidate = None;
         }
         previous_range = range;
         x = run.states.last().cloned().unwrap_or(x);
@@ -332,4 +389,33 @@ pub fn lco_run(
         })
         .collect();
     Ok(LcoRun { onset, rows })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Maxima alternating between `1 + s` and `1 - s`: a section of period 2 of spread `2 s`.
+    fn two_cycle(s: f64) -> Vec<(f64, f64)> {
+        (0..20)
+            .map(|i| (i as f64, if i % 2 == 0 { 1.0 + s } else { 1.0 - s }))
+            .collect()
+    }
+
+    #[test]
+    fn a_steady_period_two_section_is_confirmed_a_shrinking_one_is_not() {
+        let (mut steady, mut shrinking) = (None, None);
+        let mut confirmed = (Vec::new(), Vec::new());
+        for chunk in 0..4 {
+            let (ok, c) = confirm(2, &two_cycle(0.1), steady);
+            steady = Some(c);
+            confirmed.0.push(ok);
+            let (ok, c) = confirm(2, &two_cycle(0.1 * 0.7f64.powi(chunk)), shrinking);
+            shrinking = Some(c);
+            confirmed.1.push(ok);
+        }
+        assert_eq!(confirmed.0, [false, false, true, true]);
+        assert_eq!(confirmed.1, [false; 4]);
+        assert!(confirm(1, &two_cycle(0.0), None).0, "period 1 at once");
+    }
 }
