@@ -113,10 +113,24 @@ impl DecidedBy {
 pub struct RegionCell {
     /// The region.
     pub region: Region,
-    /// The `q1` amplitude of the motion (half its range), or `|q|` of the rest state.
-    pub amplitude: f64,
+    /// What was measured of the panel there (which quantities depends on what decided it).
+    pub measured: CellMeasures,
     /// What decided it.
     pub decided_by: DecidedBy,
+}
+
+/// The quantities measured in a cell, each named for what it is; `None` where the deciding
+/// method does not measure it.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct CellMeasures {
+    /// `|q|` of the rest state: 0 on the flat state (criterion), the continued buckled state's
+    /// norm (continuation).
+    pub q_norm: Option<f64>,
+    /// The mean of `q1` over the last simulated chunk (simulation): the deflection of a rest
+    /// state reached by simulation, the centre of a cycle.
+    pub mean_q1: Option<f64>,
+    /// Half the range of `q1` over the last simulated chunk (simulation): a cycle's amplitude.
+    pub q1_half_range: Option<f64>,
 }
 
 /// The flat panel's Routh-Hurwitz test on compiled exact polynomials.
@@ -205,7 +219,10 @@ impl RegionRow<'_> {
         if self.criterion.stable(p1, self.p2, self.r_t) {
             return Ok(RegionCell {
                 region: Region::FlatStable,
-                amplitude: 0.0,
+                measured: CellMeasures {
+                    q_norm: Some(0.0),
+                    ..CellMeasures::default()
+                },
                 decided_by: DecidedBy::Criterion,
             });
         }
@@ -214,7 +231,10 @@ impl RegionRow<'_> {
             if *abscissa < 0.0 {
                 return Ok(RegionCell {
                     region: Region::BuckledStatic,
-                    amplitude: q.iter().map(|v| v * v).sum::<f64>().sqrt(),
+                    measured: CellMeasures {
+                        q_norm: Some(q.iter().map(|v| v * v).sum::<f64>().sqrt()),
+                        ..CellMeasures::default()
+                    },
                     decided_by: DecidedBy::Continuation,
                 });
             }
@@ -237,7 +257,7 @@ impl RegionRow<'_> {
         ) else {
             return Ok(RegionCell {
                 region: Region::Undecided,
-                amplitude: f64::NAN,
+                measured: CellMeasures::default(),
                 decided_by: DecidedBy::Simulation,
             });
         };
@@ -248,10 +268,10 @@ impl RegionRow<'_> {
         };
         Ok(RegionCell {
             region,
-            amplitude: if region == Region::BuckledStatic {
-                motion.mean_q1.abs()
-            } else {
-                motion.amplitude
+            measured: CellMeasures {
+                q_norm: None,
+                mean_q1: Some(motion.mean_q1),
+                q1_half_range: Some(motion.amplitude),
             },
             decided_by: DecidedBy::Simulation,
         })
@@ -411,11 +431,24 @@ pub fn flat_curves(spec: &ChartSpec) -> Result<FlatCurves> {
     Ok(curves)
 }
 
+/// A number as [`format_number`] writes it, or an empty field.
+fn optional(x: Option<f64>) -> String {
+    x.map_or(String::new(), format_number)
+}
+
 /// The shard files' prefix: `regions.shard-I-of-N.csv`.
 pub const SHARD_PREFIX: &str = "regions";
 
 /// The columns of `regions.csv`.
-pub const COLUMNS: [&str; 5] = ["p1", "R_T", "region", "amplitude", "decided_by"];
+pub const COLUMNS: [&str; 7] = [
+    "p1",
+    "R_T",
+    "region",
+    "decided_by",
+    "q_norm",
+    "mean_q1",
+    "q1_half_range",
+];
 
 /// What produced a chart's shard (`regions.shard-I-of-N.json`): shards merge only when every
 /// field but `shard` agrees.
@@ -480,12 +513,15 @@ pub fn table(chart: &Chart, header: bool) -> String {
     let (x, y) = (&chart.spec.p1, &chart.spec.r_t);
     let rows = chart.rows.iter().flat_map(|(j, cells)| {
         cells.iter().enumerate().map(move |(i, c)| {
+            let m = &c.measured;
             [
                 format_number(x.value(i)),
                 format_number(y.value(*j)),
                 c.region.name().to_string(),
-                format_number(c.amplitude),
                 c.decided_by.name().to_string(),
+                optional(m.q_norm),
+                optional(m.mean_q1),
+                optional(m.q1_half_range),
             ]
         })
     });
@@ -528,10 +564,23 @@ pub fn merge(dir: &Path) -> Result<(Chart, usize)> {
                 at(lo_y, hi_y, record.r_t.2, j)
             ));
         }
+        let number = |k: usize| -> std::result::Result<Option<f64>, String> {
+            match f[k].as_str() {
+                "" => Ok(None),
+                text => text
+                    .parse()
+                    .map(Some)
+                    .map_err(|_| format!("{} is not a number", COLUMNS[k])),
+            }
+        };
         Ok(RegionCell {
             region: Region::from_name(&f[2]).ok_or("not a region")?,
-            amplitude: f[3].parse().map_err(|_| "the amplitude is not a number")?,
-            decided_by: DecidedBy::from_name(&f[4]).ok_or("not a way of deciding a cell")?,
+            decided_by: DecidedBy::from_name(&f[3]).ok_or("not a way of deciding a cell")?,
+            measured: CellMeasures {
+                q_norm: number(4)?,
+                mean_q1: number(5)?,
+                q1_half_range: number(6)?,
+            },
         })
     })?;
     let spec = merged.provenance.spec()?;
