@@ -1,4 +1,4 @@
-//! The CLI's enums as the library's: methods, analyses, algorithms, languages.
+//! The CLI's enums as the libraries': methods, analyses, algorithms, languages, report forms.
 
 use hopf_derive::Algorithm;
 use hopf_eval::compile::codegen::Language;
@@ -6,7 +6,7 @@ use hopf_panel::config::Analysis;
 use hopf_panel::formulas::Formulas;
 use hopf_panel::Method;
 
-use crate::cli::{AlgorithmArg, LanguageArg, MethodArg, WhatArg};
+use crate::cli::{AlgorithmArg, LanguageArg, MethodArg, SymbolicFormat, WhatArg};
 
 /// The CLI's method name as the solver's.
 pub fn method(m: MethodArg) -> Method {
@@ -55,5 +55,14 @@ pub fn formulas(w: WhatArg) -> (Formulas, &'static str) {
         WhatArg::Hurwitz => (Formulas::Hurwitz, "hurwitz"),
         WhatArg::Flutter => (Formulas::Flutter, "flutter"),
         WhatArg::All => (Formulas::All, "all"),
+    }
+}
+
+/// The CLI's `--format` of a symbolic report as the renderer's.
+pub fn symbolic_format(f: SymbolicFormat) -> hopf_report::SymbolicFormat {
+    match f {
+        SymbolicFormat::Text => hopf_report::SymbolicFormat::Text,
+        SymbolicFormat::Latex => hopf_report::SymbolicFormat::Latex,
+        SymbolicFormat::Json => hopf_report::SymbolicFormat::Json,
     }
 }

@@ -119,3 +119,14 @@ impl From<hopf_paper::Error> for Failure {
         of_kind(e.kind(), e.to_string())
     }
 }
+
+impl From<hopf_report::Error> for Failure {
+    /// A plot that cannot be drawn is no result; the panel's curves under a chart that cannot
+    /// be computed are bad input.
+    fn from(e: hopf_report::Error) -> Failure {
+        match e {
+            hopf_report::Error::Panel(e) => Failure::input(e),
+            other => of_kind(other.kind(), other.to_string()),
+        }
+    }
+}

@@ -1,11 +1,11 @@
 //! What several subcommands share: reading input files (size-capped) and model files, the
-//! flag words of the panel's input checks, the SymPy name check, and CSV fields.
+//! flag words of the panel's input checks and the SymPy name check.
 
 use std::io::Read;
 use std::path::Path;
 
-use hopf_eval::format_number;
 use hopf_derive::sympy_unreadable_name;
+use hopf_eval::format_number;
 use hopf_model::{Model, ModelFormat};
 use hopf_panel::{check_point_values, Error, Quantity};
 
@@ -113,9 +113,4 @@ pub fn check_names(file: &str, names: &[String]) -> Result<(), Failure> {
         ))),
         None => Ok(()),
     }
-}
-
-/// A CSV field: the number (see [`format_number`]), or empty.
-pub fn optional(x: Option<f64>) -> String {
-    x.map_or(String::new(), format_number)
 }

@@ -7,16 +7,11 @@ mod convert;
 mod failure;
 mod files;
 mod inputs;
-mod map_plot;
 mod output;
-mod palette;
 mod panel_config;
-mod plot;
 mod progress;
 mod range;
-mod schema;
 mod shard;
-mod symbolic_report;
 mod threads;
 
 use std::process::ExitCode;

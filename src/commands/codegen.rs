@@ -3,11 +3,12 @@
 use hopf_eval::compile::codegen::{generate, Language};
 use hopf_model::model_formulas;
 use hopf_panel::formulas::panel_code;
+use hopf_report::model::formulas_header;
 
 use crate::cli::{CodegenArgs, WhatArg};
 use crate::convert::{formulas, language};
-use crate::inputs::read_model_file;
 use crate::failure::{Failure, Outcome};
+use crate::inputs::read_model_file;
 
 /// Generates the file and returns it whole.
 pub fn run(args: &CodegenArgs) -> Outcome {
@@ -37,31 +38,12 @@ fn model_code(path: &std::path::Path, args: &CodegenArgs, language: Language) ->
         )),
     };
     let formulas = model_formulas(model, which).map_err(|e| Failure::from_error(name, &e))?;
-    let cleared = match &formulas.denominator {
-        None => String::new(),
-        Some(d) => format!("Denominators cleared: these are the quantities of D*J with D = {d} (same signs where D > 0).\n"),
-    };
-    let liu = match &formulas.liu {
-        None => String::new(),
-        Some(c) => {
-            let positive: Vec<String> = c.positive.iter().map(|l| format!("{l} > 0")).collect();
-            format!(
-                "Hopf conditions (Liu): Delta_{} = 0 with {}; there omega^2 = numerator / denominator.\n",
-                c.zero_minor,
-                positive.join(", ")
-            )
-        }
-    };
-    let about = format!(
-        "hopf codegen --lang {} --model {name} --what {}\n\
-         Formulas of the model \"{}\" at its equilibrium (Jacobian J):\n\
-         charpoly_a{{k}}: coefficients of det(lambda*I - J); hurwitz_delta{{k}}: Hurwitz minors.\n{cleared}{liu}\
-         Inputs: {}.",
+    let command = format!(
+        "hopf codegen --lang {} --model {name} --what {}",
         format!("{:?}", args.lang).to_lowercase(),
-        format!("{:?}", args.what).to_lowercase(),
-        model.name,
-        formulas.inputs.join(", ")
+        format!("{:?}", args.what).to_lowercase()
     );
+    let about = formulas_header(&command, &model.name, &formulas);
     Ok(generate(
         &formulas.tape,
         &formulas.outputs,

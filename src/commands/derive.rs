@@ -3,11 +3,11 @@
 use std::time::Instant;
 
 use hopf_panel::{analyse_panel, Error, PANEL_PARAMETERS};
+use hopf_report::hurwitz::{render, stage_table};
 
 use crate::cli::{AlgorithmArg, DeriveArgs};
-use crate::convert::algorithm;
+use crate::convert::{algorithm, symbolic_format};
 use crate::failure::{Failure, Outcome};
-use crate::symbolic_report::render;
 
 /// Derives, reports, and (with `--time`) prints the stage timings on stderr.
 pub fn run(args: &DeriveArgs) -> Outcome {
@@ -30,20 +30,14 @@ pub fn run(args: &DeriveArgs) -> Outcome {
     );
     let variables: Vec<String> = PANEL_PARAMETERS.iter().map(|s| s.to_string()).collect();
     let started = Instant::now();
-    let text = render(&derived.analysis, &variables, &title, args.format);
+    let text = render(
+        &derived.analysis,
+        &variables,
+        &title,
+        symbolic_format(args.format),
+    );
     if args.time {
-        let mut table = String::from(
-            "stage                                                              seconds\n",
-        );
-        for (stage, took) in &derived.stages {
-            table += &format!("{stage:<66} {:>9.4}\n", took.as_secs_f64());
-        }
-        table += &format!(
-            "{:<66} {:>9.4}\n",
-            "printing the report",
-            started.elapsed().as_secs_f64()
-        );
-        crate::output::write_stderr(&table);
+        crate::output::write_stderr(&stage_table(&derived.stages, started.elapsed()));
     }
     Ok(text)
 }

@@ -2,12 +2,12 @@
 
 use hopf_derive::{analyse_within, LAMBDA};
 use hopf_poly::{Error as PolyError, PolyMatrix};
+use hopf_report::hurwitz::render;
 
 use crate::cli::HurwitzArgs;
-use crate::convert::algorithm;
+use crate::convert::{algorithm, symbolic_format};
 use crate::failure::{Failure, Outcome};
 use crate::inputs::{check_names, read_input_file};
-use crate::symbolic_report::render;
 
 /// Reads the matrix file and reports coefficients, minors and conditions.
 pub fn run(args: &HurwitzArgs) -> Outcome {
@@ -40,7 +40,7 @@ pub fn run(args: &HurwitzArgs) -> Outcome {
         &analysis,
         matrix.vars().names(),
         &title,
-        args.format,
+        symbolic_format(args.format),
     ))
 }
 

@@ -9,22 +9,22 @@ use std::time::Instant;
 use hopf_eval::format_number;
 use hopf_jobs::{shard_files, Shard};
 use hopf_model::{
-    find_hopf_points, map_table, merge_map, Error as ModelError, HopfQuery, HopfReport, MapPlan,
-    MapRecord, MapRequest, Model, ModelAnalysis, PointStatus, StabilityMap, MAP_PREFIX,
+    find_hopf_points, map_table, merge_map, Error as ModelError, HopfQuery, MapPlan, MapRecord,
+    MapRequest, Model, MAP_PREFIX,
+};
+use hopf_report::model::{
+    analysis_report, hopf_points_json, hopf_points_text, map_files, map_summary, merge_summary,
+    others_text, search_context,
 };
 
 use crate::cli::{ModelArgs, SymbolicFormat};
+use crate::convert::symbolic_format;
 use crate::failure::{Failure, Outcome};
 use crate::files::write_all;
 use crate::inputs::{read_model_file, ModelFile};
-use crate::map_plot::map_svg;
 use crate::progress::progress_bar;
 use crate::range::shown;
-use crate::schema::model::{
-    HopfPointJson, HopfPointsJson, ModelAnalysisJson, SimulationJson, StateValues,
-};
 use crate::shard::{job_failure, parse_shard};
-use crate::symbolic_report::{json_value, render};
 
 /// Runs the subcommand.
 pub fn run(args: &ModelArgs) -> Outcome {
@@ -52,7 +52,12 @@ pub fn run(args: &ModelArgs) -> Outcome {
     let analysis = model
         .analyse(args.max_terms as f64)
         .map_err(|e| failure(name, e))?;
-    Ok(report(name, model, &analysis, args.format))
+    Ok(analysis_report(
+        name,
+        model,
+        &analysis,
+        symbolic_format(args.format),
+    ))
 }
 
 /// A model error as this command words it: the options it concerns named as typed, everything
@@ -82,127 +87,6 @@ fn failure(name: &str, e: ModelError) -> Failure {
     Failure::from_kind(e.kind(), message)
 }
 
-/// The sentence on the cleared denominator `D`.
-fn cleared_note(analysis: &ModelAnalysis) -> String {
-    match analysis.linearisation.cleared_denominator() {
-        None => {
-            "The Jacobian has no denominator: the quantities below are those of J itself.".into()
-        }
-        Some(d) => format!(
-            "Denominators cleared: the quantities below are those of D*J with D = {d}, polynomials; \
-             a_k(D*J) = D^k a_k(J) and Delta_k(D*J) = D^(k(k+1)/2) Delta_k(J), so where D > 0 they \
-             have the signs of J's and the same zeros."
-        ),
-    }
-}
-
-fn report(name: &str, model: &Model, analysis: &ModelAnalysis, format: SymbolicFormat) -> String {
-    let variables = analysis.linearisation.cleared.vars().names().to_vec();
-    let title = format!(
-        "Exact analysis of the model \"{}\" ({name}) at its equilibrium",
-        model.name
-    );
-    let assumed: Vec<String> = analysis
-        .assumptions(model)
-        .iter()
-        .map(ToString::to_string)
-        .collect();
-    match format {
-        SymbolicFormat::Json => {
-            let doc = ModelAnalysisJson {
-                hurwitz: json_value(&analysis.hurwitz, &variables),
-                model: model.name.clone(),
-                states: model.states.clone(),
-                parameters: model.parameters.clone(),
-                jacobian: analysis.linearisation.jacobian_sympy(),
-                denominator: analysis.linearisation.denominator.to_sympy(),
-                assumptions: assumed,
-            };
-            pretty_json(&doc)
-        }
-        SymbolicFormat::Text => {
-            let mut out = format!("{title}\nStates: {}\n", model.states.join(", "));
-            if let Ok(e) = model.exact_equilibrium() {
-                let items: Vec<String> = model
-                    .states
-                    .iter()
-                    .zip(e)
-                    .map(|(s, v)| format!("{s} = {v}"))
-                    .collect();
-                out += &format!("Equilibrium: {}\n", items.join(", "));
-            }
-            out += "\nJacobian J at the equilibrium (row i: d f_i / d x_j):\n";
-            for row in &analysis.linearisation.jacobian {
-                let entries: Vec<String> = row.iter().map(ToString::to_string).collect();
-                out += &format!("  [ {} ]\n", entries.join(" | "));
-            }
-            out += &format!("\n{}\n", cleared_note(analysis));
-            if !assumed.is_empty() {
-                out += &format!("Assumed: {}.\n", assumed.join("; "));
-            }
-            out += "\n";
-            out + &render(
-                &analysis.hurwitz,
-                &variables,
-                "Characteristic polynomial and Hurwitz minors",
-                format,
-            )
-        }
-        SymbolicFormat::Latex => {
-            let rows: Vec<String> = analysis
-                .linearisation
-                .jacobian
-                .iter()
-                .map(|row| {
-                    row.iter()
-                        .map(|e| match e.as_polynomial() {
-                            Some(p) => p.to_latex(),
-                            None => format!(
-                                "\\frac{{{}}}{{{}}}",
-                                e.numerator().to_latex(),
-                                e.denominator().to_latex()
-                            ),
-                        })
-                        .collect::<Vec<_>>()
-                        .join(" & ")
-                })
-                .collect();
-            let mut out = format!(
-                "% {title}\n\\[ J = \\begin{{pmatrix}} {} \\end{{pmatrix}} \\]\n% {}\n",
-                rows.join(" \\\\ "),
-                cleared_note(analysis)
-            );
-            if !assumed.is_empty() {
-                out += &format!("% Assumed: {}.\n", assumed.join("; "));
-            }
-            out + &render(&analysis.hurwitz, &variables, &title, format)
-        }
-    }
-}
-
-/// `doc` as pretty JSON with a final newline.
-fn pretty_json(doc: &impl serde::Serialize) -> String {
-    let mut s = serde_json::to_string_pretty(doc).expect("plain values serialise");
-    s.push('\n');
-    s
-}
-
-fn others_text(model: &Model, values: &[f64], except: &[usize]) -> String {
-    let items: Vec<String> = model
-        .parameters
-        .iter()
-        .zip(values)
-        .enumerate()
-        .filter(|(k, _)| !except.contains(k))
-        .map(|(_, (p, v))| format!("{p} = {}", format_number(*v)))
-        .collect();
-    if items.is_empty() {
-        String::new()
-    } else {
-        format!(", with {}", items.join(", "))
-    }
-}
-
 fn hopf(args: &ModelArgs, name: &str, model: &Model, parameter: &str) -> Outcome {
     let k = model
         .parameter_index(parameter, "--hopf")
@@ -218,13 +102,7 @@ fn hopf(args: &ModelArgs, name: &str, model: &Model, parameter: &str) -> Outcome
     query.simulate = args.simulate;
     query.max_terms = args.max_terms as f64;
     let found = find_hopf_points(model, &query).map_err(|e| failure(name, e))?;
-    let (lo, hi) = query.range;
-    let context = format!(
-        "{parameter} in ({}, {}){}",
-        format_number(lo),
-        format_number(hi),
-        others_text(model, &values, &[k])
-    );
+    let context = search_context(model, parameter, k, query.range, &values);
     if found.is_empty() {
         return Err(Failure::NoResult(format!(
             "{name}: no Hopf point of \"{}\" for {context}",
@@ -232,89 +110,9 @@ fn hopf(args: &ModelArgs, name: &str, model: &Model, parameter: &str) -> Outcome
         )));
     }
     Ok(match args.format {
-        SymbolicFormat::Json => hopf_json(model, parameter, &found),
-        _ => hopf_text(model, parameter, &context, &found),
+        SymbolicFormat::Json => hopf_points_json(model, parameter, &found),
+        _ => hopf_points_text(model, parameter, &context, &found),
     })
-}
-
-fn hopf_json(model: &Model, parameter: &str, found: &[HopfReport]) -> String {
-    let points = found
-        .iter()
-        .map(|HopfReport { point: p, onset }| HopfPointJson {
-            parameter: parameter.to_string(),
-            value: p.value,
-            omega: p.omega,
-            alpha: p.alpha,
-            l1: p.normal_form.l1,
-            kind: p.kind.name(),
-            equilibrium: StateValues(
-                model
-                    .states
-                    .iter()
-                    .cloned()
-                    .zip(p.equilibrium.iter().copied())
-                    .collect(),
-            ),
-            c1: [p.normal_form.c1.re, p.normal_form.c1.im],
-            eigenvalue: [p.eigenvalue.re, p.eigenvalue.im],
-            simulation: onset.as_ref().map(|c| match c {
-                Ok(c) => SimulationJson::Done {
-                    value: c.value,
-                    state: model.states[c.state].clone(),
-                    predicted_amplitude: c.predicted,
-                    simulated_amplitude: c.simulated,
-                    settled: c.settled,
-                },
-                Err(e) => SimulationJson::Failed {
-                    error: e.to_string(),
-                },
-            }),
-        })
-        .collect();
-    pretty_json(&HopfPointsJson { points })
-}
-
-fn hopf_text(model: &Model, parameter: &str, context: &str, found: &[HopfReport]) -> String {
-    let mut out = format!(
-        "Hopf points of \"{}\" along {context} (Liu's criterion on Delta_(n-1), checked against the eigenvalues):\n",
-        model.name
-    );
-    for HopfReport { point: p, onset } in found {
-        let equilibrium: Vec<String> = model
-            .states
-            .iter()
-            .zip(&p.equilibrium)
-            .map(|(s, v)| format!("{s} = {}", format_number(*v)))
-            .collect();
-        out += &format!(
-            "  {parameter} = {}: omega = {}, alpha = d Re(lambda)/d {parameter} = {}, l1 = {} ({})\n    equilibrium {}; nearest eigenvalue {} {:+}i\n",
-            format_number(p.value),
-            format_number(p.omega),
-            format_number(p.alpha),
-            format_number(p.normal_form.l1),
-            p.kind.name(),
-            equilibrium.join(", "),
-            format_number(p.eigenvalue.re),
-            p.eigenvalue.im,
-        );
-        match onset {
-            Some(Ok(c)) => {
-                out += &format!(
-                    "    simulated at {parameter} = {}: amplitude of {} {} (normal form {}, {:.2}% apart){}\n",
-                    format_number(c.value),
-                    model.states[c.state],
-                    format_number(c.simulated),
-                    format_number(c.predicted),
-                    100.0 * (c.simulated - c.predicted).abs() / c.predicted,
-                    if c.settled { "" } else { "; not settled" }
-                );
-            }
-            Some(Err(e)) => out += &format!("    simulation failed: {e}\n"),
-            None => {}
-        }
-    }
-    out += "l1 is Kuznetsov's: A q = i omega q, A^T p = -i omega p, <q, q> = 1, <p, q> = 1, l1 = Re(c1)/omega.\n";
-    out
 }
 
 fn map(args: &ModelArgs, file: &ModelFile) -> Outcome {
@@ -346,10 +144,7 @@ fn map(args: &ModelArgs, file: &ModelFile) -> Outcome {
     let others = others_text(model, &plan.values, &[plan.x.parameter, plan.y.parameter]);
     let (x_name, y_name) = (&plan.x_name, &plan.y_name);
     let files = if shard == Shard::WHOLE {
-        let title = format!("{}: stability map", model.name);
-        let svg = map_svg(&result, &title, x_name, y_name).map_err(Failure::NoResult)?;
-        let csv = map_table(&result, x_name, y_name, true);
-        [("map.csv".to_string(), csv), ("map.svg".to_string(), svg)]
+        map_files(&result, &model.name, x_name, y_name)?.map(|(n, t)| (n.to_string(), t))
     } else {
         let record = MapRecord::of(name, &file.text, &request, &plan, shard);
         let table = map_table(&result, x_name, y_name, shard.index == 1);
@@ -380,41 +175,8 @@ fn merge(args: &ModelArgs, file: &ModelFile) -> Outcome {
         ModelError::Jobs(e) => job_failure(&e, "map", &RECORD_FIELDS),
         e => failure(&file.name, e),
     })?;
-    let (map, x_name, y_name) = (&merged.map, &merged.x_name, &merged.y_name);
-    let title = format!("{}: stability map", file.model.name);
-    let svg = map_svg(map, &title, x_name, y_name).map_err(Failure::NoResult)?;
-    let csv = map_table(map, x_name, y_name, true);
-    write_all(dir, &[("map.csv", csv), ("map.svg", svg)]).map_err(Failure::input)?;
-    Ok(format!(
-        "merged {} shards ({} x {} points) into {} and {}\n",
-        merged.shards,
-        map.x.count,
-        map.y.count,
-        dir.join("map.csv").display(),
-        dir.join("map.svg").display()
-    ))
-}
-
-fn map_summary(map: &StabilityMap, seconds: f64, others: &str, files: &[PathBuf]) -> String {
-    let mut counts: Vec<(String, usize)> = Vec::new();
-    for p in map.rows.iter().flat_map(|(_, r)| r) {
-        let key = match (p.status, p.unstable_roots) {
-            (PointStatus::Stable | PointStatus::Unstable, Some(k)) => format!("{k} unstable roots"),
-            (s, _) => s.name().to_string(),
-        };
-        match counts.iter_mut().find(|(k, _)| *k == key) {
-            Some((_, n)) => *n += 1,
-            None => counts.push((key, 1)),
-        }
-    }
-    counts.sort();
-    let list: Vec<String> = counts.iter().map(|(k, n)| format!("{k}: {n}")).collect();
-    format!(
-        "Stability map of {} x {} points ({} rows computed){others} in {seconds:.2} s (compiled coefficients and minors, Routh's signs, no eigenvalues)\n  {}\nWrote {}\n",
-        map.x.count,
-        map.y.count,
-        map.rows.len(),
-        list.join(", "),
-        files.iter().map(|f| f.display().to_string()).collect::<Vec<_>>().join(" and ")
-    )
+    let map = &merged.map;
+    let files = map_files(map, &file.model.name, &merged.x_name, &merged.y_name)?;
+    write_all(dir, &files).map_err(Failure::input)?;
+    Ok(merge_summary(merged.shards, map, dir))
 }

@@ -3,21 +3,15 @@
 
 use std::path::Path;
 
-use hopf_eval::format_number;
 use hopf_eval::MapAxis;
 use hopf_jobs::{shard_files, Shard};
-use hopf_panel::regions::{
-    chart, flat_curves, merge, table, Chart, ChartAxis, ChartRecord, ChartSpec, Region,
-    SHARD_PREFIX,
-};
-use plotters::style::{Color, RGBColor};
+use hopf_panel::regions::{chart, merge, table, ChartAxis, ChartRecord, ChartSpec, SHARD_PREFIX};
+use hopf_report::regions::{merge_summary, summary, svg};
 
 use crate::cli::RegionsArgs;
 use crate::failure::{Failure, Outcome};
 use crate::files::write_all;
 use crate::inputs::validate_values;
-use crate::map_plot::{grid_svg, Grid};
-use crate::plot::Swatch;
 use crate::progress::progress_bar;
 use crate::range::parse_values;
 use crate::shard::{job_failure, parse_shard};
@@ -74,7 +68,7 @@ pub fn run(args: &RegionsArgs) -> Outcome {
     let result = result.map_err(|e| Failure::NoResult(e.to_string()))?;
     let csv = table(&result, shard.index == 1);
     if shard == Shard::WHOLE {
-        let svg = chart_svg(&result)?;
+        let svg = svg(&result)?;
         write_all(&args.out, &[(FILES[0], csv), (FILES[1], svg)]).map_err(Failure::input)?;
         return Ok(summary(&result, &args.out, &FILES));
     }
@@ -84,79 +78,6 @@ pub fn run(args: &RegionsArgs) -> Outcome {
     Ok(summary(&result, &args.out, &[&name, &side]))
 }
 
-fn summary(chart: &Chart, dir: &Path, files: &[&str]) -> String {
-    let parts: Vec<String> = Region::ALL
-        .iter()
-        .map(|r| format!("{}: {}", r.name(), chart.count(*r)))
-        .collect();
-    let written: Vec<String> = files
-        .iter()
-        .map(|f| dir.join(f).display().to_string())
-        .collect();
-    format!("{}\nWrote {}\n", parts.join(", "), written.join(" and "))
-}
-
-const COLOURS: [(Region, RGBColor); 5] = [
-    (Region::FlatStable, RGBColor(199, 233, 192)),
-    (Region::BuckledStatic, RGBColor(198, 219, 239)),
-    (Region::LimitCycle, RGBColor(252, 146, 114)),
-    (Region::NonPeriodic, RGBColor(117, 107, 177)),
-    (Region::Undecided, RGBColor(90, 90, 90)),
-];
-
-fn region_colour(r: Region) -> RGBColor {
-    COLOURS
-        .iter()
-        .find(|(k, _)| *k == r)
-        .map_or(RGBColor(0, 0, 0), |(_, c)| *c)
-}
-
-/// The SVG: cells shaded by region, the flat panel's Hopf curve and divergence line on top.
-fn chart_svg(chart: &Chart) -> Result<String, Failure> {
-    let spec = &chart.spec;
-    let mut rows: Vec<Option<&Vec<_>>> = vec![None; spec.r_t.count];
-    for (j, row) in &chart.rows {
-        rows[*j] = Some(row);
-    }
-    let curves = flat_curves(spec).map_err(Failure::input)?;
-    let colour = |i: usize, j: usize| {
-        rows[j].map_or(RGBColor(255, 255, 255), |r| region_colour(r[i].region))
-    };
-    let mut legend: Vec<(String, Swatch)> = COLOURS
-        .iter()
-        .map(|(r, c)| (r.name().replace('-', " "), Swatch::Fill(c.to_rgba())))
-        .collect();
-    let hopf_colour = RGBColor(31, 119, 180);
-    let divergence_colour = RGBColor(20, 20, 20);
-    legend.push((
-        "flat panel's Hopf curve p1_cr(R_T) (exact criterion)".into(),
-        Swatch::Line(hopf_colour),
-    ));
-    legend.push((
-        "divergence line det A = 0 below p1_cr (p1_div)".into(),
-        Swatch::Line(divergence_colour),
-    ));
-    let title = format!(
-        "Heated panel, {} modes, p2 = {}: stability chart",
-        spec.modes,
-        format_number(spec.p2)
-    );
-    grid_svg(&Grid {
-        title: &title,
-        x_name: "p1 (dimensionless aerodynamic pressure)",
-        y_name: "R_T (dimensionless thermal load)",
-        x: &spec.p1,
-        y: &spec.r_t,
-        colour: &colour,
-        lines: vec![
-            (curves.hopf, hopf_colour),
-            (curves.divergence, divergence_colour),
-        ],
-        legend,
-    })
-    .map_err(Failure::NoResult)
-}
-
 /// `--merge`: the shards in `dir` into `regions.csv` and `regions.svg`.
 fn run_merge(dir: &Path) -> Outcome {
     let (chart, shards) = merge(dir).map_err(|e| match e {
@@ -164,13 +85,7 @@ fn run_merge(dir: &Path) -> Outcome {
         other => Failure::input(other),
     })?;
     let csv = table(&chart, true);
-    let svg = chart_svg(&chart)?;
+    let svg = svg(&chart)?;
     write_all(dir, &[(FILES[0], csv), (FILES[1], svg)]).map_err(Failure::input)?;
-    Ok(format!(
-        "merged {shards} shards ({} x {} cells) into {} and {}\n",
-        chart.spec.p1.count,
-        chart.spec.r_t.count,
-        dir.join(FILES[0]).display(),
-        dir.join(FILES[1]).display()
-    ))
+    Ok(merge_summary(shards, &chart, dir, &FILES))
 }

@@ -9,6 +9,7 @@ use plotters::prelude::*;
 
 use crate::palette::{FOLD_CURVE, HOPF_CURVE, NO_EQUILIBRIUM, STABILITY_RAMP, UNDECIDED};
 use crate::plot::{framed_svg, plot_error, Swatch};
+use crate::Result;
 
 /// Most blocks drawn along an axis.
 const MAX_BLOCKS: usize = 250;
@@ -42,7 +43,7 @@ fn blocks(axis: &MapAxis) -> (usize, f64) {
 }
 
 /// The SVG of `grid`.
-pub fn grid_svg(grid: &Grid) -> Result<String, String> {
+pub fn grid_svg(grid: &Grid) -> Result<String> {
     let (x, y) = (grid.x, grid.y);
     let ((step_x, hx), (step_y, hy)) = (blocks(x), blocks(y));
     let ranges = ((x.lo - hx)..(x.hi + hx), (y.lo - hy)..(y.hi + hy));
@@ -86,12 +87,7 @@ fn colour(p: &MapPoint) -> RGBColor {
 }
 
 /// The SVG of a model's stability `map` (every row present).
-pub fn map_svg(
-    map: &StabilityMap,
-    title: &str,
-    x_name: &str,
-    y_name: &str,
-) -> Result<String, String> {
+pub fn map_svg(map: &StabilityMap, title: &str, x_name: &str, y_name: &str) -> Result<String> {
     let (nx, ny) = (map.x.count, map.y.count);
     let mut rows: Vec<&Vec<MapPoint>> = vec![&map.rows[0].1; ny];
     for (j, row) in &map.rows {

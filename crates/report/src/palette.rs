@@ -42,16 +42,8 @@ pub const NO_EQUILIBRIUM: RGBColor = RGBColor(210, 210, 210);
 /// a failed simulation in the regions chart.
 pub const UNDECIDED: RGBColor = RGBColor(90, 90, 90);
 /// The regions chart's panel at rest deflected (buckled).
-#[expect(
-    dead_code,
-    reason = "for the regions chart in commands/regions.rs, which is being rewritten"
-)]
 pub const BUCKLED_STATIC: RGBColor = RGBColor(198, 219, 239);
 /// The regions chart's motion neither at rest nor periodic.
-#[expect(
-    dead_code,
-    reason = "for the regions chart in commands/regions.rs, which is being rewritten"
-)]
 pub const NON_PERIODIC: RGBColor = RGBColor(117, 107, 177);
 
 /// The Hopf curve (a complex pair of roots crossing the imaginary axis); the blue of

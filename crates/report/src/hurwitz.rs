@@ -3,9 +3,9 @@
 
 use hopf_derive::{omega_squared_quantities, HopfConditions, HurwitzAnalysis};
 
-use crate::cli::SymbolicFormat;
 use crate::schema::hurwitz::HurwitzJson;
 use crate::schema::to_json_text;
+use crate::SymbolicFormat;
 
 /// The report of `analysis` in `format`; `title` heads the text and LaTeX forms.
 pub fn render(
@@ -142,4 +142,23 @@ fn latex(analysis: &HurwitzAnalysis, title: &str) -> String {
         }
     };
     out
+}
+
+/// The time each stage of a derivation took, then `printing` (the report's own), as a table.
+pub fn stage_table(
+    stages: &[(String, std::time::Duration)],
+    printing: std::time::Duration,
+) -> String {
+    let mut table = String::from(
+        "stage                                                              seconds\n",
+    );
+    for (stage, took) in stages {
+        table += &format!("{stage:<66} {:>9.4}\n", took.as_secs_f64());
+    }
+    table
+        + &format!(
+            "{:<66} {:>9.4}\n",
+            "printing the report",
+            printing.as_secs_f64()
+        )
 }

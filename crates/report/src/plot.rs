@@ -3,7 +3,7 @@
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
-use crate::palette;
+use crate::{palette, Error, Result};
 
 /// One named line of points.
 pub struct Series {
@@ -50,13 +50,17 @@ pub struct Plot<'a> {
 /// How a legend entry is drawn.
 #[derive(Clone, Copy)]
 pub enum Swatch {
+    /// A line of the colour.
     Line(RGBColor),
+    /// A filled square of the colour.
     Fill(RGBAColor),
 }
 
-/// Width of the SVG, of its plot panel and of the legend panel to its right (pixels).
+/// Width of the SVG (pixels).
 pub const WIDTH: u32 = 1120;
+/// Width of its plot panel; the legend panel takes the rest, to its right (pixels).
 pub const PLOT_WIDTH: u32 = 820;
+/// Height of the SVG (pixels).
 pub const HEIGHT: u32 = 540;
 /// Characters per legend line before a label wraps.
 const LEGEND_CHARS: usize = 34;
@@ -115,9 +119,11 @@ fn legend_lines(label: &str) -> Vec<String> {
 pub type Chart<'a, 'b> =
     ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
 
-/// A plotting failure as one sentence.
-pub fn plot_error(e: impl std::fmt::Display) -> String {
-    format!("plotting failed: {e}")
+/// A plotting backend's failure as the error.
+pub fn plot_error(e: impl std::fmt::Display) -> Error {
+    Error::Plot {
+        message: e.to_string(),
+    }
 }
 
 /// The frame every figure shares: a `WIDTH x HEIGHT` SVG on white, the plot panel (caption,
@@ -127,8 +133,8 @@ pub fn plot_error(e: impl std::fmt::Display) -> String {
 pub fn framed_svg(
     title: &str,
     (x, y): (std::ops::Range<f64>, std::ops::Range<f64>),
-    draw: impl FnOnce(&mut Chart<'_, '_>) -> Result<Vec<(String, Swatch)>, String>,
-) -> Result<String, String> {
+    draw: impl FnOnce(&mut Chart<'_, '_>) -> Result<Vec<(String, Swatch)>>,
+) -> Result<String> {
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, (WIDTH, HEIGHT)).into_drawing_area();
@@ -149,9 +155,8 @@ pub fn framed_svg(
 }
 
 /// Renders the plot to an SVG string.
-pub fn line_plot_svg(plot: &Plot) -> Result<String, String> {
-    let ((x0, x1), (y0, y1)) =
-        bounds(plot).ok_or_else(|| "nothing to plot: no series has a point".to_string())?;
+pub fn line_plot_svg(plot: &Plot) -> Result<String> {
+    let ((x0, x1), (y0, y1)) = bounds(plot).ok_or(Error::NothingToPlot)?;
     framed_svg(plot.title, (x0..x1, y0..y1), |chart| {
         let mut mesh = chart.configure_mesh();
         mesh.x_desc(plot.x_label).y_desc(plot.y_label);
