@@ -2,7 +2,7 @@
 //! cross-checked by eigenvalues), as a table, a CSV and SVG plots (convergence, stability map).
 
 use hopf_panel::convergence::convergence_study;
-use hopf_report::converge::{files, table};
+use hopf_report::converge::{files, summary};
 
 use crate::cli::ConvergeArgs;
 use crate::failure::{Failure, Outcome};
@@ -16,9 +16,5 @@ pub fn run(args: &ConvergeArgs) -> Outcome {
     validate_values((&p2, &[args.p2]), (&r_t, &[args.rt]))?;
     let study = convergence_study(args.max_modes as usize, args.p2, args.rt)?;
     write_all(&args.out, &files(&study, args.p2, args.rt)?).map_err(Failure::Input)?;
-    Ok(format!(
-        "{}\nWrote {1}/converge.csv, {1}/converge.svg and {1}/stability_map.svg\n",
-        table(&study, args.p2, args.rt),
-        args.out.display()
-    ))
+    Ok(summary(&study, args.p2, args.rt, &args.out))
 }

@@ -2,8 +2,8 @@
 
 use std::time::Instant;
 
-use hopf_panel::{analyse_panel, Error, PANEL_PARAMETERS};
-use hopf_report::hurwitz::{render, stage_table};
+use hopf_panel::{analyse_panel, Error};
+use hopf_report::hurwitz::{panel_report, stage_table};
 
 use crate::cli::{AlgorithmArg, DeriveArgs};
 use crate::convert::{algorithm, symbolic_format};
@@ -23,17 +23,10 @@ pub fn run(args: &DeriveArgs) -> Outcome {
             other => Failure::input(other),
         }
     })?;
-    let title = format!(
-        "Hurwitz analysis of the {0}-mode panel Jacobian ({1}x{1}, Galerkin modes sin(i*pi*x))",
-        args.modes,
-        2 * args.modes
-    );
-    let variables: Vec<String> = PANEL_PARAMETERS.iter().map(|s| s.to_string()).collect();
     let started = Instant::now();
-    let text = render(
+    let text = panel_report(
         &derived.analysis,
-        &variables,
-        &title,
+        args.modes as usize,
         symbolic_format(args.format),
     );
     if args.time {

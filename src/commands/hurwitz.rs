@@ -2,7 +2,7 @@
 
 use hopf_derive::{analyse_within, LAMBDA};
 use hopf_poly::{Error as PolyError, PolyMatrix};
-use hopf_report::hurwitz::render;
+use hopf_report::hurwitz::matrix_report;
 
 use crate::cli::HurwitzArgs;
 use crate::convert::{algorithm, symbolic_format};
@@ -35,11 +35,10 @@ pub fn run(args: &HurwitzArgs) -> Outcome {
             }
             other => Failure::input(format!("{name}: {other}")),
         })?;
-    let title = format!("Hurwitz analysis of the {n}x{n} matrix in {name}");
-    Ok(render(
+    Ok(matrix_report(
         &analysis,
         matrix.vars().names(),
-        &title,
+        &name,
         symbolic_format(args.format),
     ))
 }

@@ -14,7 +14,7 @@ use hopf_model::{
 };
 use hopf_report::model::{
     analysis_report, hopf_points_json, hopf_points_text, map_files, map_summary, merge_summary,
-    others_text, search_context,
+    search_context,
 };
 
 use crate::cli::{ModelArgs, SymbolicFormat};
@@ -141,7 +141,6 @@ fn map(args: &ModelArgs, file: &ModelFile) -> Outcome {
     let result = result.map_err(|e| failure(name, e))?;
     let seconds = started.elapsed().as_secs_f64();
     let out = args.out.as_ref().expect("clap requires --out with --map");
-    let others = others_text(model, &plan.values, &[plan.x.parameter, plan.y.parameter]);
     let (x_name, y_name) = (&plan.x_name, &plan.y_name);
     let files = if shard == Shard::WHOLE {
         map_files(&result, &model.name, x_name, y_name)?.map(|(n, t)| (n.to_string(), t))
@@ -153,7 +152,7 @@ fn map(args: &ModelArgs, file: &ModelFile) -> Outcome {
     let named: Vec<(&str, String)> = files.iter().map(|(n, t)| (n.as_str(), t.clone())).collect();
     write_all(out, &named).map_err(Failure::input)?;
     let paths: Vec<PathBuf> = files.iter().map(|(n, _)| out.join(n)).collect();
-    Ok(map_summary(&result, seconds, &others, &paths))
+    Ok(map_summary(model, &plan, &result, seconds, &paths))
 }
 
 /// What a differing field of a map shard's record is called in messages.

@@ -1,6 +1,8 @@
 //! The reports of the convergence study in the number of Galerkin modes: the table in words,
 //! `converge.csv`, `converge.svg` (p1_cr against N) and `stability_map.svg` (p1_cr(R_T) per N).
 
+use std::path::Path;
+
 use hopf_jobs::csv::write_rows;
 use hopf_panel::convergence::{ConvergenceStudy, StabilityMap};
 use hopf_panel::point::BUCKLING_R_T;
@@ -39,8 +41,17 @@ fn convergence_svg(study: &ConvergenceStudy, p2: f64, r_t: f64) -> Result<String
     })
 }
 
+/// The study at `p2`, `r_t` as a table in words, and the [`files`] written in `dir`.
+pub fn summary(study: &ConvergenceStudy, p2: f64, r_t: f64, dir: &Path) -> String {
+    format!(
+        "{}\nWrote {1}/converge.csv, {1}/converge.svg and {1}/stability_map.svg\n",
+        table(study, p2, r_t),
+        dir.display()
+    )
+}
+
 /// The study at `p2`, `r_t` as a table in words.
-pub fn table(study: &ConvergenceStudy, p2: f64, r_t: f64) -> String {
+fn table(study: &ConvergenceStudy, p2: f64, r_t: f64) -> String {
     let mut out = format!(
         "Flutter point against the number of Galerkin modes (p2 = {p2}, R_T = {r_t})\n\
          {:>3}  {:>14}  {:>12}  {:>12}  {:>14}  {:>13}  {:>12}  {:>12}\n",

@@ -2,6 +2,7 @@
 //! coefficients, minors, and Liu's Hopf conditions with omega^2.
 
 use hopf_derive::{omega_squared_quantities, HopfConditions, HurwitzAnalysis};
+use hopf_panel::PANEL_PARAMETERS;
 
 use crate::schema::hurwitz::HurwitzJson;
 use crate::schema::to_json_text;
@@ -19,6 +20,29 @@ pub fn render(
         SymbolicFormat::Text => text(analysis, variables, title),
         SymbolicFormat::Latex => latex(analysis, title),
     }
+}
+
+/// The report of the `modes`-mode panel's derived `analysis` in `format`.
+pub fn panel_report(analysis: &HurwitzAnalysis, modes: usize, format: SymbolicFormat) -> String {
+    let title = format!(
+        "Hurwitz analysis of the {modes}-mode panel Jacobian ({0}x{0}, Galerkin modes sin(i*pi*x))",
+        2 * modes
+    );
+    let variables: Vec<String> = PANEL_PARAMETERS.iter().map(|s| s.to_string()).collect();
+    render(analysis, &variables, &title, format)
+}
+
+/// The report of the `analysis` of the matrix over `variables` read from the file `name`, in
+/// `format`.
+pub fn matrix_report(
+    analysis: &HurwitzAnalysis,
+    variables: &[String],
+    name: &str,
+    format: SymbolicFormat,
+) -> String {
+    let n = analysis.coefficients.len() - 1;
+    let title = format!("Hurwitz analysis of the {n}x{n} matrix in {name}");
+    render(analysis, variables, &title, format)
 }
 
 /// The JSON report as a value, for callers that add keys (a document can instead embed

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 
 use hopf_eval::format_number;
 use hopf_model::{
-    map_table, HopfReport, Model, ModelAnalysis, ModelFormulas, PointStatus, StabilityMap,
+    map_table, HopfReport, MapPlan, Model, ModelAnalysis, ModelFormulas, PointStatus, StabilityMap,
 };
 
 use crate::grid::map_svg;
@@ -119,7 +119,7 @@ pub fn analysis_report(
 
 /// `, with p = v, ...` for the parameters of `model` at `values` but those at `except`
 /// (nothing when none is left).
-pub fn others_text(model: &Model, values: &[f64], except: &[usize]) -> String {
+fn others_text(model: &Model, values: &[f64], except: &[usize]) -> String {
     let items: Vec<String> = model
         .parameters
         .iter()
@@ -252,8 +252,16 @@ pub fn map_files(
     Ok([("map.csv", csv), ("map.svg", svg)])
 }
 
-/// What a map run did: the points by state, the time it took and the files it wrote.
-pub fn map_summary(map: &StabilityMap, seconds: f64, others: &str, files: &[PathBuf]) -> String {
+/// What a map run of `plan` on `model` did: the points by state, the time it took and the files
+/// it wrote.
+pub fn map_summary(
+    model: &Model,
+    plan: &MapPlan,
+    map: &StabilityMap,
+    seconds: f64,
+    files: &[PathBuf],
+) -> String {
+    let others = others_text(model, &plan.values, &[plan.x.parameter, plan.y.parameter]);
     let mut counts: Vec<(String, usize)> = Vec::new();
     for p in map.rows.iter().flat_map(|(_, r)| r) {
         let key = match (p.status, p.unstable_roots) {
