@@ -2,12 +2,12 @@
 
 use std::time::Instant;
 
-use hopf_panel::{analyse_panel, Error, PANEL_PARAMETERS};
+use hopf_panel::{analyse_panel, Error};
+use hopf_report::hurwitz::{panel_report, stage_table};
 
 use crate::cli::{AlgorithmArg, DeriveArgs};
-use crate::convert::algorithm;
+use crate::convert::{algorithm, symbolic_format};
 use crate::failure::{Failure, Outcome};
-use crate::symbolic_report::render;
 
 /// Derives, reports, and (with `--time`) prints the stage timings on stderr.
 pub fn run(args: &DeriveArgs) -> Outcome {
@@ -23,27 +23,14 @@ pub fn run(args: &DeriveArgs) -> Outcome {
             other => Failure::input(other),
         }
     })?;
-    let title = format!(
-        "Hurwitz analysis of the {0}-mode panel Jacobian ({1}x{1}, Galerkin modes sin(i*pi*x))",
-        args.modes,
-        2 * args.modes
-    );
-    let variables: Vec<String> = PANEL_PARAMETERS.iter().map(|s| s.to_string()).collect();
     let started = Instant::now();
-    let text = render(&derived.analysis, &variables, &title, args.format);
+    let text = panel_report(
+        &derived.analysis,
+        args.modes as usize,
+        symbolic_format(args.format),
+    );
     if args.time {
-        let mut table = String::from(
-            "stage                                                              seconds\n",
-        );
-        for (stage, took) in &derived.stages {
-            table += &format!("{stage:<66} {:>9.4}\n", took.as_secs_f64());
-        }
-        table += &format!(
-            "{:<66} {:>9.4}\n",
-            "printing the report",
-            started.elapsed().as_secs_f64()
-        );
-        crate::output::write_stderr(&table);
+        crate::output::write_stderr(&stage_table(&derived.stages, started.elapsed()));
     }
     Ok(text)
 }

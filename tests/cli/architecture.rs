@@ -70,6 +70,7 @@ fn dependencies_point_one_way_and_the_generic_crates_stay_lean() {
         "hopf-panel",
         "hopf-model",
         "hopf-paper",
+        "hopf-report",
         "hopf",
     ];
     for (k, package) in order.iter().enumerate() {

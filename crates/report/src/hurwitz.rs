@@ -2,10 +2,11 @@
 //! coefficients, minors, and Liu's Hopf conditions with omega^2.
 
 use hopf_derive::{omega_squared_quantities, HopfConditions, HurwitzAnalysis};
+use hopf_panel::PANEL_PARAMETERS;
 
-use crate::cli::SymbolicFormat;
 use crate::schema::hurwitz::HurwitzJson;
 use crate::schema::to_json_text;
+use crate::SymbolicFormat;
 
 /// The report of `analysis` in `format`; `title` heads the text and LaTeX forms.
 pub fn render(
@@ -19,6 +20,29 @@ pub fn render(
         SymbolicFormat::Text => text(analysis, variables, title),
         SymbolicFormat::Latex => latex(analysis, title),
     }
+}
+
+/// The report of the `modes`-mode panel's derived `analysis` in `format`.
+pub fn panel_report(analysis: &HurwitzAnalysis, modes: usize, format: SymbolicFormat) -> String {
+    let title = format!(
+        "Hurwitz analysis of the {modes}-mode panel Jacobian ({0}x{0}, Galerkin modes sin(i*pi*x))",
+        2 * modes
+    );
+    let variables: Vec<String> = PANEL_PARAMETERS.iter().map(|s| s.to_string()).collect();
+    render(analysis, &variables, &title, format)
+}
+
+/// The report of the `analysis` of the matrix over `variables` read from the file `name`, in
+/// `format`.
+pub fn matrix_report(
+    analysis: &HurwitzAnalysis,
+    variables: &[String],
+    name: &str,
+    format: SymbolicFormat,
+) -> String {
+    let n = analysis.coefficients.len() - 1;
+    let title = format!("Hurwitz analysis of the {n}x{n} matrix in {name}");
+    render(analysis, variables, &title, format)
 }
 
 /// The JSON report as a value, for callers that add keys (a document can instead embed
@@ -142,4 +166,23 @@ fn latex(analysis: &HurwitzAnalysis, title: &str) -> String {
         }
     };
     out
+}
+
+/// The time each stage of a derivation took, then `printing` (the report's own), as a table.
+pub fn stage_table(
+    stages: &[(String, std::time::Duration)],
+    printing: std::time::Duration,
+) -> String {
+    let mut table = String::from(
+        "stage                                                              seconds\n",
+    );
+    for (stage, took) in stages {
+        table += &format!("{stage:<66} {:>9.4}\n", took.as_secs_f64());
+    }
+    table
+        + &format!(
+            "{:<66} {:>9.4}\n",
+            "printing the report",
+            printing.as_secs_f64()
+        )
 }
