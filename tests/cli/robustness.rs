@@ -689,3 +689,47 @@ fn every_value_of_a_chart_range_is_checked() {
     assert_input_error(&run, "p1 must be at most 1e7");
     assert!(!o.exists());
 }
+
+/// A model named with control, bidirectional and XML-special characters: every SVG stays
+/// well-formed XML (checked by Python's parser) and shows the name without the controls.
+#[test]
+fn svg_text_is_escaped_and_stripped_of_control_characters() {
+    let text = std::fs::read_to_string("examples/models/selkov.toml").unwrap();
+    let line = text.lines().find(|l| l.starts_with("name")).unwrap();
+    let model = scratch_file(
+        "hostile-name.toml",
+        &text.replace(line, r#"name = "Sel\u0001kov <&> \u202Eevil\r""#),
+    );
+    let out = scratch_dir("svg-text");
+    let run = hopf(&[
+        "model",
+        model.to_str().unwrap(),
+        "--map",
+        "a=0:0.14:3",
+        "--map",
+        "b=0.05:1.2:3",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let svg = out.join("map.svg");
+    let parsed = Command::new("python3")
+        .args([
+            "-c",
+            "import sys, xml.dom.minidom; xml.dom.minidom.parse(sys.argv[1])",
+        ])
+        .arg(&svg)
+        .output()
+        .expect("python3 runs");
+    assert!(
+        parsed.status.success(),
+        "{}",
+        String::from_utf8_lossy(&parsed.stderr)
+    );
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(
+        text.contains("Selkov &lt;&amp;&gt; evil"),
+        "the name shown, escaped"
+    );
+    assert!(!text.contains('\u{202e}') && !text.contains('\u{1}'));
+}

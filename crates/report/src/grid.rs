@@ -8,7 +8,7 @@ use hopf_model::{MapPoint, PointStatus, StabilityMap};
 use plotters::prelude::*;
 
 use crate::palette::{FOLD_CURVE, HOPF_CURVE, NO_EQUILIBRIUM, STABILITY_RAMP, UNDECIDED};
-use crate::plot::{framed_svg, plot_error, Swatch};
+use crate::plot::{framed_svg, plot_error, svg_text, Swatch};
 use crate::Result;
 
 /// Most blocks drawn along an axis.
@@ -50,8 +50,8 @@ pub fn grid_svg(grid: &Grid) -> Result<String> {
     framed_svg(grid.title, ranges, |chart| {
         chart
             .configure_mesh()
-            .x_desc(grid.x_name)
-            .y_desc(grid.y_name)
+            .x_desc(svg_text(grid.x_name))
+            .y_desc(svg_text(grid.y_name))
             .disable_mesh()
             .draw()
             .map_err(plot_error)?;

@@ -98,9 +98,26 @@ fn bounds(plot: &Plot) -> Option<((f64, f64), (f64, f64))> {
     Some((x, pad(y0, y1, 0.05)))
 }
 
+/// `text` fit for an SVG's text (plotters escapes XML's special characters): control
+/// characters, which XML 1.0 does not allow, and the bidirectional formatting characters,
+/// which reorder what a viewer shows, are dropped.
+///
+/// ```
+/// assert_eq!(hopf_report::plot::svg_text("a\u{1}b\u{202e}c\rd"), "abcd");
+/// ```
+pub fn svg_text(text: &str) -> String {
+    text.chars()
+        .filter(|c| {
+            !(c.is_control()
+                || matches!(c, '\u{200e}' | '\u{200f}' | '\u{202a}'..='\u{202e}' | '\u{2066}'..='\u{2069}'))
+        })
+        .collect()
+}
+
 /// A label cut into lines of at most [`LEGEND_CHARS`] characters at spaces.
 fn legend_lines(label: &str) -> Vec<String> {
     let mut lines = vec![String::new()];
+    let label = svg_text(label);
     for word in label.split_whitespace() {
         let line = lines.last_mut().expect("one line");
         if !line.is_empty() && line.len() + 1 + word.len() > LEGEND_CHARS {
@@ -141,7 +158,7 @@ pub fn framed_svg(
         root.fill(&palette::BACKGROUND).map_err(plot_error)?;
         let (plot_area, legend_area) = root.split_horizontally(PLOT_WIDTH);
         let mut chart = ChartBuilder::on(&plot_area)
-            .caption(title, ("sans-serif", 18))
+            .caption(svg_text(title), ("sans-serif", 18))
             .margin(16)
             .x_label_area_size(44)
             .y_label_area_size(70)
@@ -159,7 +176,8 @@ pub fn line_plot_svg(plot: &Plot) -> Result<String> {
     let ((x0, x1), (y0, y1)) = bounds(plot).ok_or(Error::NothingToPlot)?;
     framed_svg(plot.title, (x0..x1, y0..y1), |chart| {
         let mut mesh = chart.configure_mesh();
-        mesh.x_desc(plot.x_label).y_desc(plot.y_label);
+        mesh.x_desc(svg_text(plot.x_label))
+            .y_desc(svg_text(plot.y_label));
         let integer_label = |x: &f64| {
             if (x - x.round()).abs() < 1e-9 {
                 format!("{}", x.round() as i64)
