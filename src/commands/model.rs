@@ -9,8 +9,9 @@ use std::time::Instant;
 use hopf_eval::format_number;
 use hopf_jobs::{shard_files, Shard};
 use hopf_model::{
-    find_hopf_points, map_table, merge_map, Error as ModelError, HopfQuery, HopfReport, MapPlan,
-    MapRecord, MapRequest, Model, ModelAnalysis, PointStatus, StabilityMap, MAP_PREFIX,
+    analyse_numeric_equilibrium, find_hopf_points, map_table, merge_map, Error as ModelError,
+    HopfQuery, HopfReport, MapPlan, MapRecord, MapRequest, Model, ModelAnalysis, NumericAnalysis,
+    PointStatus, StabilityMap, MAP_PREFIX,
 };
 
 use crate::cli::{ModelArgs, SymbolicFormat};
@@ -49,10 +50,80 @@ pub fn run(args: &ModelArgs) -> Outcome {
             "--set gives values to the numeric commands; use it with --hopf or --map",
         ));
     }
+    if model.exact_equilibrium().is_err() {
+        let found = analyse_numeric_equilibrium(model, args.max_terms as f64)
+            .map_err(|e| failure(name, e))?;
+        return Ok(numeric_report(name, model, &found, args.format));
+    }
     let analysis = model
         .analyse(args.max_terms as f64)
         .map_err(|e| failure(name, e))?;
     Ok(report(name, model, &analysis, args.format))
+}
+
+/// The default command on a model with a numeric equilibrium (XPPAUT): the equilibrium, its
+/// eigenvalues and stability, then the exact analysis of J(x, p) where f(x, p) = 0.
+fn numeric_report(
+    name: &str,
+    model: &Model,
+    found: &NumericAnalysis,
+    format: SymbolicFormat,
+) -> String {
+    let pairs = |names: &[String], values: &[f64]| -> String {
+        let items: Vec<String> = names
+            .iter()
+            .zip(values)
+            .map(|(n, v)| format!("{n} = {}", format_number(*v)))
+            .collect();
+        items.join(", ")
+    };
+    let mut head = format!(
+        "Numeric equilibrium of \"{}\" ({name}) by Newton's method from {}",
+        model.name,
+        pairs(&model.states, &found.start)
+    );
+    if !model.parameters.is_empty() {
+        head += &format!(", with {}", pairs(&model.parameters, &found.parameters));
+    }
+    head += ":\n";
+    match &found.equilibrium {
+        Ok(e) => {
+            let eigenvalues: Vec<String> = e
+                .eigenvalues
+                .iter()
+                .map(|l| format!("{} {:+}i", format_number(l.re), l.im))
+                .collect();
+            head += &format!(
+                "  {}\n  eigenvalues: {}\n  {}\n",
+                pairs(&model.states, &e.states),
+                eigenvalues.join(", "),
+                e.stability
+            );
+        }
+        Err(e) => head += &format!("  none found: {e}\n"),
+    }
+    for ignored in &model.ignored {
+        head += &format!("Note: {ignored}.\n");
+    }
+    let side: Vec<String> = model.equations.iter().map(|f| format!("{f} = 0")).collect();
+    head += &format!(
+        "\nThe exact analysis below is of J(x, p) in the states and parameters, where {}.\n\
+         Hopf points along a parameter: hopf model {name} --hopf NAME. Conditions in the parameters \
+         alone need the equilibrium in closed form: write the model as TOML with an [equilibrium] table.\n\n",
+        side.join(" and ")
+    );
+    let exact = match &found.exact {
+        Ok(analysis) => report(name, model, analysis, format),
+        Err(e) => format!("No exact analysis: {e}\n"),
+    };
+    match format {
+        SymbolicFormat::Json => exact,
+        SymbolicFormat::Text => head + &exact,
+        SymbolicFormat::Latex => {
+            let commented: String = head.lines().map(|l| format!("% {l}\n")).collect();
+            commented + &exact
+        }
+    }
 }
 
 /// A model error as this command words it: the options it concerns named as typed, everything

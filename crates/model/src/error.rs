@@ -48,6 +48,48 @@ pub enum Error {
         /// What the parser found and expected.
         message: String,
     },
+    /// An XPPAUT construct that changes the vector field beyond what hopf reads.
+    #[error("line {line} ({place}): {feature}; hopf reads autonomous ODEs x' = f(x, p) with rational right-hand sides")]
+    XppUnsupported {
+        /// 1-based line of the construct.
+        line: usize,
+        /// Where it is: a keyword line, or the equation or definition that uses it.
+        place: String,
+        /// What it is.
+        feature: crate::XppFeature,
+    },
+    /// An XPPAUT expression calls a function that the file does not define.
+    #[error("line {line} ({place}): `{name}(...)` is neither a function defined in the file nor one of XPPAUT's")]
+    XppUnknownFunction {
+        /// 1-based line of the call.
+        line: usize,
+        /// Where it is.
+        place: String,
+        /// The function called.
+        name: String,
+    },
+    /// A user function of an XPPAUT file is called with the wrong number of arguments.
+    #[error("line {line} ({place}): `{name}` takes {expected} argument(s), not {given}")]
+    XppArity {
+        /// 1-based line of the call.
+        line: usize,
+        /// Where it is.
+        place: String,
+        /// The function.
+        name: String,
+        /// Its arguments as defined.
+        expected: usize,
+        /// The arguments given.
+        given: usize,
+    },
+    /// A fixed variable, derived parameter or function of an XPPAUT file uses itself.
+    #[error("line {line}: `{name}` is defined in terms of itself")]
+    XppCycle {
+        /// 1-based line of its definition.
+        line: usize,
+        /// The name.
+        name: String,
+    },
     /// A name is not a valid identifier or is reserved.
     #[error("the name `{name}` ({place}) {why}")]
     BadName {

@@ -50,12 +50,15 @@ mod map;
 mod map_job;
 mod map_plan;
 mod model;
+mod numeric_equilibrium;
 mod quantities;
 mod source;
 mod taylor;
 mod toml_file;
 mod values;
 mod xpp;
+mod xpp_features;
+mod xpp_inline;
 
 pub use compiled::{CompiledModel, ModelForms};
 pub use error::{AxisProblem, Error, NoEquilibrium, Result};
@@ -74,5 +77,9 @@ pub use map_plan::{
     parse_axis, MapPlan, MapRequest, MAX_AXIS_POINTS, MAX_MAP_POINTS, MIN_AXIS_POINTS,
 };
 pub use model::{Equilibrium, Model, ModelFormat, RootSymbol, PI_NAME};
+pub use numeric_equilibrium::{
+    analyse_numeric_equilibrium, NumericAnalysis, NumericEquilibrium, Stability, AXIS_TOLERANCE,
+};
 pub use quantities::{numeric_quantities, CompiledQuantities, Quantities};
 pub use taylor::{TaylorTerms, TensorEntry};
+pub use xpp_features::{Ignored, IgnoredLines, XppFeature};

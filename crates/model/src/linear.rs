@@ -175,46 +175,45 @@ impl Model {
             }
             jacobian.push(row);
         }
-        let mut factors: Vec<Poly> = Vec::new();
-        let mut denominator = Poly::constant_in(&params, hopf_poly::rational(1));
-        for d in jacobian.iter().flatten().map(RationalFunction::denominator) {
-            if d.is_constant() || denominator.div_exact(d).is_ok() {
-                continue;
+        cleared(jacobian, &params)
+    }
+
+    /// The Jacobian `J(x, p) = d f / d x` in the states and parameters (no equilibrium put
+    /// in), cleared of denominators: for a model whose equilibrium is numeric, the side
+    /// condition is `f(x, p) = 0`.
+    pub fn linearise_in_states(&self) -> Result<Linearisation, Error> {
+        let mut jacobian = Vec::with_capacity(self.states.len());
+        for (i, f) in self.equations.iter().enumerate() {
+            let mut row = Vec::with_capacity(self.states.len());
+            for state in &self.states {
+                let place = format!("d({})/d{state}", self.states[i]);
+                let d = f
+                    .derivative_by(state)
+                    .map_err(|e| algebra_error(&place, e))?;
+                row.push(self.cancel(&d)?);
             }
-            denominator = denominator
-                .checked_mul(d)
-                .map_err(|e| algebra_error("the common denominator", e))?;
-            factors.push(d.clone());
+            jacobian.push(row);
         }
-        let rows = jacobian
-            .iter()
-            .map(|row| {
-                row.iter()
-                    .map(|e| {
-                        let scale = denominator
-                            .div_exact(e.denominator())
-                            .map_err(|err| algebra_error("the common denominator", err))?;
-                        e.numerator()
-                            .checked_mul(&scale)
-                            .map_err(|err| algebra_error("the cleared Jacobian", err))
-                    })
-                    .collect::<Result<Vec<_>, _>>()
-            })
-            .collect::<Result<Vec<_>, _>>()?;
-        let cleared =
-            PolyMatrix::from_rows(rows).map_err(|e| algebra_error("the cleared Jacobian", e))?;
-        Ok(Linearisation {
-            jacobian,
-            denominator,
-            denominator_factors: factors,
-            cleared,
-        })
+        cleared(jacobian, self.vars())
+    }
+
+    /// [`Model::analyse`] of the Jacobian `J(x, p)` in the states and parameters
+    /// ([`Model::linearise_in_states`]).
+    pub fn analyse_in_states(&self, max_terms: f64) -> Result<ModelAnalysis, Error> {
+        self.hurwitz_of(self.linearise_in_states()?, max_terms)
     }
 
     /// The linearisation and the Hurwitz analysis of `D J` (coefficients and minors reduced
     /// modulo the relations), within `max_terms` terms per quantity.
     pub fn analyse(&self, max_terms: f64) -> Result<ModelAnalysis, Error> {
-        let linearisation = self.linearise()?;
+        self.hurwitz_of(self.linearise()?, max_terms)
+    }
+
+    fn hurwitz_of(
+        &self,
+        linearisation: Linearisation,
+        max_terms: f64,
+    ) -> Result<ModelAnalysis, Error> {
         let derivation = derive_within(&linearisation.cleared, Algorithm::Auto, None, max_terms)?;
         let rules = self.rules();
         let reduce_all = |ps: &[Poly]| -> Result<Vec<Poly>, hopf_derive::Error> {
@@ -232,6 +231,47 @@ impl Model {
             },
         })
     }
+}
+
+/// `jacobian` (over `vars`) with its distinct denominators multiplied into `D`, and `D J`.
+fn cleared(
+    jacobian: Vec<Vec<RationalFunction>>,
+    vars: &hopf_poly::VarMap,
+) -> Result<Linearisation, Error> {
+    let mut factors: Vec<Poly> = Vec::new();
+    let mut denominator = Poly::constant_in(vars, hopf_poly::rational(1));
+    for d in jacobian.iter().flatten().map(RationalFunction::denominator) {
+        if d.is_constant() || denominator.div_exact(d).is_ok() {
+            continue;
+        }
+        denominator = denominator
+            .checked_mul(d)
+            .map_err(|e| algebra_error("the common denominator", e))?;
+        factors.push(d.clone());
+    }
+    let rows = jacobian
+        .iter()
+        .map(|row| {
+            row.iter()
+                .map(|e| {
+                    let scale = denominator
+                        .div_exact(e.denominator())
+                        .map_err(|err| algebra_error("the common denominator", err))?;
+                    e.numerator()
+                        .checked_mul(&scale)
+                        .map_err(|err| algebra_error("the cleared Jacobian", err))
+                })
+                .collect::<Result<Vec<_>, _>>()
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    let cleared =
+        PolyMatrix::from_rows(rows).map_err(|e| algebra_error("the cleared Jacobian", e))?;
+    Ok(Linearisation {
+        jacobian,
+        denominator,
+        denominator_factors: factors,
+        cleared,
+    })
 }
 
 /// `f` (free of states) over the parameter map.

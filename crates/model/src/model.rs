@@ -91,6 +91,10 @@ pub struct Model {
     pub equilibrium: Equilibrium,
     /// Default parameter values (`[values]`, XPPAUT `par`), by name.
     pub values: Vec<(String, f64)>,
+    /// The lines of an XPPAUT file that were read past, by kind (none for TOML).
+    pub ignored: Vec<crate::IgnoredLines>,
+    /// Whether names given by the caller match in any case (XPPAUT's names do).
+    case_insensitive: bool,
     vars: VarMap,
     /// Factors known to the model (divisors written in it, variables): what
     /// [`RationalFunction::cancel`] tries.
@@ -103,8 +107,19 @@ impl Model {
         Model::build(toml_file::read(text)?)
     }
 
-    /// Reads the usual subset of an XPPAUT `.ode` file: `x' = ...`, `dx/dt = ...`, `par`,
-    /// `init`, `number`, `#` comments and `done`. Its equilibrium is numeric (from `init`).
+    /// Reads an XPPAUT `.ode` file as XPPAUT's users write it: equations, `par`, `init` and
+    /// `x(0)=`, `number`, `!derived` parameters, fixed variables and user functions (inlined),
+    /// names in any case; `@`, `aux`, `bndry`, `only`, `set` lines read past (see
+    /// [`Model::ignored`]); what changes the vector field refused, naming it
+    /// ([`Error::XppUnsupported`]). Its equilibrium is numeric (Newton's method from `init`).
+    ///
+    /// ```
+    /// use hopf_model::Model;
+    /// let m = Model::from_xpp("f(u)=u*(1-u)\nR = X^2\nx'=f(x) - a*r\npar A=2\n@ dt=.1\nd\n").unwrap();
+    /// assert_eq!(m.equations[0].to_string(), "-x^2*a - x^2 + x");
+    /// assert_eq!(m.parameter_index("a", "the call").unwrap(), 0); // spelt `A`, found as `a`
+    /// assert_eq!(m.ignored[0].lines, [5]);
+    /// ```
     pub fn from_xpp(text: &str) -> Result<Model, Error> {
         Model::build(xpp::read(text)?)
     }
@@ -167,13 +182,20 @@ impl Model {
     /// The index of parameter `name`, or an error naming the parameters (`place` says where the
     /// name came from).
     pub fn parameter_index(&self, name: &str, place: &str) -> Result<usize, Error> {
+        let same = |p: &String| {
+            if self.case_insensitive {
+                p.eq_ignore_ascii_case(name)
+            } else {
+                p == name
+            }
+        };
         self.parameters
             .iter()
-            .position(|p| p == name)
+            .position(same)
             .ok_or_else(|| Error::UnknownParameter {
                 name: name.to_string(),
                 place: place.to_string(),
-                is_state: self.states.iter().any(|s| s == name),
+                is_state: self.states.iter().any(same),
                 parameters: self.parameters.clone(),
             })
     }
@@ -223,6 +245,8 @@ impl Model {
             equations,
             equilibrium,
             values,
+            ignored: raw.ignored.clone(),
+            case_insensitive: raw.case_insensitive,
             factors: Vec::new(),
             vars,
         };

@@ -31,6 +31,10 @@ pub(crate) struct RawModel {
     pub values: Vec<(Named, f64)>,
     /// XPPAUT `init` values (starting point of Newton's method).
     pub initial: Vec<(Named, f64)>,
+    /// XPPAUT lines read past, by kind.
+    pub ignored: Vec<crate::IgnoredLines>,
+    /// Whether names are compared in any case (XPPAUT).
+    pub case_insensitive: bool,
 }
 
 impl RawModel {

@@ -116,6 +116,6 @@ pub(crate) fn read(text: &str) -> Result<RawModel, Error> {
         equations: entries(text, file.equations.as_ref()),
         equilibrium: file.equilibrium.as_ref().map(|t| entries(text, Some(t))),
         values,
-        initial: Vec::new(),
+        ..RawModel::default()
     })
 }

@@ -1,80 +1,352 @@
-//! The usual subset of XPPAUT `.ode` files: `x' = ...`, `dx/dt = ...`, `par a=1, b=2`,
-//! `init x=0.1`, `number c=3` (a constant, substituted), `#` comments and `done`. Any other
-//! line is refused, naming it.
+//! XPPAUT `.ode` files as they are written: equations `x' = ...` and `dx/dt = ...`, `par`
+//! (several assignments a line, by commas or spaces), `init` and `x(0)=...` (Newton's start),
+//! `number`, derived parameters `!p=...`, fixed variables `r = ...` and user functions
+//! `f(u,v) = ...` (inlined), `#` and `"` comments, `\` continuation lines, `done` or `d`, a
+//! UTF-8 byte-order mark; names case-insensitive as in XPPAUT, spelt as first written. `@`,
+//! `aux`, `bndry`, `only`, `set` and `option` lines are read past with a note; what changes the
+//! vector field (time, delays, noise, tables, events, non-rational functions...) is refused,
+//! naming it.
 
 use crate::error::Error;
 use crate::source::{Located, Named, RawModel};
+use crate::xpp_features::{Ignored, IgnoredLines, XppFeature};
+use crate::xpp_inline::{Definition, DefinitionKind, Expander};
 
 /// Reads the `.ode` text into a raw model (no `[equilibrium]`: the equilibrium is numeric).
 pub(crate) fn read(text: &str) -> Result<RawModel, Error> {
-    let mut raw = RawModel {
-        name: "XPPAUT model".into(),
-        ..RawModel::default()
-    };
-    let mut numbers: Vec<(String, String)> = Vec::new();
-    for (k, full) in text.lines().enumerate() {
-        let line = k + 1;
-        let content = full.split('#').next().unwrap_or("");
-        let trimmed = content.trim();
-        if trimmed.is_empty() {
-            continue;
-        }
-        if trimmed == "done" {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    let mut reader = Reader::default();
+    for (line, content) in logical_lines(text) {
+        if reader.take(line, &content)? == Flow::Done {
             break;
         }
+    }
+    reader.finish()
+}
+
+/// The file's lines with `\` continuations joined and `#` comments cut, each with the number
+/// of its first line.
+fn logical_lines(text: &str) -> Vec<(usize, String)> {
+    let mut out = Vec::new();
+    let mut pending: Option<(usize, String)> = None;
+    for (k, physical) in text.lines().enumerate() {
+        let (start, mut joined) = pending.take().unwrap_or((k + 1, String::new()));
+        match physical.split_once('\\') {
+            Some((before, _)) => {
+                joined.push_str(before);
+                pending = Some((start, joined));
+            }
+            None => {
+                joined.push_str(physical);
+                let content = joined.split('#').next().unwrap_or("").to_string();
+                out.push((start, content));
+            }
+        }
+    }
+    if let Some((start, joined)) = pending {
+        out.push((start, joined.split('#').next().unwrap_or("").to_string()));
+    }
+    out
+}
+
+#[derive(PartialEq, Eq)]
+enum Flow {
+    Continue,
+    Done,
+}
+
+/// The keywords of XPPAUT lines, with the spellings XPPAUT accepts.
+#[derive(Clone, Copy)]
+enum Keyword {
+    Par,
+    Init,
+    Number,
+    Ignore(Ignored),
+    Refuse(fn() -> XppFeature),
+}
+
+fn keyword(word: &str) -> Option<Keyword> {
+    Some(match word.to_ascii_lowercase().as_str() {
+        "p" | "par" | "param" | "params" | "parameter" | "parameters" => Keyword::Par,
+        "i" | "init" | "initial" => Keyword::Init,
+        "n" | "num" | "number" | "numbers" => Keyword::Number,
+        "a" | "aux" => Keyword::Ignore(Ignored::Aux),
+        "b" | "bdry" | "bndry" | "boundary" => Keyword::Ignore(Ignored::Boundary),
+        "only" => Keyword::Ignore(Ignored::Only),
+        "set" => Keyword::Ignore(Ignored::Sets),
+        "o" | "opt" | "option" | "options" => Keyword::Ignore(Ignored::OptionFile),
+        "g" | "global" => Keyword::Refuse(|| XppFeature::Global),
+        "t" | "tab" | "table" => Keyword::Refuse(|| XppFeature::Table),
+        "w" | "wiener" => Keyword::Refuse(|| XppFeature::Wiener),
+        "m" | "markov" => Keyword::Refuse(|| XppFeature::Markov),
+        "special" | "spec" => Keyword::Refuse(|| XppFeature::Special),
+        "export" => Keyword::Refuse(|| XppFeature::Export),
+        "v" | "volt" | "volterra" => Keyword::Refuse(|| XppFeature::Volterra),
+        _ => return None,
+    })
+}
+
+/// What the lines declare, in the file's order.
+#[derive(Default)]
+struct Reader {
+    equations: Vec<(Named, Located)>,
+    parameters: Vec<Named>,
+    values: Vec<(Named, f64)>,
+    initial: Vec<(Named, String)>,
+    definitions: Vec<Definition>,
+    ignored: Vec<IgnoredLines>,
+}
+
+impl Reader {
+    fn take(&mut self, line: usize, content: &str) -> Result<Flow, Error> {
+        let trimmed = content.trim();
+        if trimmed.is_empty() || trimmed.starts_with('"') {
+            return Ok(Flow::Continue);
+        }
+        if trimmed.eq_ignore_ascii_case("done") || trimmed.eq_ignore_ascii_case("d") {
+            return Ok(Flow::Done);
+        }
+        if trimmed.starts_with('@') {
+            self.ignore(Ignored::Options, line);
+            return Ok(Flow::Continue);
+        }
+        if let Some(rest) = trimmed.strip_prefix('!') {
+            let (name, body) = rest.split_once('=').ok_or_else(|| Error::File {
+                line,
+                message: format!(
+                    "`{}`: a derived parameter is written `!name=expression`",
+                    shorten(trimmed)
+                ),
+            })?;
+            let name = identifier(name.trim(), line, "a derived parameter")?;
+            self.define(name, Vec::new(), body, line, DefinitionKind::Derived);
+            return Ok(Flow::Continue);
+        }
+        let (word, rest) = split_keyword(trimmed);
+        if !rest.is_empty()
+            && !rest.starts_with('=')
+            && word.chars().all(|c| c.is_ascii_alphabetic())
+        {
+            return match keyword(word) {
+                Some(k) => self.keyword(k, rest, line).map(|()| Flow::Continue),
+                None => Err(Error::File {
+                    line,
+                    message: format!(
+                        "`{}`: `{word}` is not an XPPAUT keyword (par, init, number, aux, @, done, ...) and the line is no equation",
+                        shorten(trimmed)
+                    ),
+                }),
+            };
+        }
+        self.equation(line, content, trimmed)?;
+        Ok(Flow::Continue)
+    }
+
+    fn ignore(&mut self, kind: Ignored, line: usize) {
+        match self.ignored.iter_mut().find(|g| g.kind == kind) {
+            Some(g) => g.lines.push(line),
+            None => self.ignored.push(IgnoredLines {
+                kind,
+                lines: vec![line],
+            }),
+        }
+    }
+
+    fn define(
+        &mut self,
+        name: String,
+        arguments: Vec<String>,
+        body: &str,
+        line: usize,
+        kind: DefinitionKind,
+    ) {
+        self.definitions.push(Definition {
+            name,
+            arguments,
+            body: body.trim().to_string(),
+            line,
+            kind,
+        });
+    }
+
+    fn keyword(&mut self, k: Keyword, rest: &str, line: usize) -> Result<(), Error> {
+        match k {
+            Keyword::Par => {
+                for (name, value) in assignments(rest, line)? {
+                    self.parameters.push(Named {
+                        name: name.clone(),
+                        line,
+                    });
+                    self.values.push((Named { name, line }, value));
+                }
+            }
+            Keyword::Init => {
+                for (name, value) in assignments(rest, line)? {
+                    self.initial.push((Named { name, line }, value.to_string()));
+                }
+            }
+            Keyword::Number => {
+                for (name, value) in assignments(rest, line)? {
+                    let body = format!("{value:e}");
+                    self.define(name, Vec::new(), &body, line, DefinitionKind::Number);
+                }
+            }
+            Keyword::Ignore(kind) => self.ignore(kind, line),
+            Keyword::Refuse(feature) => {
+                return Err(Error::XppUnsupported {
+                    line,
+                    place: "a keyword line".into(),
+                    feature: feature(),
+                })
+            }
+        }
+        Ok(())
+    }
+
+    /// `x' = ...`, `dx/dt = ...`, `x(0) = ...`, `f(u,v) = ...` or `r = ...`.
+    fn equation(&mut self, line: usize, full: &str, trimmed: &str) -> Result<(), Error> {
         let bad = |why: &str| Error::File {
             line,
             message: format!("`{}`: {why}", shorten(trimmed)),
         };
-        let (keyword, rest) = split_keyword(trimmed);
-        match keyword.to_ascii_lowercase().as_str() {
-            "par" | "param" | "p" => {
-                for (name, value) in assignments(rest, line)? {
-                    raw.parameters.push(Named {
-                        name: name.clone(),
-                        line,
-                    });
-                    raw.values.push((Named { name, line }, value));
-                }
-            }
-            "init" | "i" => {
-                for (name, value) in assignments(rest, line)? {
-                    raw.initial.push((Named { name, line }, value));
-                }
-            }
-            "number" | "num" => {
-                for (name, value) in assignments(rest, line)? {
-                    numbers.push((name, format!("({value:e})")));
-                }
-            }
-            _ => {
-                let (lhs, rhs) = content
-                    .split_once('=')
-                    .ok_or_else(|| bad("not an equation, `par`, `init`, `number`, a comment or `done` (the XPPAUT subset hopf reads)"))?;
-                let state = state_of(lhs.trim()).ok_or_else(|| {
-                    bad("only `x' = ...` and `dx/dt = ...` equations are read (no auxiliary, table, function or Markov lines)")
-                })?;
-                let offset = lhs.len() + 1;
-                let column = full[..offset].chars().count() + 1;
-                raw.states.push(Named {
-                    name: state.clone(),
-                    line,
-                });
-                raw.equations.push((
-                    Named { name: state, line },
-                    Located {
-                        text: rhs.to_string(),
-                        line,
-                        column,
-                    },
-                ));
-            }
+        let unsupported = |feature| Error::XppUnsupported {
+            line,
+            place: "the left-hand side".into(),
+            feature,
+        };
+        let (lhs, rhs) = full.split_once('=').ok_or_else(|| {
+            bad("not an equation (`x' = ...`), a definition (`r = ...`, `f(u) = ...`), an initial value (`x(0) = ...`), a keyword line or `done`")
+        })?;
+        let name = lhs.trim();
+        if name.contains('[') {
+            return Err(unsupported(XppFeature::Array));
         }
+        if name == "0" {
+            return Err(unsupported(XppFeature::Algebraic));
+        }
+        if let Some(state) = state_of(name) {
+            let column = full[..lhs.len() + 1].chars().count() + 1;
+            self.equations.push((
+                Named { name: state, line },
+                Located {
+                    text: rhs.to_string(),
+                    line,
+                    column,
+                },
+            ));
+            return Ok(());
+        }
+        if let Some((head, args)) = name.strip_suffix(')').and_then(|s| s.split_once('(')) {
+            let head = identifier(head.trim(), line, "a function or initial value")?;
+            let args: Vec<&str> = args.split(',').map(str::trim).collect();
+            if args == ["0"] {
+                self.initial
+                    .push((Named { name: head, line }, rhs.trim().to_string()));
+                return Ok(());
+            }
+            if args.iter().any(|a| a.contains('+')) {
+                return Err(unsupported(XppFeature::Map));
+            }
+            let arguments = args
+                .iter()
+                .map(|a| identifier(a, line, "an argument").map(|a| a.to_ascii_lowercase()))
+                .collect::<Result<Vec<_>, _>>()?;
+            self.define(head, arguments, rhs, line, DefinitionKind::Function);
+            return Ok(());
+        }
+        let name = identifier(name, line, "a fixed variable")?;
+        self.define(name, Vec::new(), rhs, line, DefinitionKind::Fixed);
+        Ok(())
     }
-    for (_, e) in &mut raw.equations {
-        e.text = substitute_numbers(&e.text, &numbers);
+
+    fn finish(self) -> Result<RawModel, Error> {
+        let states: Vec<Named> = self.equations.iter().map(|(n, _)| n.clone()).collect();
+        check_duplicates(&states, &self.parameters, &self.definitions)?;
+        let expander = Expander::new(&states, &self.parameters, &self.definitions);
+        let equations = self
+            .equations
+            .iter()
+            .map(|(n, e)| {
+                let place = format!("the equation for {}", n.name);
+                let text = expander.expand_equation(&e.text, e.line, &place)?;
+                Ok((
+                    n.clone(),
+                    Located {
+                        text,
+                        line: e.line,
+                        column: e.column,
+                    },
+                ))
+            })
+            .collect::<Result<Vec<_>, Error>>()?;
+        let initial = self
+            .initial
+            .iter()
+            .map(|(n, value)| {
+                let number: f64 = value.parse().map_err(|_| Error::File {
+                    line: n.line,
+                    message: format!(
+                        "the initial value of `{}` is `{}`, not a number",
+                        n.name,
+                        shorten(value)
+                    ),
+                })?;
+                let name = expander.spelling(&n.name);
+                Ok((Named { name, line: n.line }, number))
+            })
+            .collect::<Result<Vec<_>, Error>>()?;
+        Ok(RawModel {
+            name: "XPPAUT model".into(),
+            states,
+            parameters: self.parameters,
+            equations,
+            values: self.values,
+            initial,
+            ignored: self.ignored,
+            case_insensitive: true,
+            ..RawModel::default()
+        })
     }
-    Ok(raw)
+}
+
+/// Refuses a name declared twice, in any case (a `number` may not shadow a state or a
+/// parameter, a state has one equation).
+fn check_duplicates(
+    states: &[Named],
+    parameters: &[Named],
+    definitions: &[Definition],
+) -> Result<(), Error> {
+    let declared = states
+        .iter()
+        .map(|n| (n.name.as_str(), n.line, "a state"))
+        .chain(
+            parameters
+                .iter()
+                .map(|n| (n.name.as_str(), n.line, "a parameter")),
+        )
+        .chain(
+            definitions
+                .iter()
+                .map(|d| (d.name.as_str(), d.line, d.kind.noun())),
+        );
+    let mut seen: Vec<(&str, usize, &str)> = Vec::new();
+    for (name, line, kind) in declared {
+        if let Some((_, l, k)) = seen.iter().find(|(s, _, _)| s.eq_ignore_ascii_case(name)) {
+            let (first, second) = ((*k, *l), (kind, line));
+            let (first, second) = if first.1 <= second.1 {
+                (first, second)
+            } else {
+                (second, first)
+            };
+            return Err(Error::Duplicate {
+                name: name.to_string(),
+                first: format!("{}, line {}", first.0, first.1),
+                second: format!("{}, line {}", second.0, second.1),
+            });
+        }
+        seen.push((name, line, kind));
+    }
+    Ok(())
 }
 
 fn shorten(s: &str) -> String {
@@ -93,12 +365,35 @@ fn split_keyword(line: &str) -> (&str, &str) {
     }
 }
 
-/// `x` from `x'` or `dx/dt`.
+/// `name` if it is an identifier; otherwise an error saying what it should have named.
+fn identifier(name: &str, line: usize, what: &str) -> Result<String, Error> {
+    let mut chars = name.chars();
+    let ok = chars
+        .next()
+        .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+        && chars.all(|c| c.is_ascii_alphanumeric() || c == '_');
+    if ok {
+        Ok(name.to_string())
+    } else {
+        Err(Error::File {
+            line,
+            message: format!(
+                "`{}` is not a name for {what} (letters, digits and `_`, not starting with a digit)",
+                shorten(name)
+            ),
+        })
+    }
+}
+
+/// `x` from `x'` or `dx/dt` (in any case).
 fn state_of(lhs: &str) -> Option<String> {
-    let name = lhs
-        .strip_suffix('\'')
-        .or_else(|| lhs.strip_prefix('d').and_then(|s| s.strip_suffix("/dt")))?
-        .trim();
+    let lower = lhs.to_ascii_lowercase();
+    let name = match lhs.strip_suffix('\'') {
+        Some(n) => n,
+        None if lower.starts_with('d') && lower.ends_with("/dt") => &lhs[1..lhs.len() - 3],
+        None => return None,
+    }
+    .trim();
     (!name.is_empty() && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_'))
         .then(|| name.to_string())
 }
@@ -130,6 +425,7 @@ fn assignments(rest: &str, line: usize) -> Result<Vec<(String, f64)>, Error> {
                 message: format!("`{word}` has no value; write name=value"),
             });
         };
+        let name = identifier(&name, line, "a value")?;
         let number: f64 = value.parse().map_err(|_| Error::File {
             line,
             message: format!("the value of `{name}` is `{value}`, not a number"),
@@ -137,30 +433,4 @@ fn assignments(rest: &str, line: usize) -> Result<Vec<(String, f64)>, Error> {
         out.push((name, number));
     }
     Ok(out)
-}
-
-/// `text` with every whole-word occurrence of a `number` name replaced by its value.
-fn substitute_numbers(text: &str, numbers: &[(String, String)]) -> String {
-    if numbers.is_empty() {
-        return text.to_string();
-    }
-    let mut out = String::with_capacity(text.len());
-    let mut word = String::new();
-    let flush = |word: &mut String, out: &mut String| {
-        match numbers.iter().find(|(n, _)| n == word) {
-            Some((_, v)) => out.push_str(v),
-            None => out.push_str(word),
-        }
-        word.clear();
-    };
-    for c in text.chars() {
-        if c.is_ascii_alphanumeric() || c == '_' {
-            word.push(c);
-        } else {
-            flush(&mut word, &mut out);
-            out.push(c);
-        }
-    }
-    flush(&mut word, &mut out);
-    out
 }
