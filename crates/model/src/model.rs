@@ -116,7 +116,7 @@ impl Model {
     /// ```
     /// use hopf_model::Model;
     /// let m = Model::from_xpp("f(u)=u*(1-u)\nR = X^2\nx'=f(x) - a*r\npar A=2\n@ dt=.1\nd\n").unwrap();
-    /// assert_eq!(m.equations[0].to_string(), "-x^2*a - x^2 + x");
+    /// assert_eq!(m.equations[0].to_string(), "-x^2*A - x^2 + x");
     /// assert_eq!(m.parameter_index("a", "the call").unwrap(), 0); // spelt `A`, found as `a`
     /// assert_eq!(m.ignored[0].lines, [5]);
     /// ```

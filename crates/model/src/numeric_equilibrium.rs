@@ -111,7 +111,8 @@ pub struct NumericAnalysis {
 /// let e = r.equilibrium.unwrap();
 /// assert!((e.states[0] - 1.0).abs() < 1e-12 && (e.states[1] - 3.0).abs() < 1e-12);
 /// assert_eq!(e.stability, Stability::Unstable { unstable_roots: 2 });
-/// assert_eq!(r.exact.unwrap().hurwitz.coefficients[1].to_plain(), "x^2 - b + 1");
+/// // a1 = -trace J(x, p); at x = a, y = b/a it is a^2 - b + 1.
+/// assert_eq!(r.exact.unwrap().hurwitz.coefficients[1].to_plain(), "x^2 - 2*x*y + b + 1");
 /// ```
 pub fn analyse_numeric_equilibrium(model: &Model, max_terms: f64) -> Result<NumericAnalysis> {
     let parameters = model.parameter_values(&[], "the model's values", &[])?;

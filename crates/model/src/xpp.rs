@@ -434,3 +434,133 @@ fn assignments(rest: &str, line: usize) -> Result<Vec<(String, f64)>, Error> {
     }
     Ok(out)
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::{Error, Ignored, Model, XppFeature};
+
+    fn model(text: &str) -> Model {
+        Model::from_xpp(text).unwrap_or_else(|e| panic!("{e}"))
+    }
+
+    fn refusal(text: &str) -> String {
+        Model::from_xpp(text).unwrap_err().to_string()
+    }
+
+    fn start(m: &Model) -> Vec<f64> {
+        match &m.equilibrium {
+            crate::Equilibrium::Numeric(s) => s.clone(),
+            other => panic!("{other:?}"),
+        }
+    }
+
+    #[test]
+    fn initial_data_written_x_of_0_is_newtons_start() {
+        let m = model("x'=-x+y\ny'=-y\nx(0)=1\ninit y=2\n");
+        assert_eq!(start(&m), [1.0, 2.0]);
+    }
+
+    #[test]
+    fn options_aux_and_boundary_lines_are_ignored_with_a_note() {
+        let m = model("x'=-x\naux e=exp(x)\n@ dt=.1, total=40\nbndry x-1\n@ meth=cvode\n");
+        assert_eq!(m.ignored.len(), 3);
+        assert_eq!(m.ignored[1].kind, Ignored::Options);
+        assert_eq!(m.ignored[1].lines, [3, 5]);
+        assert!(m.ignored[0].to_string().contains("`aux` lines"));
+    }
+
+    #[test]
+    fn derived_parameters_fixed_variables_and_functions_are_inlined() {
+        let m = model("par a=2\n!b=a^2\nr=x^2\nf(u,v)=u/(1+v)\nx'=f(r,b)-x\n");
+        assert_eq!(m.parameters, ["a"]);
+        assert_eq!(m.equations[0].to_string(), "(x^2 - x*a^2 - x) / (a^2 + 1)");
+    }
+
+    #[test]
+    fn d_ends_the_file_and_continuation_lines_join() {
+        let m = model("x'=-a*x+\\\n  y\ny'=-y\npar a=1\nd\nthis is not read\n");
+        assert_eq!(m.equations[0].to_string(), "-x*a + y");
+    }
+
+    #[test]
+    fn names_are_case_insensitive_and_keep_their_first_spelling() {
+        let m = model("dV/dt = -A*v + W\nw'=-W\nPAR A=1\nINIT V=3\n");
+        assert_eq!(m.states, ["V", "w"]);
+        assert_eq!(m.parameters, ["A"]);
+        assert_eq!(m.equations[0].to_string(), "-V*A + w");
+        assert_eq!(start(&m), [3.0, 0.0]);
+        assert_eq!(m.parameter_index("a", "the test").unwrap(), 0);
+    }
+
+    #[test]
+    fn par_takes_several_assignments_a_line_and_numbers_are_substituted() {
+        let m = model("x'=a*x+b-c\npar a=1, b = 2 c=3\nnumber k=0.5\ny'=k*y\n");
+        assert_eq!(m.values, [("a".into(), 1.0), ("b".into(), 2.0), ("c".into(), 3.0)]);
+        assert_eq!(m.equations[1].to_string(), "1/2*y");
+    }
+
+    #[test]
+    fn a_number_may_not_shadow_a_state_or_parameter() {
+        // issue 19: `number x=3` with x a state, `number a=3` beside `par a=1`.
+        let e = Model::from_xpp("x'=a-x\npar a=1\nnumber x=3\n").unwrap_err();
+        assert!(matches!(e, Error::Duplicate { .. }), "{e}");
+        assert!(e.to_string().contains("as a state, line 1 and as a number, line 3"), "{e}");
+        let e = refusal("x'=a-x\npar a=1\nnumber A=3\n");
+        assert!(e.contains("as a parameter, line 2 and as a number, line 3"), "{e}");
+    }
+
+    #[test]
+    fn a_byte_order_mark_is_skipped() {
+        let m = model("\u{feff}x'=-x\n");
+        assert_eq!(m.states, ["x"]);
+    }
+
+    #[test]
+    fn what_changes_the_vector_field_is_refused_naming_it() {
+        let cases = [
+            ("x'=-x+sin(t)\n", "the time `t`"),
+            ("x'=-x+delay(x,1)\n", "`delay(...)` is a delay"),
+            ("x'=if(x>0)then(1)else(-1)\n", "piecewise"),
+            ("x'=-abs(x)\n", "not a smooth function"),
+            ("x'=-x+ran(1)\n", "random"),
+            ("x'=-exp(x)\n", "`exp(...)` is not a rational function"),
+            ("table f data.tab\nx'=-x\n", "a `table`"),
+            ("wiener w\nx'=-x+w\n", "noise"),
+            ("x'=-x\nglobal 1 x-1 {x=0}\n", "a `global` event"),
+            ("x[1..3]'=-x[j]\n", "array notation"),
+            ("x'=-x+y\n0=y-x\n", "differential-algebraic"),
+            ("x(t+1)=x/2\n", "difference equation"),
+        ];
+        for (text, words) in cases {
+            let e = refusal(text);
+            assert!(e.contains(words), "{text:?}: {e}");
+            assert!(e.contains("hopf reads autonomous ODEs"), "{text:?}: {e}");
+        }
+        // Through a function: the place names the chain.
+        let e = Model::from_xpp("s(u)=sin(u)\nx'=-x+s(x)\n").unwrap_err();
+        assert!(matches!(
+            &e,
+            Error::XppUnsupported { line: 1, feature: XppFeature::NotRational(f), .. } if f == "sin"
+        ), "{e}");
+        assert!(e.to_string().contains("a function `s`, used in the equation for x"), "{e}");
+    }
+
+    #[test]
+    fn malformed_new_syntax_gets_one_clear_sentence() {
+        let cases = [
+            ("x'=-x\n!b\n", "line 2: `!b`: a derived parameter is written `!name=expression`"),
+            ("x'=-x\nx(0)=1-2*\n", "line 2: the initial value of `x` is `1-2*`, not a number"),
+            ("x'=f(x)\nf(u,v)=u*v\n", "line 1 (the equation for x): `f` takes 2 argument(s), not 1"),
+            ("x'=g(x)\n", "line 1 (the equation for x): `g(...)` is neither a function defined in the file nor one of XPPAUT's"),
+            ("r=r+1\nx'=r\n", "line 1: `r` is defined in terms of itself"),
+            ("f(2u)=u\nx'=-x\n", "line 1: `2u` is not a name for an argument"),
+            ("x'=-f(x\nf(u)=u\n", "line 1: the equation for x: a `(` is not closed"),
+            ("par a\nx'=-x\n", "line 1: `a` has no value; write name=value"),
+            ("frobnicate a=1\nx'=-x\n", "line 1: `frobnicate a=1`: `frobnicate` is not an XPPAUT keyword"),
+        ];
+        for (text, message) in cases {
+            let e = refusal(text);
+            assert!(e.starts_with(message), "{text:?}: {e}");
+        }
+    }
+}

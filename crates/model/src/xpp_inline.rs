@@ -206,6 +206,8 @@ impl<'a> Expander<'a> {
             .get(&lower)
             .filter(|d| d.kind == DefinitionKind::Function);
         let Some(d) = function else {
+            // The time in an argument (`sin(omega*t)`) is the first thing to say.
+            self.expand(inner, scope, at, depth + 1)?;
             return Err(match builtin(&lower) {
                 Some(feature) => unsupported(at, feature),
                 None => Error::XppUnknownFunction {

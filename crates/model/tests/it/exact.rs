@@ -187,12 +187,15 @@ fn xpp_files_read_the_usual_subset_and_refuse_the_rest() {
         .unwrap_err()
         .to_string()
         .contains("needs an exact equilibrium"));
-    let e = Model::from_xpp("x' = -x\naux e = x^2\n")
+    // Issue 20: `aux` and `@` lines do not change the vector field; they are read past with
+    // a note naming their lines.
+    let m = Model::from_xpp("x' = -x\naux e = x^2\n").unwrap();
+    assert_eq!(m.ignored[0].kind, hopf_model::Ignored::Aux);
+    assert_eq!(m.ignored[0].lines, [2]);
+    let m = Model::from_xpp("x' = -x\n@ total=100\n").unwrap();
+    assert_eq!(m.ignored[0].kind, hopf_model::Ignored::Options);
+    let e = Model::from_xpp("x' = -x\ntable t data.tab\n")
         .unwrap_err()
         .to_string();
-    assert!(e.starts_with("line 2:") && e.contains("aux"), "{e}");
-    let e = Model::from_xpp("x' = -x\n@ total=100\n")
-        .unwrap_err()
-        .to_string();
-    assert!(e.starts_with("line 2:"), "{e}");
+    assert!(e.starts_with("line 2 ") && e.contains("`table`"), "{e}");
 }
