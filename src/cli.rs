@@ -65,7 +65,7 @@ pub enum Command {
     /// A user's ODE model: exact Hopf conditions at its equilibrium, Hopf points with alpha and
     /// the first Lyapunov coefficient, or a two-parameter stability map.
     #[command(
-        after_help = "Examples:\n  hopf model examples/models/brusselator.toml\n  hopf model examples/models/lorenz.toml --hopf r --from 1 --to 100 --format json\n  hopf model examples/models/brusselator.toml --hopf b --set a=1 --simulate\n  hopf model examples/models/selkov.toml --map a=0:0.14:400 --map b=0.05:1.2:400 --out out/selkov\n\nFILE is a TOML model (see examples/models/README.md) or an XPPAUT .ode file (the\nusual subset; its equilibrium comes from Newton's method started at `init`, so the exact\nanalysis and maps need a TOML model). Without --hopf or --map: the exact analysis\n(Jacobian at the equilibrium, characteristic polynomial, Hurwitz minors, Liu's conditions)."
+        after_help = "Examples:\n  hopf model examples/models/brusselator.toml\n  hopf model examples/models/lorenz.toml --hopf r --from 1 --to 100 --format json\n  hopf model examples/models/brusselator.toml --hopf b --set a=1 --simulate\n  hopf model examples/models/selkov.toml --map a=0:0.14:400 --map b=0.05:1.2:400 --out out/selkov\n\nFILE is a TOML model (see examples/models/README.md) or an XPPAUT .ode file (read as\nwritten; its equilibrium comes from Newton's method started at `init`, so maps need a TOML\nmodel). Without --hopf or --map: the exact analysis (Jacobian at the equilibrium,\ncharacteristic polynomial, Hurwitz minors, Liu's conditions); for an XPPAUT file, the\nnumeric equilibrium and its eigenvalues, then the analysis of J(x, p) where f(x, p) = 0."
     )]
     Model(ModelArgs),
 }

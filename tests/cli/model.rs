@@ -310,8 +310,26 @@ fn bad_model_inputs_exit_2_with_one_line_and_write_nothing() {
         "vanishes",
     );
     assert!(!out.exists(), "nothing written");
+    // Issue 20: the default command on an XPP file gives a result, not a refusal.
     let xpp = hopf(&["model", "examples/models/brusselator.ode"]);
-    assert_input_error(&xpp, "needs an exact equilibrium");
+    assert_eq!(xpp.code, 0, "{}", xpp.stderr);
+    // a = 1, b = 2 is the Hopf point b = 1 + a^2: eigenvalues +-i, not hyperbolic.
+    assert!(
+        xpp.stdout
+            .contains("  x = 1, y = 2\n  eigenvalues: 0 +1i, 0 -1i\n  not hyperbolic"),
+        "{}",
+        xpp.stdout
+    );
+    assert!(
+        xpp.stdout.contains("a1 = x^2 - 2*x*y + b + 1"),
+        "{}",
+        xpp.stdout
+    );
+    assert!(
+        xpp.stdout.contains("--hopf NAME") && xpp.stdout.contains("[equilibrium]"),
+        "{}",
+        xpp.stdout
+    );
     let unsupported = scratch_file("bad.ode", "x' = -x\ntable t data.tab\n");
     assert_input_error(&hopf(&["model", unsupported.to_str().unwrap()]), "line 2:");
 }

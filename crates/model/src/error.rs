@@ -49,7 +49,7 @@ pub enum Error {
         message: String,
     },
     /// An XPPAUT construct that changes the vector field beyond what hopf reads.
-    #[error("line {line} ({place}): {feature}; hopf reads autonomous ODEs x' = f(x, p) with rational right-hand sides")]
+    #[error("line {line}: {feature} (in {place}); hopf reads autonomous ODEs x' = f(x, p) with rational right-hand sides")]
     XppUnsupported {
         /// 1-based line of the construct.
         line: usize,
@@ -59,7 +59,7 @@ pub enum Error {
         feature: crate::XppFeature,
     },
     /// An XPPAUT expression calls a function that the file does not define.
-    #[error("line {line} ({place}): `{name}(...)` is neither a function defined in the file nor one of XPPAUT's")]
+    #[error("line {line}: `{name}(...)` (in {place}) is neither a function defined in the file nor one of XPPAUT's")]
     XppUnknownFunction {
         /// 1-based line of the call.
         line: usize,
@@ -69,7 +69,7 @@ pub enum Error {
         name: String,
     },
     /// A user function of an XPPAUT file is called with the wrong number of arguments.
-    #[error("line {line} ({place}): `{name}` takes {expected} argument(s), not {given}")]
+    #[error("line {line}: `{name}` takes {expected} argument(s), not {given} (in {place})")]
     XppArity {
         /// 1-based line of the call.
         line: usize,

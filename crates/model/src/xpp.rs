@@ -128,7 +128,7 @@ impl Reader {
             && word.chars().all(|c| c.is_ascii_alphabetic())
         {
             return match keyword(word) {
-                Some(k) => self.keyword(k, rest, line).map(|()| Flow::Continue),
+                Some(k) => self.keyword(k, word, rest, line).map(|()| Flow::Continue),
                 None => Err(Error::File {
                     line,
                     message: format!(
@@ -169,7 +169,7 @@ impl Reader {
         });
     }
 
-    fn keyword(&mut self, k: Keyword, rest: &str, line: usize) -> Result<(), Error> {
+    fn keyword(&mut self, k: Keyword, word: &str, rest: &str, line: usize) -> Result<(), Error> {
         match k {
             Keyword::Par => {
                 for (name, value) in assignments(rest, line)? {
@@ -195,7 +195,7 @@ impl Reader {
             Keyword::Refuse(feature) => {
                 return Err(Error::XppUnsupported {
                     line,
-                    place: "a keyword line".into(),
+                    place: format!("the line `{}`", shorten(&format!("{word} {rest}"))),
                     feature: feature(),
                 })
             }
@@ -495,7 +495,10 @@ mod tests {
     #[test]
     fn par_takes_several_assignments_a_line_and_numbers_are_substituted() {
         let m = model("x'=a*x+b-c\npar a=1, b = 2 c=3\nnumber k=0.5\ny'=k*y\n");
-        assert_eq!(m.values, [("a".into(), 1.0), ("b".into(), 2.0), ("c".into(), 3.0)]);
+        assert_eq!(
+            m.values,
+            [("a".into(), 1.0), ("b".into(), 2.0), ("c".into(), 3.0)]
+        );
         assert_eq!(m.equations[1].to_string(), "1/2*y");
     }
 
@@ -504,9 +507,16 @@ mod tests {
         // issue 19: `number x=3` with x a state, `number a=3` beside `par a=1`.
         let e = Model::from_xpp("x'=a-x\npar a=1\nnumber x=3\n").unwrap_err();
         assert!(matches!(e, Error::Duplicate { .. }), "{e}");
-        assert!(e.to_string().contains("as a state, line 1 and as a number, line 3"), "{e}");
+        assert!(
+            e.to_string()
+                .contains("as a state, line 1 and as a number, line 3"),
+            "{e}"
+        );
         let e = refusal("x'=a-x\npar a=1\nnumber A=3\n");
-        assert!(e.contains("as a parameter, line 2 and as a number, line 3"), "{e}");
+        assert!(
+            e.contains("as a parameter, line 2 and as a number, line 3"),
+            "{e}"
+        );
     }
 
     #[test]
@@ -538,11 +548,18 @@ mod tests {
         }
         // Through a function: the place names the chain.
         let e = Model::from_xpp("s(u)=sin(u)\nx'=-x+s(x)\n").unwrap_err();
-        assert!(matches!(
-            &e,
-            Error::XppUnsupported { line: 1, feature: XppFeature::NotRational(f), .. } if f == "sin"
-        ), "{e}");
-        assert!(e.to_string().contains("a function `s`, used in the equation for x"), "{e}");
+        assert!(
+            matches!(
+                &e,
+                Error::XppUnsupported { line: 1, feature: XppFeature::NotRational(f), .. } if f == "sin"
+            ),
+            "{e}"
+        );
+        assert!(
+            e.to_string()
+                .contains("a function `s`, used in the equation for x"),
+            "{e}"
+        );
     }
 
     #[test]
@@ -550,8 +567,8 @@ mod tests {
         let cases = [
             ("x'=-x\n!b\n", "line 2: `!b`: a derived parameter is written `!name=expression`"),
             ("x'=-x\nx(0)=1-2*\n", "line 2: the initial value of `x` is `1-2*`, not a number"),
-            ("x'=f(x)\nf(u,v)=u*v\n", "line 1 (the equation for x): `f` takes 2 argument(s), not 1"),
-            ("x'=g(x)\n", "line 1 (the equation for x): `g(...)` is neither a function defined in the file nor one of XPPAUT's"),
+            ("x'=f(x)\nf(u,v)=u*v\n", "line 1: `f` takes 2 argument(s), not 1 (in the equation for x)"),
+            ("x'=g(x)\n", "line 1: `g(...)` (in the equation for x) is neither a function defined in the file nor one of XPPAUT's"),
             ("r=r+1\nx'=r\n", "line 1: `r` is defined in terms of itself"),
             ("f(2u)=u\nx'=-x\n", "line 1: `2u` is not a name for an argument"),
             ("x'=-f(x\nf(u)=u\n", "line 1: the equation for x: a `(` is not closed"),

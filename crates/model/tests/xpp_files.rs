@@ -41,10 +41,22 @@ fn files() -> Vec<(&'static str, Expected)> {
         ("xppaut-ode-lin.ode", Reads(unstable(1))),
         ("xppaut-ode-fhn.ode", Refused(XppFeature::Time)),
         ("xppaut-ode-osc.ode", Refused(XppFeature::Wiener)),
-        ("xppaut-ode-delay.ode", Refused(XppFeature::Delay("delay".into()))),
-        ("xppaut-ode-lecar.ode", Refused(XppFeature::NotRational("tanh".into()))),
-        ("xppaut-tstauto-ab.ode", Refused(XppFeature::NotRational("exp".into()))),
-        ("xppaut-tstauto-brper.ode", Refused(XppFeature::NotRational("sqrt".into()))),
+        (
+            "xppaut-ode-delay.ode",
+            Refused(XppFeature::Delay("delay".into())),
+        ),
+        (
+            "xppaut-ode-lecar.ode",
+            Refused(XppFeature::NotRational("tanh".into())),
+        ),
+        (
+            "xppaut-tstauto-ab.ode",
+            Refused(XppFeature::NotRational("exp".into())),
+        ),
+        (
+            "xppaut-tstauto-brper.ode",
+            Refused(XppFeature::NotRational("sqrt".into())),
+        ),
         ("xppaut-help-odes-tyson.ode", Refused(XppFeature::Global)),
         ("xppaut-ode-minode.ode", Refused(XppFeature::Export)),
         ("helene-todd-if.ode", Refused(XppFeature::Global)),
@@ -77,7 +89,10 @@ fn every_collected_file_reads_or_is_refused_for_a_vector_field_feature() {
                 let e = found.equilibrium.unwrap_or_else(|e| panic!("{file}: {e}"));
                 assert_eq!(e.stability, stability, "{file}");
                 assert_eq!(e.eigenvalues.len(), model.states.len(), "{file}");
-                let numeric_only = matches!(files().iter().find(|(f, _)| *f == file), Some((_, Expected::ReadsNumericOnly(_))));
+                let numeric_only = matches!(
+                    files().iter().find(|(f, _)| *f == file),
+                    Some((_, Expected::ReadsNumericOnly(_)))
+                );
                 assert_eq!(found.exact.is_err(), numeric_only, "{file}");
             }
             (Err(Error::XppUnsupported { feature, .. }), Expected::Refused(want)) => {

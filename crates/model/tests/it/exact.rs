@@ -197,5 +197,5 @@ fn xpp_files_read_the_usual_subset_and_refuse_the_rest() {
     let e = Model::from_xpp("x' = -x\ntable t data.tab\n")
         .unwrap_err()
         .to_string();
-    assert!(e.starts_with("line 2 ") && e.contains("`table`"), "{e}");
+    assert!(e.starts_with("line 2:") && e.contains("`table`"), "{e}");
 }
