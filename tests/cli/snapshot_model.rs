@@ -80,3 +80,13 @@ fn map_csv() {
     std::fs::remove_dir_all(&out).ok();
     insta::assert_snapshot!("map_csv", csv);
 }
+
+/// The default command on a published XPPAUT file (Lorenz, from XPPAUT's examples): the
+/// numeric equilibrium with its eigenvalues, the `@` note, then J(x, p)'s exact analysis.
+#[test]
+fn xpp_numeric_equilibrium_text() {
+    insta::assert_snapshot!(
+        "xpp_numeric_text",
+        stdout(&["model", "tests/data/xpp/xppaut-ode-lorenz.ode"])
+    );
+}
