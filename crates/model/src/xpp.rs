@@ -24,8 +24,7 @@ pub(crate) fn read(text: &str) -> Result<RawModel, Error> {
     reader.finish()
 }
 
-/// The file's lines with `\` continuations joined and `#` comments cut, each with the number
-/// of its first line.
+/// The file's lines with `\` continuations joined, each with the number of its first line.
 fn logical_lines(text: &str) -> Vec<(usize, String)> {
     let mut out = Vec::new();
     let mut pending: Option<(usize, String)> = None;
@@ -38,13 +37,12 @@ fn logical_lines(text: &str) -> Vec<(usize, String)> {
             }
             None => {
                 joined.push_str(physical);
-                let content = joined.split('#').next().unwrap_or("").to_string();
-                out.push((start, content));
+                out.push((start, joined));
             }
         }
     }
     if let Some((start, joined)) = pending {
-        out.push((start, joined.split('#').next().unwrap_or("").to_string()));
+        out.push((start, joined));
     }
     out
 }
@@ -82,6 +80,7 @@ fn keyword(word: &str) -> Option<Keyword> {
         "special" | "spec" => Keyword::Refuse(|| XppFeature::Special),
         "export" => Keyword::Refuse(|| XppFeature::Export),
         "v" | "volt" | "volterra" => Keyword::Refuse(|| XppFeature::Volterra),
+        "solv" => Keyword::Refuse(|| XppFeature::Algebraic),
         _ => return None,
     })
 }
@@ -98,7 +97,19 @@ struct Reader {
 }
 
 impl Reader {
-    fn take(&mut self, line: usize, content: &str) -> Result<Flow, Error> {
+    fn take(&mut self, line: usize, joined: &str) -> Result<Flow, Error> {
+        if joined
+            .trim_start()
+            .to_ascii_lowercase()
+            .starts_with("#include")
+        {
+            return Err(Error::File {
+                line,
+                message: "`#include` reads another file; hopf reads one file: put its lines in"
+                    .into(),
+            });
+        }
+        let content = joined.split('#').next().unwrap_or("");
         let trimmed = content.trim();
         if trimmed.is_empty() || trimmed.starts_with('"') {
             return Ok(Flow::Continue);
@@ -109,6 +120,13 @@ impl Reader {
         if trimmed.starts_with('@') {
             self.ignore(Ignored::Options, line);
             return Ok(Flow::Continue);
+        }
+        if trimmed.starts_with('%') {
+            return Err(Error::XppUnsupported {
+                line,
+                place: format!("the line `{}`", shorten(trimmed)),
+                feature: XppFeature::Array,
+            });
         }
         if let Some(rest) = trimmed.strip_prefix('!') {
             let (name, body) = rest.split_once('=').ok_or_else(|| Error::File {
@@ -246,6 +264,11 @@ impl Reader {
             }
             if args.iter().any(|a| a.contains('+')) {
                 return Err(unsupported(XppFeature::Map));
+            }
+            let body: String = rhs.chars().filter(|c| !c.is_whitespace()).collect();
+            let body = body.to_ascii_lowercase();
+            if body.contains("int{") || body.contains("int[") {
+                return Err(unsupported(XppFeature::Volterra));
             }
             let arguments = args
                 .iter()
@@ -540,6 +563,9 @@ mod tests {
             ("x[1..3]'=-x[j]\n", "array notation"),
             ("x'=-x+y\n0=y-x\n", "differential-algebraic"),
             ("x(t+1)=x/2\n", "difference equation"),
+            ("x'=-x+y\nsolv y=x^2\n", "differential-algebraic"),
+            ("%[1..3]\nx'=-x\n", "array notation"),
+            ("x(t)=1+int{exp(-t)#x}\ny'=-y\n", "Volterra"),
         ];
         for (text, words) in cases {
             let e = refusal(text);
@@ -573,6 +599,7 @@ mod tests {
             ("f(2u)=u\nx'=-x\n", "line 1: `2u` is not a name for an argument"),
             ("x'=-f(x\nf(u)=u\n", "line 1: the equation for x: a `(` is not closed"),
             ("par a\nx'=-x\n", "line 1: `a` has no value; write name=value"),
+            ("x'=-x\n#include other.ode\n", "line 2: `#include` reads another file"),
             ("frobnicate a=1\nx'=-x\n", "line 1: `frobnicate a=1`: `frobnicate` is not an XPPAUT keyword"),
         ];
         for (text, message) in cases {

@@ -58,7 +58,7 @@ impl std::fmt::Display for XppFeature {
             XppFeature::Random(name) => write!(f, "`{name}(...)` draws random numbers"),
             XppFeature::NotRational(name) => write!(
                 f,
-                "`{name}(...)` is not a rational function (only polynomials and quotients of them are read)"
+                "`{name}(...)` is not a rational function: only polynomials and their quotients are read"
             ),
             XppFeature::Array => write!(
                 f,

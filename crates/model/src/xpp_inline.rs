@@ -144,6 +144,9 @@ impl<'a> Expander<'a> {
                 while next < chars.len() && chars[next].is_whitespace() {
                     next += 1;
                 }
+                if word.eq_ignore_ascii_case("int") && matches!(chars.get(next), Some('{' | '[')) {
+                    return Err(unsupported(at, XppFeature::Volterra));
+                }
                 if chars.get(next) == Some(&'(') {
                     let close = matching(&chars, next).ok_or_else(|| unbalanced(at))?;
                     let inner: String = chars[next + 1..close].iter().collect();
