@@ -141,3 +141,57 @@ fn case_insensitive_names_keep_their_first_spelling() {
         other => panic!("{other:?}"),
     }
 }
+
+#[test]
+fn the_eigenvalues_are_roots_of_the_exact_characteristic_polynomial_at_the_equilibrium() {
+    // An independent check of both halves of the default command: the exact a_k of J(x, p),
+    // evaluated at the numeric equilibrium and the file's values, vanish (relative to the
+    // terms' size, |lambda| taken at least 1) at every eigenvalue that nalgebra found.
+    for (file, expected) in files() {
+        if !matches!(expected, Expected::Reads(_)) {
+            continue;
+        }
+        let model = read(file).unwrap();
+        let found = analyse_numeric_equilibrium(&model, 1e6).unwrap();
+        let e = found.equilibrium.unwrap();
+        let exact = found.exact.unwrap();
+        let names = exact.linearisation.cleared.vars().names().to_vec();
+        let values: Vec<(&str, f64)> = names
+            .iter()
+            .map(|n| {
+                let k = model.vars().index_of(n).unwrap();
+                let v = if k < model.states.len() {
+                    e.states[k]
+                } else if n == "pi" {
+                    std::f64::consts::PI
+                } else {
+                    found.parameters[k - model.states.len()]
+                };
+                (n.as_str(), v)
+            })
+            .collect();
+        let a: Vec<f64> = exact
+            .hurwitz
+            .coefficients
+            .iter()
+            .map(|c| c.eval_f64_named(&values).unwrap())
+            .collect();
+        // The coefficients are those of D J (denominators cleared): its eigenvalues are D times J's.
+        let d = exact
+            .linearisation
+            .denominator
+            .eval_f64_named(&values)
+            .unwrap();
+        for l in e.eigenvalues.iter().map(|l| l * d) {
+            let (mut value, mut size) = (nalgebra::Complex::new(0.0, 0.0), 0.0);
+            for c in &a {
+                value = value * l + *c;
+                size = size * l.norm().max(1.0) + c.abs();
+            }
+            assert!(
+                value.norm() <= 1e-9 * size,
+                "{file}: p({l}) = {value}, terms {size}"
+            );
+        }
+    }
+}
