@@ -278,6 +278,8 @@ fn hopf(args: &ModelArgs, name: &str, model: &Model, parameter: &str) -> Outcome
     let k = model
         .parameter_index(parameter, "--hopf")
         .map_err(|e| Failure::from_error(name, &e))?;
+    // Spelt as the file declares it (XPPAUT's names match in any case).
+    let parameter = model.parameters[k].as_str();
     let values = model
         .parameter_values(&args.set, "--set", &[k])
         .map_err(|e| failure(name, e))?;

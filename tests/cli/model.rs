@@ -330,6 +330,37 @@ fn bad_model_inputs_exit_2_with_one_line_and_write_nothing() {
         "{}",
         xpp.stdout
     );
+    // XPPAUT's names match in any case and print as the file spells them: `--hopf R` on
+    // XPPAUT's lorenz.ode (r, s = 10, b = 2.66666) finds r_H = s (s + b + 3) / (s - b - 1).
+    let lorenz = hopf(&[
+        "model",
+        "tests/data/xpp/xppaut-ode-lorenz.ode",
+        "--hopf",
+        "R",
+        "--from",
+        "1",
+        "--to",
+        "100",
+    ]);
+    assert_eq!(lorenz.code, 0, "{}", lorenz.stderr);
+    let (s, b) = (10.0f64, 2.66666f64);
+    let r_h = s * (s + b + 3.0) / (s - b - 1.0);
+    let line = lorenz.stdout.lines().nth(1).unwrap();
+    let value: f64 = line
+        .trim()
+        .strip_prefix("r = ")
+        .unwrap()
+        .split(':')
+        .next()
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!((value - r_h).abs() < 1e-9 * r_h, "{line}");
+    assert!(
+        lorenz.stdout.contains("along r in (1, 100)"),
+        "{}",
+        lorenz.stdout
+    );
     let unsupported = scratch_file("bad.ode", "x' = -x\ntable t data.tab\n");
     assert_input_error(&hopf(&["model", unsupported.to_str().unwrap()]), "line 2:");
 }
