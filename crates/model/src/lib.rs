@@ -1,5 +1,5 @@
 //! `hopf-model`: users' ODE models `x' = f(x, p)` with rational right-hand sides, from a TOML
-//! model file or the usual subset of an XPPAUT `.ode` file.
+//! model file or an XPPAUT `.ode` file as it is written.
 //!
 //! The exact side: [`Model`] (read and checked: names, equations, the equilibrium modulo the
 //! `[roots]` relations), its [`Linearisation`] at the equilibrium with denominators cleared and
@@ -8,7 +8,9 @@
 //! `hopf-eval` prints as code. The numeric side, on `hopf-eval`: the [`CompiledModel`], every
 //! Hopf point along a parameter with `alpha`, `l1` and an optional simulation just past onset
 //! ([`find_hopf_points`]), and two-parameter stability maps from Routh's signs ([`MapPlan`]),
-//! whole or in shards merged by [`merge_map`]. It knows no command line: names of options are
+//! whole or in shards merged by [`merge_map`]; for a model whose equilibrium is numeric (an
+//! XPPAUT file), [`analyse_numeric_equilibrium`]: the equilibrium, its eigenvalues and
+//! [`Stability`], and the exact analysis of `J(x, p)`. It knows no command line: names of options are
 //! the caller's.
 //!
 //! ```
