@@ -590,7 +590,13 @@ mod tests {
 
     #[test]
     fn malformed_new_syntax_gets_one_clear_sentence() {
-        let cases = [
+        // f_k(u) = f_(k-1)(f_(k-1)(u)): inlining doubles the text at each level.
+        let mut nested = String::from("f0(u)=u*u\n");
+        for k in 1..=20 {
+            nested += &format!("f{k}(u)=f{}(f{}(u))\n", k - 1, k - 1);
+        }
+        nested += "x'=-x+f20(x)\n";
+        let cases: [(&str, &str); 11] = [
             ("x'=-x\n!b\n", "line 2: `!b`: a derived parameter is written `!name=expression`"),
             ("x'=-x\nx(0)=1-2*\n", "line 2: the initial value of `x` is `1-2*`, not a number"),
             ("x'=f(x)\nf(u,v)=u*v\n", "line 1: `f` takes 2 argument(s), not 1 (in the equation for x)"),
@@ -600,6 +606,7 @@ mod tests {
             ("x'=-f(x\nf(u)=u\n", "line 1: the equation for x: a `(` is not closed"),
             ("par a\nx'=-x\n", "line 1: `a` has no value; write name=value"),
             ("x'=-x\n#include other.ode\n", "line 2: `#include` reads another file"),
+            (&nested, "line 22: the equation for x: with its definitions inlined it passes 1048576 characters"),
             ("frobnicate a=1\nx'=-x\n", "line 1: `frobnicate a=1`: `frobnicate` is not an XPPAUT keyword"),
         ];
         for (text, message) in cases {

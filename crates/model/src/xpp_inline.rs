@@ -12,6 +12,10 @@ use crate::xpp_features::XppFeature;
 /// The deepest nesting of definitions (deeper is a definition that uses itself).
 const MAX_DEPTH: usize = 64;
 
+/// The longest a right-hand side may grow by inlining, in characters (definitions nested in
+/// each other's arguments grow it exponentially).
+pub(crate) const MAX_INLINED_CHARS: usize = 1 << 20;
+
 /// What a definition of an XPPAUT file is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) enum DefinitionKind {
@@ -65,10 +69,12 @@ fn builtin(lower: &str) -> Option<XppFeature> {
     })
 }
 
-/// Where an expansion is: the line and the words for messages.
+/// Where an expansion is: the line and the words for messages, and the equation it is for.
 struct Context<'a> {
     line: usize,
     place: &'a str,
+    equation_line: usize,
+    equation: &'a str,
 }
 
 /// Inlines definitions and respells names.
@@ -112,7 +118,13 @@ impl<'a> Expander<'a> {
         line: usize,
         place: &str,
     ) -> Result<String, Error> {
-        self.expand(text, &[], &Context { line, place }, 0)
+        let at = Context {
+            line,
+            place,
+            equation_line: line,
+            equation: place,
+        };
+        self.expand(text, &[], &at, 0)
     }
 
     fn expand(
@@ -161,6 +173,15 @@ impl<'a> Expander<'a> {
             } else {
                 out.push(c);
                 i += 1;
+            }
+            if out.len() > MAX_INLINED_CHARS {
+                return Err(Error::File {
+                    line: at.equation_line,
+                    message: format!(
+                        "{}: with its definitions inlined it passes {MAX_INLINED_CHARS} characters",
+                        at.equation
+                    ),
+                });
             }
         }
         Ok(out)
@@ -256,10 +277,12 @@ impl<'a> Expander<'a> {
                 name: d.name.clone(),
             });
         }
-        let place = format!("{} `{}`, used in {}", d.kind.noun(), d.name, at.place);
+        let place = format!("{} `{}`, used in {}", d.kind.noun(), d.name, at.equation);
         let inner = Context {
             line: d.line,
             place: &place,
+            equation_line: at.equation_line,
+            equation: at.equation,
         };
         self.expand(&d.body, bound, &inner, depth + 1)
     }
