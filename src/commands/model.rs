@@ -9,12 +9,12 @@ use std::time::Instant;
 use hopf_eval::format_number;
 use hopf_jobs::{shard_files, Shard};
 use hopf_model::{
-    find_hopf_points, map_table, merge_map, Error as ModelError, HopfQuery, MapPlan, MapRecord,
-    MapRequest, Model, MAP_PREFIX,
+    analyse_numeric_equilibrium, find_hopf_points, map_table, merge_map, Error as ModelError,
+    HopfQuery, MapPlan, MapRecord, MapRequest, Model, MAP_PREFIX,
 };
 use hopf_report::model::{
     analysis_report, hopf_points_json, hopf_points_text, map_files, map_summary, merge_summary,
-    search_context,
+    numeric_report, search_context,
 };
 
 use crate::cli::{ModelArgs, SymbolicFormat};
@@ -47,6 +47,21 @@ pub fn run(args: &ModelArgs) -> Outcome {
     if !args.set.is_empty() {
         return Err(Failure::input(
             "--set gives values to the numeric commands; use it with --hopf or --map",
+        ));
+    }
+    if model.exact_equilibrium().is_err() {
+        let found = analyse_numeric_equilibrium(model, args.max_terms as f64)
+            .map_err(|e| failure(name, e))?;
+        let pointer = format!(
+            "Hopf points along a parameter: hopf model {name} --hopf NAME. Conditions in the parameters \
+             alone need the equilibrium in closed form: write the model as TOML with an [equilibrium] table."
+        );
+        return Ok(numeric_report(
+            name,
+            model,
+            &found,
+            &pointer,
+            symbolic_format(args.format),
         ));
     }
     let analysis = model
@@ -91,6 +106,8 @@ fn hopf(args: &ModelArgs, name: &str, model: &Model, parameter: &str) -> Outcome
     let k = model
         .parameter_index(parameter, "--hopf")
         .map_err(|e| Failure::from_error(name, &e))?;
+    // Spelt as the file declares it (XPPAUT's names match in any case).
+    let parameter = model.parameters[k].as_str();
     let values = model
         .parameter_values(&args.set, "--set", &[k])
         .map_err(|e| failure(name, e))?;

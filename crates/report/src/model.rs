@@ -6,7 +6,8 @@ use std::path::{Path, PathBuf};
 
 use hopf_eval::format_number;
 use hopf_model::{
-    map_table, HopfReport, MapPlan, Model, ModelAnalysis, ModelFormulas, PointStatus, StabilityMap,
+    map_table, HopfReport, MapPlan, Model, ModelAnalysis, ModelFormulas, NumericAnalysis,
+    PointStatus, StabilityMap,
 };
 
 use crate::grid::map_svg;
@@ -27,6 +28,72 @@ fn cleared_note(analysis: &ModelAnalysis) -> String {
              a_k(D*J) = D^k a_k(J) and Delta_k(D*J) = D^(k(k+1)/2) Delta_k(J), so where D > 0 they \
              have the signs of J's and the same zeros."
         ),
+    }
+}
+
+/// The default report of a model with a numeric equilibrium (XPPAUT): the equilibrium found by
+/// Newton's method, its eigenvalues and stability, the lines read past, then the exact analysis
+/// of `J(x, p)` where `f(x, p) = 0`; `pointer` (the front end's words) says where to go next.
+/// JSON holds the exact part; LaTeX has the rest as `%` comments.
+pub fn numeric_report(
+    name: &str,
+    model: &Model,
+    found: &NumericAnalysis,
+    pointer: &str,
+    format: SymbolicFormat,
+) -> String {
+    let pairs = |names: &[String], values: &[f64]| -> String {
+        let items: Vec<String> = names
+            .iter()
+            .zip(values)
+            .map(|(n, v)| format!("{n} = {}", format_number(*v)))
+            .collect();
+        items.join(", ")
+    };
+    let mut head = format!(
+        "Numeric equilibrium of \"{}\" ({name}) by Newton's method from {}",
+        model.name,
+        pairs(&model.states, &found.start)
+    );
+    if !model.parameters.is_empty() {
+        head += &format!(", with {}", pairs(&model.parameters, &found.parameters));
+    }
+    head += ":\n";
+    match &found.equilibrium {
+        Ok(e) => {
+            let eigenvalues: Vec<String> = e
+                .eigenvalues
+                .iter()
+                .map(|l| format!("{} {:+}i", format_number(l.re), l.im))
+                .collect();
+            head += &format!(
+                "  {}\n  eigenvalues: {}\n  {}\n",
+                pairs(&model.states, &e.states),
+                eigenvalues.join(", "),
+                e.stability
+            );
+        }
+        Err(e) => head += &format!("  none found: {e}\n"),
+    }
+    for ignored in &model.ignored {
+        head += &format!("Note: {ignored}.\n");
+    }
+    let side: Vec<String> = model.equations.iter().map(|f| format!("{f} = 0")).collect();
+    head += &format!(
+        "\nThe exact analysis below is of J(x, p) in the states and parameters, where {}.\n{pointer}\n\n",
+        side.join(" and ")
+    );
+    let exact = match &found.exact {
+        Ok(analysis) => analysis_report(name, model, analysis, format),
+        Err(e) => format!("No exact analysis: {e}\n"),
+    };
+    match format {
+        SymbolicFormat::Json => exact,
+        SymbolicFormat::Text => head + &exact,
+        SymbolicFormat::Latex => {
+            let commented: String = head.lines().map(|l| format!("% {l}\n")).collect();
+            commented + &exact
+        }
     }
 }
 
