@@ -18,6 +18,13 @@ pub trait Trilinear {
         None
     }
 
+    /// The sizes `(|B|, |C|)` of the second and third derivative tensors (Frobenius norms), on
+    /// which `l1`'s degeneracy is judged; `None` (the default) judges it by the size of
+    /// `c1`'s own terms.
+    fn magnitudes(&self) -> Option<(f64, f64)> {
+        None
+    }
+
     /// `C(x, y, z)`.
     fn trilinear(
         &self,
@@ -40,8 +47,10 @@ pub struct HopfNormalForm {
     pub c1: Complex<f64>,
     /// `l1 = Re(c1) / omega`; negative means supercritical (a stable limit cycle).
     pub l1: f64,
-    /// The sum of the magnitudes of the real parts of `c1`'s terms: `l1` is zero to rounding
-    /// (a degenerate Hopf point) where `|Re c1|` is below about `1e-8` of it.
+    /// The scale `c1` is judged on: `|p| (|C| + |B|^2 / omega) / 2` where the forms give their
+    /// sizes ([`Trilinear::magnitudes`]), which rounding cannot fake when every term vanishes;
+    /// otherwise the sum of the magnitudes of the real parts of `c1`'s terms. `l1` is zero to
+    /// rounding (a degenerate Hopf point) where `|Re c1|` is below `1e-8` of it.
     pub c1_scale: f64,
 }
 
@@ -121,17 +130,21 @@ impl HopfNormalForm {
             terms.push(project(&b_qbar_h20));
         }
         let c1: Complex<f64> = terms.iter().sum::<Complex<f64>>() / 2.0;
+        let c1_scale = match cubic.magnitudes() {
+            Some((b, c)) => left.norm() * (c + b * b / omega) / 2.0,
+            None => terms.iter().map(|t| t.re.abs()).sum::<f64>() / 2.0,
+        };
         Ok(HopfNormalForm {
             omega,
             right,
             left,
             c1,
             l1: c1.re / omega,
-            c1_scale: terms.iter().map(|t| t.re.abs()).sum::<f64>() / 2.0,
+            c1_scale,
         })
     }
 
-    /// Whether `l1` vanishes to rounding (its terms cancel to within `1e-8` of their size).
+    /// Whether `l1` vanishes to rounding (`|Re c1|` within `1e-8` of [`HopfNormalForm::c1_scale`]).
     pub fn is_degenerate(&self) -> bool {
         self.c1.re.abs() <= 1e-8 * self.c1_scale || !self.l1.is_finite()
     }

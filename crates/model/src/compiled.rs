@@ -2,7 +2,7 @@
 //! equilibrium (exact formulas, or Newton's method from a starting point), over one input
 //! vector `[states | parameters | root symbols]`.
 
-use crate::model::{Equilibrium, Model};
+use crate::model::{algebra_error, Equilibrium, Model};
 use crate::taylor::TensorEntry;
 use hopf_poly::RationalFunction;
 use nalgebra::{Complex, DMatrix, DVector};
@@ -272,12 +272,111 @@ impl CompiledModel {
     pub fn forms(&mut self, x: &[f64]) -> ModelForms {
         self.second.evaluate(x);
         self.third.evaluate(x);
+        let (second, third) = (entries(&self.second), entries(&self.third));
         ModelForms {
             n: self.states,
-            second: entries(&self.second),
-            third: entries(&self.third),
+            magnitudes: CompiledModel::form_magnitudes(&second, &third),
+            second,
+            third,
         }
     }
+}
+
+/// `d f / d p` and `d J / d p` at fixed states, for one parameter `p`, compiled.
+#[derive(Clone, Debug)]
+pub struct ParameterDerivative {
+    rhs: CompiledQuotients,
+    jacobian: CompiledTensor,
+}
+
+impl CompiledModel {
+    /// The exact derivatives of `model`'s right-hand sides and Jacobian by its parameter
+    /// `parameter` (an index into `model.parameters`), compiled over this model's inputs.
+    pub fn parameter_derivative(
+        &self,
+        model: &Model,
+        parameter: usize,
+    ) -> Result<ParameterDerivative> {
+        let name = &model.parameters[parameter];
+        let derive = |f: &RationalFunction, by: &str| -> Result<RationalFunction> {
+            let d = f
+                .derivative_by(by)
+                .map_err(|e| algebra_error(&format!("a derivative by {by}"), e))?;
+            model.cancel(&d)
+        };
+        let mut rhs = Vec::new();
+        let mut jacobian = Vec::new();
+        for (i, f) in model.equations.iter().enumerate() {
+            rhs.push(derive(f, name)?);
+            for (j, state) in model.states.iter().enumerate() {
+                let value = derive(&derive(f, state)?, name)?;
+                if !value.is_zero() {
+                    jacobian.push(TensorEntry {
+                        index: vec![i, j],
+                        value,
+                    });
+                }
+            }
+        }
+        let inputs: Vec<&str> = self.names.iter().map(String::as_str).collect();
+        let rhs: Vec<&RationalFunction> = rhs.iter().collect();
+        Ok(ParameterDerivative {
+            rhs: CompiledQuotients::new(&rhs, &inputs)?,
+            jacobian: CompiledTensor::new(&jacobian, &inputs)?,
+        })
+    }
+
+    /// `dJ/dp` along the equilibrium at the full input vector `x` (an equilibrium):
+    /// `J_p + sum_k (dJ/dx_k) dx_k/dp` with `dx/dp = -J^-1 f_p` (the implicit function
+    /// theorem), every term an exact derivative evaluated at `x`.
+    pub fn jacobian_derivative(
+        &mut self,
+        d: &mut ParameterDerivative,
+        x: &[f64],
+    ) -> Result<DMatrix<f64>> {
+        let n = self.states;
+        let mut f_p = vec![0.0; n];
+        d.rhs.evaluate(x, &mut f_p);
+        let dx = -self
+            .jacobian(x)
+            .lu()
+            .solve(&DVector::from_column_slice(&f_p))
+            .ok_or(Error::NoEquilibrium(NoEquilibrium::SingularJacobian))?;
+        let mut m = DMatrix::zeros(n, n);
+        d.jacobian.evaluate(x);
+        for (ix, v) in d.jacobian.indices.iter().zip(&d.jacobian.at) {
+            m[(ix[0], ix[1])] += *v;
+        }
+        self.second.evaluate(x);
+        for (ix, v) in self.second.indices.iter().zip(&self.second.at) {
+            let (i, j, k) = (ix[0], ix[1], ix[2]);
+            m[(i, j)] += *v * dx[k];
+            if j != k {
+                m[(i, k)] += *v * dx[j];
+            }
+        }
+        Ok(m)
+    }
+
+    /// The Frobenius norms of the second and third derivative tensors at `x` (every ordering of
+    /// the state indices counted): the scale of `B` and `C`.
+    fn form_magnitudes(second: &[(Vec<usize>, f64)], third: &[(Vec<usize>, f64)]) -> (f64, f64) {
+        let norm = |t: &[(Vec<usize>, f64)]| {
+            t.iter()
+                .map(|(ix, v)| distinct_orderings(&ix[1..]) as f64 * v * v)
+                .sum::<f64>()
+                .sqrt()
+        };
+        (norm(second), norm(third))
+    }
+}
+
+/// How many distinct orderings the multiset `indices` has.
+fn distinct_orderings(indices: &[usize]) -> usize {
+    let mut orders = permutations(indices);
+    orders.sort();
+    orders.dedup();
+    orders.len()
 }
 
 fn entries(t: &CompiledTensor) -> Vec<(Vec<usize>, f64)> {
@@ -293,6 +392,7 @@ fn entries(t: &CompiledTensor) -> Vec<(Vec<usize>, f64)> {
 #[derive(Clone, Debug)]
 pub struct ModelForms {
     n: usize,
+    magnitudes: (f64, f64),
     second: Vec<(Vec<usize>, f64)>,
     third: Vec<(Vec<usize>, f64)>,
 }
@@ -331,6 +431,10 @@ fn permutations(items: &[usize]) -> Vec<Vec<usize>> {
 }
 
 impl Trilinear for ModelForms {
+    fn magnitudes(&self) -> Option<(f64, f64)> {
+        Some(self.magnitudes)
+    }
+
     fn bilinear(&self, x: &[Complex<f64>], y: &[Complex<f64>]) -> Option<Vec<Complex<f64>>> {
         let mut out = vec![Complex::new(0.0, 0.0); self.n];
         for (ix, v) in &self.second {

@@ -28,6 +28,18 @@ pub enum Error {
         /// The model file given.
         given: String,
     },
+    /// `Delta_(n-1)` vanishes identically along the searched parameter: every equilibrium with
+    /// a complex pair there is a centre (a family of centres), none is a Hopf point.
+    #[error(
+        "Delta_(n-1) vanishes identically along {parameter} ({}): a family of centres, no isolated Hopf point",
+        if *exact { "exactly" } else { "to within 1e-10 of |J|^(n(n-1)/2) at every scanned point" }
+    )]
+    CentreFamily {
+        /// The searched parameter.
+        parameter: String,
+        /// Whether it was decided on the exact minor (otherwise on the numeric one).
+        exact: bool,
+    },
     /// The file is not valid TOML, or a table or key is wrong.
     #[error("line {line}: {message}")]
     File {
@@ -260,7 +272,9 @@ impl Error {
             Error::Derive(e) => e.kind(),
             Error::Eval(e) => e.kind(),
             Error::Jobs(e) => e.kind(),
-            Error::NoEquilibrium(_) | Error::NoHopfCycle => ErrorKind::NoResult,
+            Error::NoEquilibrium(_) | Error::NoHopfCycle | Error::CentreFamily { .. } => {
+                ErrorKind::NoResult
+            }
             _ => ErrorKind::Input,
         }
     }

@@ -1,18 +1,25 @@
-//! Every Hopf point of a model along one parameter: the roots of `Delta_(n-1)` (the exact
-//! compiled minor; for a numeric-only equilibrium, the numeric one) at which Liu's other
-//! conditions hold, then checked against the eigenvalues, with `alpha = d Re(lambda) / d mu`
-//! and Kuznetsov's first Lyapunov coefficient.
+//! Every Hopf point of a model along one parameter. The candidates are the roots of
+//! `Delta_(n-1)`: for an exact model whose minor is a polynomial in the parameter, isolated on
+//! its exact coefficients; otherwise sign changes of the numeric minor on a scan. By Orlando's
+//! formula `Delta_(n-1)` vanishes wherever two eigenvalues sum to zero, so each candidate is
+//! checked against the eigenvalues: a pair `+-i omega` makes it a Hopf point (of a stable
+//! equilibrium where Liu's other conditions hold, otherwise of one with unstable roots, whose
+//! number is stated); anything else (a neutral saddle `+-r`, no equilibrium, an eigenvalue off
+//! the axis) is rejected with its reason, and the search goes on. At each point `alpha = Re
+//! dlambda/dmu = Re(p^* J'(mu) q)` (`= -(dP/dmu)/(dP/dlambda)` for `P = det(lambda I - J)`)
+//! from the exact derivatives of `J` in the parameter, and Kuznetsov's `l1`. A minor that
+//! vanishes identically along the parameter is a family of centres, reported as such.
 
+use crate::exact_roots::ExactPolynomial;
 use crate::linear::ModelAnalysis;
 use crate::model::Model;
 use hopf_derive::{liu_quantities, omega_squared_quantities};
-use nalgebra::{Complex, DMatrix};
+use nalgebra::Complex;
 
-use super::compiled::CompiledModel;
+use super::compiled::{CompiledModel, ParameterDerivative};
 use super::quantities::{numeric_quantities, CompiledQuantities, Quantities};
 use crate::error::{Error, Result};
-use hopf_eval::compile::{compile, Evaluator, Output, PI};
-use hopf_eval::roots::{brent, real_roots};
+use hopf_eval::roots::brent;
 use hopf_eval::{HopfKind, HopfNormalForm};
 
 /// One Hopf point of a model.
@@ -22,9 +29,15 @@ pub struct ModelHopfPoint {
     pub value: f64,
     /// `omega` from Liu's `omega^2` formula.
     pub omega: f64,
-    /// `d Re(lambda) / d parameter` (central differences of the Jacobian along the
-    /// equilibrium, projected on the eigenvectors).
+    /// `d Re(lambda) / d parameter`: `Re(p^* J' q)` with `J'` the exact derivative of the
+    /// Jacobian along the equilibrium; 0 where the crossing is not transversal.
     pub alpha: f64,
+    /// Whether the pair crosses transversally: `|alpha|` above [`TRANSVERSALITY_TOLERANCE`]
+    /// times the Frobenius norm of `J'` (otherwise a non-crossing point, of kind degenerate).
+    pub transversal: bool,
+    /// The eigenvalues with positive real part (beside the crossing pair) at the point: 0 at a
+    /// Hopf point of a stable equilibrium (Liu's criterion), more for an unstable one.
+    pub unstable_roots: usize,
     /// The normal form there (`l1`, `c1`, eigenvectors).
     pub normal_form: HopfNormalForm,
     /// The classification by `l1`.
@@ -67,16 +80,159 @@ fn scan_points(lo: f64, hi: f64) -> Vec<f64> {
     xs
 }
 
+
+/// The eigenvalue check: an eigenvalue is on the imaginary axis (and at `i omega`) to within
+/// this times the Frobenius norm of the Jacobian.
+pub const EIGENVALUE_TOLERANCE: f64 = 1e-6;
+
+/// `|alpha|` at or below this times the Frobenius norm of `dJ/dmu` is no crossing.
+pub const TRANSVERSALITY_TOLERANCE: f64 = 1e-8;
+
+/// A numeric `Delta_(n-1)` within this of `|J|^(n(n-1)/2)` (its size in the Jacobian's
+/// entries) at every scanned point is identically zero: a family of centres.
+pub const CENTRE_TOLERANCE: f64 = 1e-10;
+
+/// Why a root of `Delta_(n-1)` is not a Hopf point.
+#[derive(Clone, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum Rejection {
+    /// No equilibrium there (or its Jacobian is not finite).
+    NoEquilibrium(Error),
+    /// A pair of real eigenvalues `+-root`: a neutral saddle (Orlando's formula).
+    NeutralSaddle {
+        /// The positive one.
+        root: f64,
+    },
+    /// No eigenvalue on the imaginary axis (or none near Liu's `i omega`).
+    OffAxis {
+        /// The eigenvalue nearest the axis (or `i omega`).
+        nearest: Complex<f64>,
+    },
+    /// The normal form or `alpha` failed there.
+    Failed(Error),
+}
+
+impl std::fmt::Display for Rejection {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Rejection::NoEquilibrium(e) => write!(f, "no equilibrium: {e}"),
+            Rejection::NeutralSaddle { root } => write!(
+                f,
+                "a neutral saddle: real eigenvalues {root:e} and {:e}, no pair on the imaginary axis",
+                -root
+            ),
+            Rejection::OffAxis { nearest } => write!(
+                f,
+                "no eigenvalue on the imaginary axis: the nearest is {:e} {:+e}i",
+                nearest.re, nearest.im
+            ),
+            Rejection::Failed(e) => write!(f, "{e}"),
+        }
+    }
+}
+
+/// A root of `Delta_(n-1)` that is not a Hopf point, and why.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RejectedCandidate {
+    /// The parameter's value.
+    pub value: f64,
+    /// Why it was dropped.
+    pub reason: Rejection,
+}
+
+/// What a search found: the Hopf points, in increasing order of the parameter, and the
+/// candidates it dropped.
+#[derive(Clone, Debug, Default)]
+pub struct HopfSearchResult {
+    /// The Hopf points.
+    pub points: Vec<ModelHopfPoint>,
+    /// The roots of `Delta_(n-1)` that are not Hopf points.
+    pub rejected: Vec<RejectedCandidate>,
+}
 /// The Hopf-point finder of one model.
 #[derive(Clone, Debug)]
 pub struct ModelHopfSolver {
     compiled: CompiledModel,
     quantities: Option<CompiledQuantities>,
-    /// `Delta_(n-1)(D J)` as coefficients in each parameter (where it is a polynomial in the
-    /// parameters alone), compiled lazily per searched parameter.
     analysis: Option<ModelAnalysis>,
+    model: Model,
     n: usize,
-    parameter_names: Vec<String>,
+}
+
+/// Liu's `omega^2` at a candidate, where Liu's positivity conditions hold there.
+fn liu_omega(q: &Quantities, n: usize) -> Option<f64> {
+    let (_, positive) = liu_quantities(n)?;
+    let (top, bottom) = omega_squared_quantities(n)?;
+    if !q.denominator.is_finite() || q.denominator == 0.0 {
+        return None;
+    }
+    if !positive
+        .iter()
+        .all(|c| *c.of(&q.coefficients, &q.minors) > 0.0)
+    {
+        return None;
+    }
+    let mut w2: f64 = top
+        .iter()
+        .map(|c| *c.of(&q.coefficients, &q.minors))
+        .product();
+    if let Some(b) = &bottom {
+        w2 /= *b.of(&q.coefficients, &q.minors);
+    }
+    (w2 > 0.0).then(|| w2.sqrt())
+}
+
+/// The crossing pair's frequency from the eigenvalues `eigen` of a Jacobian of norm `scale`:
+/// the one nearest Liu's `i omega` where Liu's conditions hold, otherwise the eigenvalue with
+/// positive imaginary part nearest the axis; with that eigenvalue.
+fn crossing_pair(
+    eigen: &[Complex<f64>],
+    scale: f64,
+    liu: Option<f64>,
+) -> Result<(f64, Complex<f64>), Rejection> {
+    let tolerance = EIGENVALUE_TOLERANCE * scale;
+    let nearest_to = |target: Complex<f64>| {
+        eigen
+            .iter()
+            .copied()
+            .min_by(|a, b| (a - target).norm().total_cmp(&(b - target).norm()))
+    };
+    if let Some(omega) = liu {
+        let target = Complex::new(0.0, omega);
+        let nearest = nearest_to(target).ok_or(Rejection::OffAxis { nearest: target })?;
+        return if (nearest - target).norm() <= tolerance {
+            Ok((omega, nearest))
+        } else {
+            Err(Rejection::OffAxis { nearest })
+        };
+    }
+    let pair = eigen
+        .iter()
+        .copied()
+        .filter(|z| z.im > tolerance)
+        .min_by(|a, b| a.re.abs().total_cmp(&b.re.abs()));
+    match pair {
+        Some(z) if z.re.abs() <= tolerance => Ok((z.im, z)),
+        _ => {
+            // Orlando: Delta_(n-1) = 0 where two eigenvalues sum to zero; real ones +-r are a
+            // neutral saddle.
+            let saddle = eigen.iter().find(|a| {
+                a.im.abs() <= tolerance
+                    && a.re > tolerance
+                    && eigen
+                        .iter()
+                        .any(|b| b.im.abs() <= tolerance && (a.re + b.re).abs() <= tolerance)
+            });
+            match (saddle, pair) {
+                (Some(r), _) => Err(Rejection::NeutralSaddle { root: r.re }),
+                (None, Some(nearest)) => Err(Rejection::OffAxis { nearest }),
+                (None, None) => Err(Rejection::OffAxis {
+                    nearest: nearest_to(Complex::new(0.0, 0.0))
+                        .unwrap_or(Complex::new(f64::NAN, f64::NAN)),
+                }),
+            }
+        }
+    }
 }
 
 impl ModelHopfSolver {
@@ -92,7 +248,7 @@ impl ModelHopfSolver {
             compiled,
             quantities,
             analysis: analysis.cloned(),
-            parameter_names: model.parameters.clone(),
+            model: model.clone(),
         })
     }
 
@@ -117,48 +273,84 @@ impl ModelHopfSolver {
         Ok(q)
     }
 
-    fn zero_minor(&mut self, values: &[f64]) -> f64 {
+    /// `Delta_(n-1)` at `values` and its size `|J|^(n(n-1)/2)` (NaN where either fails).
+    fn zero_minor(&mut self, values: &[f64]) -> (f64, f64) {
         let k = self.n - 1;
-        self.quantities(values)
-            .map_or(f64::NAN, |q| q.minors[k - 1])
+        let minor = self
+            .quantities(values)
+            .map_or(f64::NAN, |q| q.minors[k - 1]);
+        let size = self.compiled.point(values).map_or(f64::NAN, |x| {
+            self.compiled
+                .jacobian(&x)
+                .norm()
+                .powi((k * (k + 1) / 2) as i32)
+        });
+        (minor, size)
     }
 
-    /// The candidate roots of `Delta_(n-1)` along the search.
+    /// `Delta_(n-1)` as an exact polynomial in the searched parameter at the others' values,
+    /// where it is one (an exact equilibrium without root symbols in the minor).
+    fn exact_minor(&self, search: &HopfSearch) -> Option<ExactPolynomial> {
+        let a = self.analysis.as_ref()?;
+        let zero = &a.hurwitz.minors[self.n - 2];
+        let roots = &self.compiled.input_names()[self.n + self.model.parameters.len()..];
+        if roots.iter().any(|r| zero.degree_in(r) > 0) {
+            return None;
+        }
+        let name = &self.model.parameters[search.parameter];
+        let values: Vec<(&str, f64)> = self
+            .model
+            .parameters
+            .iter()
+            .map(String::as_str)
+            .zip(search.values.iter().copied())
+            .filter(|(p, _)| p != name)
+            .collect();
+        ExactPolynomial::new(&zero.coefficients_in_var(name), &values)
+    }
+
+    /// The candidate roots of `Delta_(n-1)` along the search; `Err(CentreFamily)` where it
+    /// vanishes identically there.
     fn candidates(&mut self, search: &HopfSearch) -> Result<Vec<f64>> {
-        let name = self.parameter_names[search.parameter].clone();
-        if let Some(a) = &self.analysis {
-            let zero = &a.hurwitz.minors[self.n - 2];
-            let polynomial = self.compiled.input_names()[self.n + self.parameter_names.len()..]
-                .iter()
-                .all(|r| zero.degree_in(r) == 0);
-            if polynomial {
-                let parts = zero.coefficients_in_var(&name);
-                let outputs: Vec<Output> = parts
-                    .iter()
-                    .enumerate()
-                    .map(|(k, c)| Output::poly(&format!("c{k}"), c.clone()))
-                    .collect();
-                let names: Vec<&str> = self
-                    .compiled
-                    .input_names()
-                    .iter()
-                    .map(String::as_str)
-                    .collect();
-                let mut e = Evaluator::new(&compile(&outputs, &names, &[PI])?);
-                let x = self.compiled.parameter_point(&search.values)?;
-                let mut c = vec![0.0; outputs.len()];
-                e.evaluate(&x, &mut c);
-                return Ok(real_roots(&c, search.lo, search.hi, 1e-15));
+        let name = self.model.parameters[search.parameter].clone();
+        if let Some(exact) = self.exact_minor(search) {
+            if exact.is_zero() {
+                return Err(Error::CentreFamily {
+                    parameter: name,
+                    exact: true,
+                });
             }
+            return Ok(exact
+                .roots(search.lo, search.hi)
+                .into_iter()
+                .map(|r| r.value)
+                .collect());
         }
         let mut values = search.values.clone();
-        let mut g = |mu: f64| -> Result<f64> {
+        let mut g = |mu: f64| {
             values[search.parameter] = mu;
-            Ok(self.zero_minor(&values))
+            self.zero_minor(&values)
         };
         let xs = scan_points(search.lo, search.hi);
-        let gs: Vec<f64> = xs.iter().map(|&x| g(x)).collect::<Result<_>>()?;
+        let (gs, sizes): (Vec<f64>, Vec<f64>) = xs.iter().map(|&x| g(x)).unzip();
+        let measured: Vec<(f64, f64)> = gs
+            .iter()
+            .zip(&sizes)
+            .map(|(a, b)| (*a, *b))
+            .filter(|(m, s)| m.is_finite() && s.is_finite())
+            .collect();
+        if !measured.is_empty()
+            && measured
+                .iter()
+                .all(|(m, s)| m.abs() <= CENTRE_TOLERANCE * s)
+        {
+            return Err(Error::CentreFamily {
+                parameter: name,
+                exact: false,
+            });
+        }
         let mut roots = Vec::new();
+        let mut h = |mu: f64| -> Result<f64> { Ok(g(mu).0) };
         for k in 1..xs.len() {
             let (a, b) = (gs[k - 1], gs[k]);
             // A grid point where the minor is exactly zero is a root when the sign changes
@@ -167,8 +359,7 @@ impl ModelHopfSolver {
                 roots.push(xs[k]);
             }
             if a.is_finite() && b.is_finite() && a * b < 0.0 {
-                let r: Result<f64> = brent(&mut g, xs[k - 1], xs[k], 1e-15);
-                if let Ok(r) = r {
+                if let Ok(r) = brent(&mut h, xs[k - 1], xs[k], 1e-15) {
                     roots.push(r);
                 }
             }
@@ -176,81 +367,79 @@ impl ModelHopfSolver {
         Ok(roots)
     }
 
-    /// Every Hopf point of the search, in increasing order of the parameter.
+    /// Every Hopf point of the search, in increasing order of the parameter (the candidates
+    /// that fail a check dropped; [`ModelHopfSolver::search`] says why).
     pub fn hopf_points(&mut self, search: &HopfSearch) -> Result<Vec<ModelHopfPoint>> {
-        let (_, positive) =
-            liu_quantities(self.n).ok_or(Error::Eval(hopf_eval::Error::NoComplexPair))?;
-        let (top, bottom) =
-            omega_squared_quantities(self.n).ok_or(Error::Eval(hopf_eval::Error::NoComplexPair))?;
-        let mut points = Vec::new();
-        for mu in self.candidates(search)? {
-            let mut values = search.values.clone();
-            values[search.parameter] = mu;
-            let Ok(q) = self.quantities(&values) else {
-                continue;
-            };
-            if !q.denominator.is_finite() || q.denominator == 0.0 {
-                continue;
-            }
-            let liu = positive
-                .iter()
-                .all(|c| *c.of(&q.coefficients, &q.minors) > 0.0);
-            if !liu {
-                continue;
-            }
-            let mut w2: f64 = top
-                .iter()
-                .map(|c| *c.of(&q.coefficients, &q.minors))
-                .product();
-            if let Some(b) = &bottom {
-                w2 /= *b.of(&q.coefficients, &q.minors);
-            }
-            if w2.is_nan() || w2 <= 0.0 {
-                continue;
-            }
-            points.push(self.describe(search.parameter, values, w2.sqrt())?);
-        }
-        Ok(points)
+        Ok(self.search(search)?.points)
     }
 
-    /// The eigenvalue check, `alpha`, `l1` and the kind at a Hopf point.
-    fn describe(
+    /// Every Hopf point of the search and every candidate dropped, with its reason; an error
+    /// only where no search is possible (fewer than 2 states, a family of centres, the
+    /// derivatives not compiled).
+    pub fn search(&mut self, search: &HopfSearch) -> Result<HopfSearchResult> {
+        if self.n < 2 {
+            return Err(Error::Eval(hopf_eval::Error::NoComplexPair));
+        }
+        let mut derivative = self
+            .compiled
+            .parameter_derivative(&self.model, search.parameter)?;
+        let mut result = HopfSearchResult::default();
+        for value in self.candidates(search)? {
+            let mut values = search.values.clone();
+            values[search.parameter] = value;
+            match self.examine(values, search.parameter, &mut derivative) {
+                Ok(point) => result.points.push(point),
+                Err(reason) => result.rejected.push(RejectedCandidate { value, reason }),
+            }
+        }
+        Ok(result)
+    }
+
+    /// The eigenvalue check, `alpha`, `l1` and the kind at a candidate, or why it is none.
+    fn examine(
         &mut self,
-        parameter: usize,
         values: Vec<f64>,
-        omega: f64,
-    ) -> Result<ModelHopfPoint> {
-        let x = self.compiled.point(&values)?;
+        parameter: usize,
+        derivative: &mut ParameterDerivative,
+    ) -> Result<ModelHopfPoint, Rejection> {
+        let x = self
+            .compiled
+            .point(&values)
+            .map_err(Rejection::NoEquilibrium)?;
         let n = self.n;
         let j = self.compiled.jacobian(&x);
+        if !j.iter().all(|v| v.is_finite()) {
+            return Err(Rejection::NoEquilibrium(Error::NoEquilibrium(
+                crate::error::NoEquilibrium::NotFinite { state: 1 },
+            )));
+        }
+        let scale = j.norm();
+        let eigen = hopf_eval::eigenvalues(&j);
+        let liu = self.quantities(&values).ok().and_then(|q| liu_omega(&q, n));
+        let (omega, eigenvalue) = crossing_pair(&eigen, scale, liu)?;
+        let unstable_roots = eigen
+            .iter()
+            .filter(|z| z.re > EIGENVALUE_TOLERANCE * scale)
+            .count();
         let forms = self.compiled.forms(&x);
-        let normal_form = HopfNormalForm::at(&j, &forms)?;
-        let eigenvalue = hopf_eval::eigenvalues(&j)
-            .into_iter()
-            .min_by(|a, b| {
-                (a - Complex::new(0.0, omega))
-                    .norm()
-                    .total_cmp(&(b - Complex::new(0.0, omega)).norm())
-            })
-            .ok_or(Error::Eval(hopf_eval::Error::NoComplexPair))?;
-        let mu = values[parameter];
-        let h = 1e-6 * mu.abs().max(1e-3);
-        let jacobian_at = |s: &mut CompiledModel, m: f64| -> Result<DMatrix<f64>> {
-            let mut v = values.clone();
-            v[parameter] = m;
-            let p = s.point_from(&v, &x[..n])?;
-            Ok(s.jacobian(&p))
-        };
-        let dj = (jacobian_at(&mut self.compiled, mu + h)?
-            - jacobian_at(&mut self.compiled, mu - h)?)
-            / (2.0 * h);
-        let dj = dj.map(|v| Complex::new(v, 0.0));
-        let alpha = (normal_form.left.transpose() * (dj * &normal_form.right))[(0, 0)].re;
+        let normal_form =
+            HopfNormalForm::at(&j, &forms).map_err(|e| Rejection::Failed(Error::Eval(e)))?;
+        let dj = self
+            .compiled
+            .jacobian_derivative(derivative, &x)
+            .map_err(Rejection::Failed)?;
+        let alpha = (normal_form.left.transpose()
+            * (dj.map(|v| Complex::new(v, 0.0)) * &normal_form.right))[(0, 0)]
+            .re;
+        let transversal = alpha.abs() > TRANSVERSALITY_TOLERANCE * dj.norm();
+        let alpha = if transversal { alpha } else { 0.0 };
         let kind = HopfKind::of(&normal_form, alpha);
         Ok(ModelHopfPoint {
-            value: mu,
+            value: values[parameter],
             omega,
             alpha,
+            transversal,
+            unstable_roots,
             kind,
             equilibrium: x[..n].to_vec(),
             eigenvalue,

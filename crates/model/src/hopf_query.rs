@@ -3,7 +3,7 @@
 //! supercritical onset against the normal form's amplitude (its numeric policy lives here).
 
 use crate::error::{Error, Result};
-use crate::hopf_points::{HopfSearch, ModelHopfPoint, ModelHopfSolver};
+use crate::hopf_points::{HopfSearch, ModelHopfPoint, ModelHopfSolver, RejectedCandidate};
 use crate::integrate::{onset_check, OnsetCheck};
 use crate::model::Model;
 use hopf_eval::HopfKind;
@@ -59,10 +59,20 @@ pub struct HopfReport {
     pub onset: Option<Result<OnsetCheck, Error>>,
 }
 
-/// Every Hopf point of `query`, in increasing order of the parameter (possibly none).
-/// `Err(BadRange)` for an empty or infinite range; the exact analysis' errors (its budget
-/// passed) are bad input; a failed search is no result.
-pub fn find_hopf_points(model: &Model, query: &HopfQuery) -> Result<Vec<HopfReport>> {
+/// Every Hopf point of a query and the roots of `Delta_(n-1)` that are none, with why.
+#[derive(Clone, Debug)]
+pub struct HopfFindings {
+    /// The Hopf points, in increasing order of the parameter (possibly none).
+    pub points: Vec<HopfReport>,
+    /// The candidates dropped, with their reasons.
+    pub rejected: Vec<RejectedCandidate>,
+}
+
+/// Every Hopf point of `query`, in increasing order of the parameter (possibly none), and the
+/// candidates dropped. `Err(BadRange)` for an empty or infinite range; the exact analysis'
+/// errors (its budget passed) are bad input; a family of centres or a failed search is no
+/// result.
+pub fn find_hopf_points(model: &Model, query: &HopfQuery) -> Result<HopfFindings> {
     let (lo, hi) = query.range;
     if !(lo.is_finite() && hi.is_finite() && lo < hi) {
         return Err(Error::BadRange { lo, hi });
@@ -78,8 +88,9 @@ pub fn find_hopf_points(model: &Model, query: &HopfQuery) -> Result<Vec<HopfRepo
         lo,
         hi,
     };
-    let points = solver.hopf_points(&search)?;
-    Ok(points
+    let found = solver.search(&search)?;
+    let points = found
+        .points
         .into_iter()
         .map(|point| {
             let onset = (query.simulate && point.kind == HopfKind::Supercritical).then(|| {
@@ -94,5 +105,9 @@ pub fn find_hopf_points(model: &Model, query: &HopfQuery) -> Result<Vec<HopfRepo
             });
             HopfReport { point, onset }
         })
-        .collect())
+        .collect();
+    Ok(HopfFindings {
+        points,
+        rejected: found.rejected,
+    })
 }

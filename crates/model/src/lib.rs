@@ -33,14 +33,16 @@
 //! let b = model.parameter_index("b", "the query").unwrap();
 //! let values = model.parameter_values(&[], "the query", &[b]).unwrap();
 //! let found = find_hopf_points(&model, &HopfQuery::new(b, values)).unwrap();
-//! assert!((found[0].point.value - 2.0).abs() < 1e-9);
-//! assert_eq!(found[0].point.kind, hopf_eval::HopfKind::Supercritical);
+//! assert!((found.points[0].point.value - 2.0).abs() < 1e-9);
+//! assert_eq!(found.points[0].point.kind, hopf_eval::HopfKind::Supercritical);
+//! assert!(found.rejected.is_empty());
 //! ```
 
 #![deny(missing_docs)]
 
 mod compiled;
 mod error;
+mod exact_roots;
 mod formulas;
 mod hopf_points;
 mod hopf_query;
@@ -57,11 +59,14 @@ mod toml_file;
 mod values;
 mod xpp;
 
-pub use compiled::{CompiledModel, ModelForms};
+pub use compiled::{CompiledModel, ModelForms, ParameterDerivative};
 pub use error::{AxisProblem, Error, NoEquilibrium, Result};
 pub use formulas::{model_formulas, Formulas, LiuConditions, ModelFormulas, FORMULAS_MAX_TERMS};
-pub use hopf_points::{HopfSearch, ModelHopfPoint, ModelHopfSolver};
-pub use hopf_query::{find_hopf_points, HopfQuery, HopfReport, SEARCH_LIMIT};
+pub use hopf_points::{
+    HopfSearch, HopfSearchResult, ModelHopfPoint, ModelHopfSolver, RejectedCandidate, Rejection,
+    CENTRE_TOLERANCE, EIGENVALUE_TOLERANCE, TRANSVERSALITY_TOLERANCE,
+};
+pub use hopf_query::{find_hopf_points, HopfFindings, HopfQuery, HopfReport, SEARCH_LIMIT};
 pub use integrate::{integrate, onset_check, OnsetCheck, Samples};
 pub use linear::{Assumption, Linearisation, ModelAnalysis};
 pub use map::{
