@@ -9,8 +9,9 @@ use std::time::Instant;
 use hopf_eval::format_number;
 use hopf_jobs::{shard_files, Shard};
 use hopf_model::{
-    find_hopf_points, map_table, merge_map, Error as ModelError, HopfQuery, HopfReport, MapPlan,
-    MapRecord, MapRequest, Model, ModelAnalysis, PointStatus, StabilityMap, MAP_PREFIX,
+    find_hopf_points, map_table, merge_map, Error as ModelError, HopfFindings, HopfQuery,
+    HopfReport, MapPlan, MapRecord, MapRequest, Model, ModelAnalysis, PointStatus, StabilityMap,
+    MAP_PREFIX,
 };
 
 use crate::cli::{ModelArgs, SymbolicFormat};
@@ -21,7 +22,7 @@ use crate::map_plot::map_svg;
 use crate::progress::progress_bar;
 use crate::range::shown;
 use crate::schema::model::{
-    HopfPointJson, HopfPointsJson, ModelAnalysisJson, SimulationJson, StateValues,
+    HopfPointJson, HopfPointsJson, ModelAnalysisJson, RejectedJson, SimulationJson, StateValues,
 };
 use crate::shard::{job_failure, parse_shard};
 use crate::symbolic_report::{json_value, render};
@@ -217,7 +218,8 @@ fn hopf(args: &ModelArgs, name: &str, model: &Model, parameter: &str) -> Outcome
     );
     query.simulate = args.simulate;
     query.max_terms = args.max_terms as f64;
-    let found = find_hopf_points(model, &query).map_err(|e| failure(name, e))?;
+    let findings = find_hopf_points(model, &query).map_err(|e| failure(name, e))?;
+    let found = &findings.points;
     let (lo, hi) = query.range;
     let context = format!(
         "{parameter} in ({}, {}){}",
@@ -232,21 +234,24 @@ fn hopf(args: &ModelArgs, name: &str, model: &Model, parameter: &str) -> Outcome
         )));
     }
     Ok(match args.format {
-        SymbolicFormat::Json => hopf_json(model, parameter, &found),
-        _ => hopf_text(model, parameter, &context, &found),
+        SymbolicFormat::Json => hopf_json(model, parameter, &findings),
+        _ => hopf_text(model, parameter, &context, found),
     })
 }
 
-fn hopf_json(model: &Model, parameter: &str, found: &[HopfReport]) -> String {
-    let points = found
+fn hopf_json(model: &Model, parameter: &str, findings: &HopfFindings) -> String {
+    let points = findings
+        .points
         .iter()
         .map(|HopfReport { point: p, onset }| HopfPointJson {
             parameter: parameter.to_string(),
             value: p.value,
             omega: p.omega,
             alpha: p.alpha,
+            transversal: p.transversal,
             l1: p.normal_form.l1,
             kind: p.kind.name(),
+            unstable_roots: p.unstable_roots,
             equilibrium: StateValues(
                 model
                     .states
@@ -271,7 +276,30 @@ fn hopf_json(model: &Model, parameter: &str, found: &[HopfReport]) -> String {
             }),
         })
         .collect();
-    pretty_json(&HopfPointsJson { points })
+    let rejected = findings
+        .rejected
+        .iter()
+        .map(|r| RejectedJson {
+            value: r.value,
+            reason: r.reason.to_string(),
+        })
+        .collect();
+    pretty_json(&HopfPointsJson { points, rejected })
+}
+
+/// The kind, then where the pair does not cross or the equilibrium is unstable, that.
+fn point_kind(p: &hopf_model::ModelHopfPoint) -> String {
+    let mut kind = p.kind.name().to_string();
+    if !p.transversal {
+        kind += ", no crossing";
+    }
+    if p.unstable_roots > 0 {
+        kind += &format!(
+            ", of an unstable equilibrium: {} unstable roots",
+            p.unstable_roots
+        );
+    }
+    kind
 }
 
 fn hopf_text(model: &Model, parameter: &str, context: &str, found: &[HopfReport]) -> String {
@@ -292,7 +320,7 @@ fn hopf_text(model: &Model, parameter: &str, context: &str, found: &[HopfReport]
             format_number(p.omega),
             format_number(p.alpha),
             format_number(p.normal_form.l1),
-            p.kind.name(),
+            point_kind(p),
             equilibrium.join(", "),
             format_number(p.eigenvalue.re),
             p.eigenvalue.im,

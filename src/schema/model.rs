@@ -33,6 +33,18 @@ pub struct ModelAnalysisJson {
 pub struct HopfPointsJson {
     /// The Hopf points, in increasing order of the parameter.
     pub points: Vec<HopfPointJson>,
+    /// The roots of `Delta_(n-1)` that are not Hopf points, with why (left out when none).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub rejected: Vec<RejectedJson>,
+}
+
+/// A root of `Delta_(n-1)` dropped by the checks.
+#[derive(Serialize)]
+pub struct RejectedJson {
+    /// The parameter's value.
+    pub value: f64,
+    /// Why it is not a Hopf point.
+    pub reason: String,
 }
 
 /// One Hopf point.
@@ -44,12 +56,17 @@ pub struct HopfPointJson {
     pub value: f64,
     /// The frequency from Liu's `omega^2`.
     pub omega: f64,
-    /// `d Re(lambda) / d parameter`.
+    /// `d Re(lambda) / d parameter` (0 where not transversal).
     pub alpha: f64,
+    /// Whether the pair crosses the axis transversally (`|alpha|` above `1e-8 |dJ/dmu|`).
+    pub transversal: bool,
     /// Kuznetsov's first Lyapunov coefficient `Re(c1) / omega`.
     pub l1: f64,
     /// `supercritical`, `subcritical` or `degenerate`.
     pub kind: &'static str,
+    /// The eigenvalues with positive real part there besides the pair (0: a Hopf point of a
+    /// stable equilibrium).
+    pub unstable_roots: usize,
     /// The equilibrium there, state by state (an object in the model's order of states).
     pub equilibrium: StateValues,
     /// `c1` as `[re, im]`.

@@ -31,18 +31,7 @@ impl ExactPolynomial {
     pub(crate) fn new(parts: &[Poly], values: &[(&str, f64)]) -> Option<ExactPolynomial> {
         let coefficients = parts
             .iter()
-            .map(|part| {
-                let point: Option<Vec<BigRational>> = part
-                    .vars()
-                    .names()
-                    .iter()
-                    .map(|name| {
-                        let v = values.iter().find(|(n, _)| n == name).map_or(0.0, |v| v.1);
-                        BigRational::from_float(v)
-                    })
-                    .collect();
-                part.eval_exact(&point?).ok()
-            })
+            .map(|part| exact_value(part, values))
             .collect::<Option<Vec<BigRational>>>()?;
         Some(ExactPolynomial { coefficients })
     }
@@ -81,6 +70,26 @@ impl ExactPolynomial {
             })
             .collect()
     }
+}
+
+/// The exact value of `p` with its variables at `values` (by name; a variable not named must
+/// not occur in `p`); `None` where one does, or a value is not finite.
+pub(crate) fn exact_value(p: &Poly, values: &[(&str, f64)]) -> Option<BigRational> {
+    let degrees = p.degrees();
+    let point: Option<Vec<BigRational>> = p
+        .vars()
+        .names()
+        .iter()
+        .zip(&degrees)
+        .map(
+            |(name, &degree)| match values.iter().find(|(n, _)| n == name) {
+                Some((_, v)) => BigRational::from_float(*v),
+                None if degree == 0 => Some(BigRational::zero()),
+                None => None,
+            },
+        )
+        .collect();
+    p.eval_exact(&point?).ok()
 }
 
 type Coefficients = Vec<BigRational>;
@@ -242,7 +251,10 @@ mod tests {
         assert_eq!(found.len(), 20);
         for (k, r) in found.iter().enumerate() {
             let exact = (k + 1) as f64 / 1000.0;
-            assert!((r.value - exact).abs() <= 2.0 * f64::EPSILON * exact, "{r:?}");
+            assert!(
+                (r.value - exact).abs() <= 2.0 * f64::EPSILON * exact,
+                "{r:?}"
+            );
             assert!(r.sign_change);
         }
     }

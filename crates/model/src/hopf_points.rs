@@ -10,7 +10,7 @@
 //! from the exact derivatives of `J` in the parameter, and Kuznetsov's `l1`. A minor that
 //! vanishes identically along the parameter is a family of centres, reported as such.
 
-use crate::exact_roots::ExactPolynomial;
+use crate::exact_roots::{exact_value, ExactPolynomial};
 use crate::linear::ModelAnalysis;
 use crate::model::Model;
 use hopf_derive::{liu_quantities, omega_squared_quantities};
@@ -79,7 +79,6 @@ fn scan_points(lo: f64, hi: f64) -> Vec<f64> {
     xs.dedup();
     xs
 }
-
 
 /// The eigenvalue check: an eigenvalue is on the imaginary axis (and at `i omega`) to within
 /// this times the Frobenius norm of the Jacobian.
@@ -309,6 +308,32 @@ impl ModelHopfSolver {
         ExactPolynomial::new(&zero.coefficients_in_var(name), &values)
     }
 
+    /// The Jacobian at the equilibrium for parameter values `values`, each entry computed
+    /// exactly and then rounded (the compiled, expanded entries cancel catastrophically near
+    /// clustered roots), where the exact Jacobian is rational in the parameters alone.
+    fn exact_jacobian(&self, values: &[f64]) -> Option<nalgebra::DMatrix<f64>> {
+        let jacobian = &self.analysis.as_ref()?.linearisation.jacobian;
+        let named: Vec<(&str, f64)> = self
+            .model
+            .parameters
+            .iter()
+            .map(String::as_str)
+            .zip(values.iter().copied())
+            .collect();
+        let mut m = nalgebra::DMatrix::zeros(self.n, self.n);
+        for (i, row) in jacobian.iter().enumerate() {
+            for (j, entry) in row.iter().enumerate() {
+                let top = exact_value(entry.numerator(), &named)?;
+                let bottom = exact_value(entry.denominator(), &named)?;
+                if num_traits::Zero::is_zero(&bottom) {
+                    return None;
+                }
+                m[(i, j)] = hopf_poly::rational_to_f64(&(top / bottom));
+            }
+        }
+        Some(m)
+    }
+
     /// The candidate roots of `Delta_(n-1)` along the search; `Err(CentreFamily)` where it
     /// vanishes identically there.
     fn candidates(&mut self, search: &HopfSearch) -> Result<Vec<f64>> {
@@ -407,7 +432,9 @@ impl ModelHopfSolver {
             .point(&values)
             .map_err(Rejection::NoEquilibrium)?;
         let n = self.n;
-        let j = self.compiled.jacobian(&x);
+        let j = self
+            .exact_jacobian(&values)
+            .unwrap_or_else(|| self.compiled.jacobian(&x));
         if !j.iter().all(|v| v.is_finite()) {
             return Err(Rejection::NoEquilibrium(Error::NoEquilibrium(
                 crate::error::NoEquilibrium::NotFinite { state: 1 },

@@ -68,7 +68,7 @@ pub use hopf_points::{
 };
 pub use hopf_query::{find_hopf_points, HopfFindings, HopfQuery, HopfReport, SEARCH_LIMIT};
 pub use integrate::{integrate, onset_check, OnsetCheck, Samples};
-pub use linear::{Assumption, Linearisation, ModelAnalysis};
+pub use linear::{Assumption, CheckedAssumption, Linearisation, ModelAnalysis};
 pub use map::{
     eigen_map, stability_map, MapEvaluator, MapPoint, PointStatus, StabilityMap, ZERO_TOLERANCE,
 };

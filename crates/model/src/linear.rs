@@ -271,6 +271,54 @@ impl std::fmt::Display for Assumption {
     }
 }
 
+/// An assumption and what the model's `[values]` make of it, where they give every variable
+/// it uses.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CheckedAssumption {
+    /// The assumption.
+    pub assumption: Assumption,
+    /// The assumed-positive quantity at the `[values]` (the factor `d`, or the root's square
+    /// `s^2`); `None` where they do not give all its variables.
+    pub at_values: Option<f64>,
+}
+
+impl CheckedAssumption {
+    /// Whether the `[values]` contradict the assumption (the factor is not positive there, or
+    /// the root's square is negative).
+    pub fn is_broken(&self) -> bool {
+        match (self.at_values, &self.assumption) {
+            (Some(v), Assumption::PositiveFactor(_)) => v.is_nan() || v <= 0.0,
+            (Some(v), Assumption::PositiveRoot { .. }) => v.is_nan() || v < 0.0,
+            (None, _) => false,
+        }
+    }
+}
+
+/// The assumption, and where the `[values]` break it, what holds there instead.
+impl std::fmt::Display for CheckedAssumption {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}", self.assumption)?;
+        let Some(v) = self.at_values.filter(|_| self.is_broken()) else {
+            return Ok(());
+        };
+        let v = hopf_eval::format_number(v);
+        match &self.assumption {
+            Assumption::PositiveFactor(d) if v == "0" => {
+                write!(f, " (broken by the [values]: {d} = 0 there)")
+            }
+            Assumption::PositiveFactor(d) => write!(
+                f,
+                " (broken by the [values]: {d} = {v} < 0 there, so there a_k and Delta_k of D J \
+                 have the signs of J's times (-1)^k and (-1)^(k(k+1)/2))"
+            ),
+            Assumption::PositiveRoot { name, .. } => write!(
+                f,
+                " (broken by the [values]: {name}^2 = {v} < 0 there, no real equilibrium)"
+            ),
+        }
+    }
+}
+
 impl Linearisation {
     /// The common denominator `D` that was cleared, or `None` if the Jacobian has none (then
     /// `D J` is `J` itself).
@@ -301,8 +349,33 @@ impl Linearisation {
 
 impl ModelAnalysis {
     /// The signs this analysis assumes of `model` (whose analysis it is): each factor of the
-    /// cleared denominator positive, then each root symbol the positive root.
-    pub fn assumptions(&self, model: &Model) -> Vec<Assumption> {
+    /// cleared denominator positive, then each root symbol the positive root; each with its
+    /// value at the model's `[values]` (printed only where they break it).
+    ///
+    /// ```
+    /// let m = hopf_model::Model::from_toml("[model]\nstates = [\"x\"]\nparameters = [\"b\"]\n\
+    ///     [equations]\nx = \"1 - x/b\"\n[equilibrium]\nx = \"b\"\n[values]\nb = -0.01\n").unwrap();
+    /// // J = -1/b: D = b is assumed positive, and b = -0.01 breaks that.
+    /// let a = m.analyse(f64::INFINITY).unwrap().assumptions(&m);
+    /// assert!(a[0].is_broken());
+    /// assert!(a[0].to_string().starts_with("b > 0 (broken by the [values]: b = -0.01 < 0 there"));
+    /// ```
+    pub fn assumptions(&self, model: &Model) -> Vec<CheckedAssumption> {
+        let values: Vec<(&str, f64)> = model.values.iter().map(|(n, v)| (n.as_str(), *v)).collect();
+        let at_values = |p: &Poly| p.eval_f64_named(&values).ok();
+        self.assumption_list(model)
+            .into_iter()
+            .map(|assumption| CheckedAssumption {
+                at_values: match &assumption {
+                    Assumption::PositiveFactor(d) => at_values(d),
+                    Assumption::PositiveRoot { square, .. } => at_values(square),
+                },
+                assumption,
+            })
+            .collect()
+    }
+
+    fn assumption_list(&self, model: &Model) -> Vec<Assumption> {
         let mut out: Vec<Assumption> = self
             .linearisation
             .denominator_factors
