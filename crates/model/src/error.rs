@@ -32,7 +32,7 @@ pub enum Error {
     /// a complex pair there is a centre (a family of centres), none is a Hopf point.
     #[error(
         "Delta_(n-1) vanishes identically along {parameter} ({}): a family of centres, no isolated Hopf point",
-        if *exact { "exactly" } else { "to within 1e-10 of |J|^(n(n-1)/2) at every scanned point" }
+        if *exact { "exactly" } else { "to within 1e-10 of prod (|lambda_i| + |lambda_j|) at every scanned point" }
     )]
     CentreFamily {
         /// The searched parameter.

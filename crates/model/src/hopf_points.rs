@@ -87,8 +87,8 @@ pub const EIGENVALUE_TOLERANCE: f64 = 1e-6;
 /// `|alpha|` at or below this times the Frobenius norm of `dJ/dmu` is no crossing.
 pub const TRANSVERSALITY_TOLERANCE: f64 = 1e-8;
 
-/// A numeric `Delta_(n-1)` within this of `|J|^(n(n-1)/2)` (its size in the Jacobian's
-/// entries) at every scanned point is identically zero: a family of centres.
+/// A numeric `Delta_(n-1)` within this of `prod_(i<j) (|lambda_i| + |lambda_j|)` (its size by
+/// Orlando's formula) at every scanned point is identically zero: a family of centres.
 pub const CENTRE_TOLERANCE: f64 = 1e-10;
 
 /// Why a root of `Delta_(n-1)` is not a Hopf point.
@@ -272,17 +272,26 @@ impl ModelHopfSolver {
         Ok(q)
     }
 
-    /// `Delta_(n-1)` at `values` and its size `|J|^(n(n-1)/2)` (NaN where either fails).
+    /// `Delta_(n-1)` at `values` and its size `prod_(i<j) (|lambda_i| + |lambda_j|)` (by
+    /// Orlando's formula `|Delta_(n-1)| = |prod_(i<j) (lambda_i + lambda_j)|`, so rounding
+    /// alone leaves it a tiny fraction of that); NaN where either fails.
     fn zero_minor(&mut self, values: &[f64]) -> (f64, f64) {
         let k = self.n - 1;
         let minor = self
             .quantities(values)
             .map_or(f64::NAN, |q| q.minors[k - 1]);
         let size = self.compiled.point(values).map_or(f64::NAN, |x| {
-            self.compiled
-                .jacobian(&x)
-                .norm()
-                .powi((k * (k + 1) / 2) as i32)
+            let moduli: Vec<f64> = hopf_eval::eigenvalues(&self.compiled.jacobian(&x))
+                .iter()
+                .map(|z| z.norm())
+                .collect();
+            let mut size = 1.0;
+            for i in 0..moduli.len() {
+                for j in i + 1..moduli.len() {
+                    size *= moduli[i] + moduli[j];
+                }
+            }
+            size
         });
         (minor, size)
     }
