@@ -295,7 +295,7 @@ fn point_kind(p: &hopf_model::ModelHopfPoint) -> String {
     }
     if p.unstable_roots > 0 {
         kind += &format!(
-            ", of an unstable equilibrium: {} unstable roots",
+            ", of an unstable equilibrium with {} unstable roots",
             p.unstable_roots
         );
     }

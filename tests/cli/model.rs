@@ -359,3 +359,115 @@ fn map_shards_merge_into_the_whole_map_and_refuse_gaps() {
     assert_input_error(&other, "no map.shard-I-of-N.csv files");
     std::fs::remove_dir_all(&base).ok();
 }
+
+fn hopf_json(model: &str, parameter: &str, range: &[&str]) -> serde_json::Value {
+    let mut args = vec!["model", model, "--hopf", parameter, "--format", "json"];
+    args.extend_from_slice(range);
+    json(&args)
+}
+
+#[test]
+fn every_one_of_twelve_hopf_points_is_reported_over_the_default_range() {
+    // Delta_1 = -(b - 1)...(b - 12): b = 1..12 exactly (tests/data/models/twelve-hopf-points.toml).
+    let doc = hopf_json("tests/data/models/twelve-hopf-points.toml", "b", &[]);
+    let values: Vec<f64> = doc["points"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| p["value"].as_f64().unwrap())
+        .collect();
+    assert_eq!(values, (1..=12).map(f64::from).collect::<Vec<_>>());
+    assert!(doc.get("rejected").is_none());
+}
+
+#[test]
+fn clustered_roots_are_printed_to_the_last_place() {
+    // Delta_1 = -(b - 1/1000)...(b - 20/1000) (tests/data/models/clustered-hopf-points.toml).
+    let doc = hopf_json("tests/data/models/clustered-hopf-points.toml", "b", &[]);
+    let points = doc["points"].as_array().unwrap();
+    assert_eq!(points.len(), 20);
+    for (k, p) in (1..=20).zip(points) {
+        let exact = f64::from(k) / 1000.0;
+        let value = p["value"].as_f64().unwrap();
+        assert!(
+            (value - exact).abs() <= 2.0 * f64::EPSILON * exact,
+            "{value}"
+        );
+    }
+}
+
+#[test]
+fn a_double_root_is_a_non_crossing_point() {
+    // Delta_1 = -(b - 1)^2 (tests/data/models/double-root.toml): alpha = 0 at b = 1.
+    let doc = hopf_json(
+        "tests/data/models/double-root.toml",
+        "b",
+        &["--from", "-5", "--to", "5"],
+    );
+    let p = &doc["points"][0];
+    assert_eq!(p["value"], 1.0);
+    assert_eq!(p["alpha"], 0.0);
+    assert_eq!(p["transversal"], false);
+    assert_eq!(p["kind"], "degenerate");
+}
+
+#[test]
+fn a_hopf_point_of_an_unstable_equilibrium_and_a_neutral_saddle() {
+    // Eigenvalues mu/2 +- sqrt(mu^2/4 - 1) and 2 (tests/data/models/unstable-hopf.toml).
+    let args = ["--from", "-10", "--to", "10"];
+    let doc = hopf_json("tests/data/models/unstable-hopf.toml", "mu", &args);
+    assert_eq!(doc["points"].as_array().unwrap().len(), 1);
+    assert_eq!(doc["points"][0]["value"], 0.0);
+    assert_eq!(doc["points"][0]["unstable_roots"], 1);
+    assert_eq!(doc["rejected"][0]["value"], -2.5);
+    let reason = doc["rejected"][0]["reason"].as_str().unwrap();
+    assert!(
+        reason.starts_with("a neutral saddle: real eigenvalues 2 and -2"),
+        "{reason}"
+    );
+    let text = hopf(&[
+        "model",
+        "tests/data/models/unstable-hopf.toml",
+        "--hopf",
+        "mu",
+        "--from",
+        "-10",
+        "--to",
+        "10",
+    ]);
+    assert!(text
+        .stdout
+        .contains("(supercritical, of an unstable equilibrium with 1 unstable roots)"));
+}
+
+#[test]
+fn a_family_of_centres_exits_1_saying_so() {
+    // Lotka-Volterra: trace J = 0 for every parameter value (tests/data/models/lotka-volterra.*).
+    for (file, how) in [
+        ("tests/data/models/lotka-volterra.toml", "(exactly)"),
+        ("tests/data/models/lotka-volterra.ode", "(to within 1e-10"),
+    ] {
+        let run = hopf(&["model", file, "--hopf", "a", "--from", "0.01", "--to", "10"]);
+        assert_eq!(run.code, 1, "{}", run.stderr);
+        assert!(run.stdout.is_empty());
+        assert!(run.stderr.contains("a family of centres") && run.stderr.contains(how));
+    }
+}
+
+#[test]
+fn rossler_at_b_0_is_degenerate() {
+    // c1 = 0 exactly (tests/data/models/rossler-b0.toml).
+    let args = ["--from", "-1", "--to", "1"];
+    let doc = hopf_json("tests/data/models/rossler-b0.toml", "a", &args);
+    assert_eq!(doc["points"][0]["kind"], "degenerate");
+}
+
+#[test]
+fn an_assumption_that_the_values_break_is_stated_as_broken() {
+    // J = -1/b, D = b assumed positive, [values] b = -0.01 (tests/data/models/broken-assumption.toml).
+    let run = hopf(&["model", "tests/data/models/broken-assumption.toml"]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    assert!(run
+        .stdout
+        .contains("Assumed: b > 0 (broken by the [values]: b = -0.01 < 0, where the signs"));
+}

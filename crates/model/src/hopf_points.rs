@@ -20,7 +20,7 @@ use super::compiled::{CompiledModel, ParameterDerivative};
 use super::quantities::{numeric_quantities, CompiledQuantities, Quantities};
 use crate::error::{Error, Result};
 use hopf_eval::roots::brent;
-use hopf_eval::{HopfKind, HopfNormalForm};
+use hopf_eval::{format_number, HopfKind, HopfNormalForm};
 
 /// One Hopf point of a model.
 #[derive(Clone, Debug)]
@@ -117,13 +117,15 @@ impl std::fmt::Display for Rejection {
             Rejection::NoEquilibrium(e) => write!(f, "no equilibrium: {e}"),
             Rejection::NeutralSaddle { root } => write!(
                 f,
-                "a neutral saddle: real eigenvalues {root:e} and {:e}, no pair on the imaginary axis",
-                -root
+                "a neutral saddle: real eigenvalues {} and {}, no pair on the imaginary axis",
+                format_number(*root),
+                format_number(-root)
             ),
             Rejection::OffAxis { nearest } => write!(
                 f,
-                "no eigenvalue on the imaginary axis: the nearest is {:e} {:+e}i",
-                nearest.re, nearest.im
+                "no eigenvalue on the imaginary axis: the nearest is {} {:+}i",
+                format_number(nearest.re),
+                nearest.im
             ),
             Rejection::Failed(e) => write!(f, "{e}"),
         }

@@ -304,16 +304,16 @@ impl std::fmt::Display for CheckedAssumption {
         let v = hopf_eval::format_number(v);
         match &self.assumption {
             Assumption::PositiveFactor(d) if v == "0" => {
-                write!(f, " (broken by the [values]: {d} = 0 there)")
+                write!(f, " (broken by the [values]: {d} = 0)")
             }
             Assumption::PositiveFactor(d) => write!(
                 f,
-                " (broken by the [values]: {d} = {v} < 0 there, so there a_k and Delta_k of D J \
-                 have the signs of J's times (-1)^k and (-1)^(k(k+1)/2))"
+                " (broken by the [values]: {d} = {v} < 0, where the signs of a_k and Delta_k of \
+                 D J are J's times (-1)^k and (-1)^(k(k+1)/2))"
             ),
             Assumption::PositiveRoot { name, .. } => write!(
                 f,
-                " (broken by the [values]: {name}^2 = {v} < 0 there, no real equilibrium)"
+                " (broken by the [values]: {name}^2 = {v} < 0, no real equilibrium)"
             ),
         }
     }
@@ -358,7 +358,7 @@ impl ModelAnalysis {
     /// // J = -1/b: D = b is assumed positive, and b = -0.01 breaks that.
     /// let a = m.analyse(f64::INFINITY).unwrap().assumptions(&m);
     /// assert!(a[0].is_broken());
-    /// assert!(a[0].to_string().starts_with("b > 0 (broken by the [values]: b = -0.01 < 0 there"));
+    /// assert!(a[0].to_string().starts_with("b > 0 (broken by the [values]: b = -0.01 < 0, where"));
     /// ```
     pub fn assumptions(&self, model: &Model) -> Vec<CheckedAssumption> {
         let values: Vec<(&str, f64)> = model.values.iter().map(|(n, v)| (n.as_str(), *v)).collect();

@@ -199,7 +199,7 @@ fn an_assumption_the_values_break_says_so() {
     assert_eq!(a[0].at_values, Some(-0.01));
     assert!(a[0]
         .to_string()
-        .starts_with("b > 0 (broken by the [values]: b = -0.01 < 0 there"));
+        .starts_with("b > 0 (broken by the [values]: b = -0.01 < 0, where the signs"));
     // Where they hold, the assumption reads as before.
     let brusselator = model("scaled-brusselator.toml");
     let held = brusselator
