@@ -262,6 +262,7 @@ fn hopf_json(model: &Model, parameter: &str, findings: &HopfFindings) -> String 
             ),
             c1: [p.normal_form.c1.re, p.normal_form.c1.im],
             eigenvalue: [p.eigenvalue.re, p.eigenvalue.im],
+            undefined: p.undefined().into_iter().collect(),
             simulation: onset.as_ref().map(|c| match c {
                 Ok(c) => SimulationJson::Done {
                     value: c.value,

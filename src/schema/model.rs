@@ -73,6 +73,9 @@ pub struct HopfPointJson {
     pub c1: [f64; 2],
     /// The Jacobian's eigenvalue nearest `i omega`, as `[re, im]` (the cross-check).
     pub eigenvalue: [f64; 2],
+    /// The keys above written `null` (not finite numbers), each with why; left out when none.
+    #[serde(skip_serializing_if = "std::collections::BTreeMap::is_empty")]
+    pub undefined: std::collections::BTreeMap<&'static str, &'static str>,
     /// With `--simulate`, at a supercritical point: the simulation just past it.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub simulation: Option<SimulationJson>,

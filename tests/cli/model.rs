@@ -471,3 +471,25 @@ fn an_assumption_that_the_values_break_is_stated_as_broken() {
         .stdout
         .contains("Assumed: b > 0 (broken by the [values]: b = -0.01 < 0, where the signs"));
 }
+
+#[test]
+fn the_json_says_why_a_key_is_null() {
+    // omega = sqrt(-a) = 1e-150 next to a Bogdanov-Takens point (tests/data/models/bogdanov-takens.toml).
+    let doc = json(&[
+        "model",
+        "tests/data/models/bogdanov-takens.toml",
+        "--hopf",
+        "mu",
+        "--set",
+        "a=-1e-300",
+        "--format",
+        "json",
+    ]);
+    let p = &doc["points"][0];
+    assert!(p["l1"].is_null());
+    assert_eq!(p["alpha"], 0.5);
+    assert!(p["undefined"]["l1"]
+        .as_str()
+        .unwrap()
+        .contains("omega -> 0"));
+}

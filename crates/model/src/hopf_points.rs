@@ -6,15 +6,15 @@
 //! equilibrium where Liu's other conditions hold, otherwise of one with unstable roots, whose
 //! number is stated); anything else (a neutral saddle `+-r`, no equilibrium, an eigenvalue off
 //! the axis) is rejected with its reason, and the search goes on. At each point `alpha = Re
-//! dlambda/dmu = Re(p^* J'(mu) q)` (`= -(dP/dmu)/(dP/dlambda)` for `P = det(lambda I - J)`)
-//! from the exact derivatives of `J` in the parameter, and Kuznetsov's `l1`. A minor that
+//! dlambda/dmu = Re(-(dP/dmu)/(dP/dlambda))` at `i omega` for `P = det(lambda I - J)`, from the
+//! exact derivative of `J` in the parameter, and Kuznetsov's `l1`. A minor that
 //! vanishes identically along the parameter is a family of centres, reported as such.
 
 use crate::exact_roots::{exact_value, ExactPolynomial};
 use crate::linear::ModelAnalysis;
 use crate::model::Model;
 use hopf_derive::{liu_quantities, omega_squared_quantities};
-use nalgebra::Complex;
+use nalgebra::{Complex, DMatrix};
 
 use super::compiled::{CompiledModel, ParameterDerivative};
 use super::quantities::{numeric_quantities, CompiledQuantities, Quantities};
@@ -29,8 +29,9 @@ pub struct ModelHopfPoint {
     pub value: f64,
     /// `omega` from Liu's `omega^2` formula.
     pub omega: f64,
-    /// `d Re(lambda) / d parameter`: `Re(p^* J' q)` with `J'` the exact derivative of the
-    /// Jacobian along the equilibrium; 0 where the crossing is not transversal.
+    /// `d Re(lambda) / d parameter`: `Re(-(dP/dmu)/(dP/dlambda))` at `i omega` for
+    /// `P = det(lambda I - J)`, with `J'` the exact derivative of the Jacobian along the
+    /// equilibrium; 0 where the crossing is not transversal.
     pub alpha: f64,
     /// Whether the pair crosses transversally: `|alpha|` above [`TRANSVERSALITY_TOLERANCE`]
     /// times the Frobenius norm of `J'` (otherwise a non-crossing point, of kind degenerate).
@@ -48,6 +49,30 @@ pub struct ModelHopfPoint {
     pub eigenvalue: Complex<f64>,
     /// All parameter values there.
     pub parameters: Vec<f64>,
+}
+
+impl ModelHopfPoint {
+    /// The numbers of this point that are not finite (written `null` in JSON), each with why:
+    /// `l1` (and `c1`) where `omega -> 0` (a Bogdanov-Takens point nearby, `l1 = Re(c1)/omega`
+    /// diverges) or the normal form's linear solves are singular; `alpha` where `J'` is not
+    /// finite.
+    pub fn undefined(&self) -> Vec<(&'static str, &'static str)> {
+        let mut out = Vec::new();
+        let c1 = self.normal_form.c1;
+        if !(c1.re.is_finite() && c1.im.is_finite()) {
+            out.push((
+                "c1",
+                "a linear solve of Kuznetsov's formula is singular or overflows (omega -> 0, or a zero or 2 i omega eigenvalue beside the pair)",
+            ));
+        }
+        if !self.normal_form.l1.is_finite() {
+            out.push(("l1", "l1 = Re(c1)/omega is not finite: omega -> 0 (a Bogdanov-Takens point nearby) or c1 is not finite"));
+        }
+        if !self.alpha.is_finite() {
+            out.push(("alpha", "dJ/dmu or the adjugate at i omega is not finite"));
+        }
+        out
+    }
 }
 
 /// A search along parameter `parameter` (an index into the model's parameters) in `(lo, hi)`.
@@ -234,6 +259,39 @@ fn crossing_pair(
             }
         }
     }
+}
+
+/// `dlambda/dmu = -(dP/dmu)/(dP/dlambda)` at `(i omega, mu)` for `P = det(lambda I - J(mu))`:
+/// with `M = i omega I - J`, `dP/dlambda = tr adj(M)` and `dP/dmu = -tr(adj(M) J')` (Jacobi's
+/// formula), so `dlambda/dmu = tr(adj(M) J') / tr(adj(M))`, the adjugate by cofactors. No
+/// eigenvector is normalised, so it stays exact as `omega -> 0` (a Bogdanov-Takens point).
+fn crossing_speed(j: &DMatrix<f64>, dj: &DMatrix<f64>, omega: f64) -> Complex<f64> {
+    let n = j.nrows();
+    let m = DMatrix::from_fn(n, n, |r, c| {
+        let shift = if r == c {
+            Complex::new(0.0, omega)
+        } else {
+            Complex::new(0.0, 0.0)
+        };
+        shift - Complex::new(j[(r, c)], 0.0)
+    });
+    let cofactor = |r: usize, c: usize| -> Complex<f64> {
+        let minor = m.clone().remove_row(r).remove_column(c);
+        let sign = if (r + c) % 2 == 0 { 1.0 } else { -1.0 };
+        minor.determinant() * sign
+    };
+    let (mut top, mut bottom) = (Complex::new(0.0, 0.0), Complex::new(0.0, 0.0));
+    for r in 0..n {
+        for c in 0..n {
+            // adj(M)[c][r] is the cofactor of M at (r, c).
+            let adjugate = cofactor(r, c);
+            top += adjugate * dj[(r, c)];
+            if r == c {
+                bottom += adjugate;
+            }
+        }
+    }
+    top / bottom
 }
 
 impl ModelHopfSolver {
@@ -466,9 +524,7 @@ impl ModelHopfSolver {
             .compiled
             .jacobian_derivative(derivative, &x)
             .map_err(Rejection::Failed)?;
-        let alpha = (normal_form.left.transpose()
-            * (dj.map(|v| Complex::new(v, 0.0)) * &normal_form.right))[(0, 0)]
-            .re;
+        let alpha = crossing_speed(&j, &dj, omega).re;
         let transversal = alpha.abs() > TRANSVERSALITY_TOLERANCE * dj.norm();
         let alpha = if transversal { alpha } else { 0.0 };
         let kind = HopfKind::of(&normal_form, alpha);

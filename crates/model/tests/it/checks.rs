@@ -211,3 +211,22 @@ fn an_assumption_the_values_break_says_so() {
         .iter()
         .all(|a| a.to_string() == a.assumption.to_string()));
 }
+
+#[test]
+fn alpha_stays_exact_next_to_a_bogdanov_takens_point() {
+    // Re(lambda) = mu/2, so alpha = 1/2 for every a < 0, while omega = sqrt(-a) -> 0 and l1
+    // diverges (tests/data/models/bogdanov-takens.toml); the keys that are not finite say why.
+    let m = model("bogdanov-takens.toml");
+    for a in [-1.0, -1e-12, -1e-300] {
+        let found = search(&m, "mu", &[("a", a)], -1.0, 1.0).unwrap();
+        let p = &found.points[0];
+        assert!(close(p.omega, (-a).sqrt(), 1e-12));
+        assert!(close(p.alpha, 0.5, 1e-12), "{a}: {}", p.alpha);
+        assert!(p.transversal);
+    }
+    let found = search(&m, "mu", &[("a", -1e-300)], -1.0, 1.0).unwrap();
+    let p = &found.points[0];
+    assert_eq!(p.kind, HopfKind::Degenerate);
+    let keys: Vec<&str> = p.undefined().iter().map(|(k, _)| *k).collect();
+    assert!(keys.contains(&"l1"), "{keys:?}");
+}
