@@ -275,7 +275,7 @@ impl CompiledModel {
         let (second, third) = (entries(&self.second), entries(&self.third));
         ModelForms {
             n: self.states,
-            magnitudes: CompiledModel::form_magnitudes(&second, &third),
+            magnitudes: form_magnitudes(&second, &third),
             second,
             third,
         }
@@ -357,18 +357,18 @@ impl CompiledModel {
         }
         Ok(m)
     }
+}
 
-    /// The Frobenius norms of the second and third derivative tensors at `x` (every ordering of
-    /// the state indices counted): the scale of `B` and `C`.
-    fn form_magnitudes(second: &[(Vec<usize>, f64)], third: &[(Vec<usize>, f64)]) -> (f64, f64) {
-        let norm = |t: &[(Vec<usize>, f64)]| {
-            t.iter()
-                .map(|(ix, v)| distinct_orderings(&ix[1..]) as f64 * v * v)
-                .sum::<f64>()
-                .sqrt()
-        };
-        (norm(second), norm(third))
-    }
+/// The Frobenius norms of the second and third derivative tensors from their non-zero entries
+/// (every ordering of the state indices counted): the scale of `B` and `C`.
+fn form_magnitudes(second: &[(Vec<usize>, f64)], third: &[(Vec<usize>, f64)]) -> (f64, f64) {
+    let norm = |t: &[(Vec<usize>, f64)]| {
+        t.iter()
+            .map(|(ix, v)| distinct_orderings(&ix[1..]) as f64 * v * v)
+            .sum::<f64>()
+            .sqrt()
+    };
+    (norm(second), norm(third))
 }
 
 /// How many distinct orderings the multiset `indices` has.

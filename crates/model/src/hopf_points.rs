@@ -120,8 +120,10 @@ pub const CENTRE_TOLERANCE: f64 = 1e-10;
 #[derive(Clone, Debug, PartialEq)]
 #[non_exhaustive]
 pub enum Rejection {
-    /// No equilibrium there (or its Jacobian is not finite).
+    /// No equilibrium there.
     NoEquilibrium(Error),
+    /// The Jacobian there is not finite.
+    NotFinite,
     /// A pair of real eigenvalues `+-root`: a neutral saddle (Orlando's formula).
     NeutralSaddle {
         /// The positive one.
@@ -140,6 +142,7 @@ impl std::fmt::Display for Rejection {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             Rejection::NoEquilibrium(e) => write!(f, "no equilibrium: {e}"),
+            Rejection::NotFinite => write!(f, "the Jacobian is not finite there"),
             Rejection::NeutralSaddle { root } => write!(
                 f,
                 "a neutral saddle: real eigenvalues {} and {}, no pair on the imaginary axis",
@@ -277,7 +280,7 @@ fn crossing_speed(j: &DMatrix<f64>, dj: &DMatrix<f64>, omega: f64) -> Complex<f6
     });
     let cofactor = |r: usize, c: usize| -> Complex<f64> {
         let minor = m.clone().remove_row(r).remove_column(c);
-        let sign = if (r + c) % 2 == 0 { 1.0 } else { -1.0 };
+        let sign = if (r + c).is_multiple_of(2) { 1.0 } else { -1.0 };
         minor.determinant() * sign
     };
     let (mut top, mut bottom) = (Complex::new(0.0, 0.0), Complex::new(0.0, 0.0));
@@ -505,9 +508,7 @@ impl ModelHopfSolver {
             .exact_jacobian(&values)
             .unwrap_or_else(|| self.compiled.jacobian(&x));
         if !j.iter().all(|v| v.is_finite()) {
-            return Err(Rejection::NoEquilibrium(Error::NoEquilibrium(
-                crate::error::NoEquilibrium::NotFinite { state: 1 },
-            )));
+            return Err(Rejection::NotFinite);
         }
         let scale = j.norm();
         let eigen = hopf_eval::eigenvalues(&j);
