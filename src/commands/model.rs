@@ -227,15 +227,32 @@ fn hopf(args: &ModelArgs, name: &str, model: &Model, parameter: &str) -> Outcome
         format_number(hi),
         others_text(model, &values, &[k])
     );
+    let rejected: Vec<String> = findings
+        .rejected
+        .iter()
+        .map(|r| format!("{parameter} = {}: {}", format_number(r.value), r.reason))
+        .collect();
     if found.is_empty() {
+        let dropped = if rejected.is_empty() {
+            String::new()
+        } else {
+            let more = match rejected.len() {
+                0..=3 => String::new(),
+                n => format!("; and {} more", n - 3),
+            };
+            format!(
+                " (roots of Delta_(n-1) that are none: {}{more})",
+                rejected[..rejected.len().min(3)].join("; ")
+            )
+        };
         return Err(Failure::NoResult(format!(
-            "{name}: no Hopf point of \"{}\" for {context}",
+            "{name}: no Hopf point of \"{}\" for {context}{dropped}",
             model.name
         )));
     }
     Ok(match args.format {
         SymbolicFormat::Json => hopf_json(model, parameter, &findings),
-        _ => hopf_text(model, parameter, &context, found),
+        _ => hopf_text(model, parameter, &context, found, &rejected),
     })
 }
 
@@ -303,7 +320,13 @@ fn point_kind(p: &hopf_model::ModelHopfPoint) -> String {
     kind
 }
 
-fn hopf_text(model: &Model, parameter: &str, context: &str, found: &[HopfReport]) -> String {
+fn hopf_text(
+    model: &Model,
+    parameter: &str,
+    context: &str,
+    found: &[HopfReport],
+    rejected: &[String],
+) -> String {
     let mut out = format!(
         "Hopf points of \"{}\" along {context} (Liu's criterion on Delta_(n-1), checked against the eigenvalues):\n",
         model.name
@@ -341,6 +364,9 @@ fn hopf_text(model: &Model, parameter: &str, context: &str, found: &[HopfReport]
             Some(Err(e)) => out += &format!("    simulation failed: {e}\n"),
             None => {}
         }
+    }
+    for r in rejected {
+        out += &format!("  not a Hopf point: {r}\n");
     }
     out += "l1 is Kuznetsov's: A q = i omega q, A^T p = -i omega p, <q, q> = 1, <p, q> = 1, l1 = Re(c1)/omega.\n";
     out

@@ -493,3 +493,22 @@ fn the_json_says_why_a_key_is_null() {
         .unwrap()
         .contains("omega -> 0"));
 }
+
+#[test]
+fn rejected_roots_are_listed_and_no_point_says_what_was_searched() {
+    // The neutral saddle at mu = -2.5 of tests/data/models/unstable-hopf.toml.
+    let args = [
+        "model",
+        "tests/data/models/unstable-hopf.toml",
+        "--hopf",
+        "mu",
+    ];
+    let run = hopf(&[&args[..], &["--from", "-10", "--to", "10"]].concat());
+    assert!(run
+        .stdout
+        .contains("  not a Hopf point: mu = -2.5: a neutral saddle"));
+    let none = hopf(&[&args[..], &["--from", "-10", "--to", "-1"]].concat());
+    assert_eq!(none.code, 1);
+    assert!(none.stderr.contains("no Hopf point of"));
+    assert!(none.stderr.contains("for mu in (-10, -1), with r = 2 (roots of Delta_(n-1) that are none: mu = -2.5: a neutral saddle"));
+}
