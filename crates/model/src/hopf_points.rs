@@ -116,6 +116,10 @@ pub const TRANSVERSALITY_TOLERANCE: f64 = 1e-8;
 /// Orlando's formula) at every scanned point is identically zero: a family of centres.
 pub const CENTRE_TOLERANCE: f64 = 1e-10;
 
+/// The highest degree in the parameter at which `Delta_(n-1)`'s roots are isolated exactly
+/// (Sturm sequences in rational arithmetic); above it the numeric minor is scanned.
+pub const MAX_EXACT_DEGREE: u32 = 64;
+
 /// Why a root of `Delta_(n-1)` is not a Hopf point.
 #[derive(Clone, Debug, PartialEq)]
 #[non_exhaustive]
@@ -360,7 +364,8 @@ impl ModelHopfSolver {
     }
 
     /// `Delta_(n-1)` as an exact polynomial in the searched parameter at the others' values,
-    /// where it is one (an exact equilibrium without root symbols in the minor).
+    /// where it is one (an exact equilibrium without root symbols in the minor) of degree at
+    /// most [`MAX_EXACT_DEGREE`].
     fn exact_minor(&self, search: &HopfSearch) -> Option<ExactPolynomial> {
         let a = self.analysis.as_ref()?;
         let zero = &a.hurwitz.minors[self.n - 2];
@@ -369,6 +374,9 @@ impl ModelHopfSolver {
             return None;
         }
         let name = &self.model.parameters[search.parameter];
+        if zero.degree_in(name) > MAX_EXACT_DEGREE {
+            return None;
+        }
         let values: Vec<(&str, f64)> = self
             .model
             .parameters

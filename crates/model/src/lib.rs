@@ -64,7 +64,7 @@ pub use error::{AxisProblem, Error, NoEquilibrium, Result};
 pub use formulas::{model_formulas, Formulas, LiuConditions, ModelFormulas, FORMULAS_MAX_TERMS};
 pub use hopf_points::{
     HopfSearch, HopfSearchResult, ModelHopfPoint, ModelHopfSolver, RejectedCandidate, Rejection,
-    CENTRE_TOLERANCE, EIGENVALUE_TOLERANCE, TRANSVERSALITY_TOLERANCE,
+    CENTRE_TOLERANCE, EIGENVALUE_TOLERANCE, MAX_EXACT_DEGREE, TRANSVERSALITY_TOLERANCE,
 };
 pub use hopf_query::{find_hopf_points, HopfFindings, HopfQuery, HopfReport, SEARCH_LIMIT};
 pub use integrate::{integrate, onset_check, OnsetCheck, Samples};
