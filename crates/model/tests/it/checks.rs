@@ -230,3 +230,20 @@ fn alpha_stays_exact_next_to_a_bogdanov_takens_point() {
     let keys: Vec<&str> = p.undefined().iter().map(|(k, _)| *k).collect();
     assert!(keys.contains(&"l1"), "{keys:?}");
 }
+
+#[test]
+fn the_numeric_scan_drops_the_neutral_saddle_too() {
+    // unstable-hopf.ode: the same roots as unstable-hopf.toml, by Newton's method and a scan.
+    let m = model("unstable-hopf.ode");
+    let found = search(&m, "mu", &[], -10.0, 10.0).unwrap();
+    assert_eq!(found.points.len(), 1, "{:?}", found.rejected);
+    assert!(found.points[0].value.abs() < 1e-12);
+    assert_eq!(found.points[0].unstable_roots, 1);
+    assert!(close(found.points[0].alpha, 0.5, 1e-9));
+    assert_eq!(found.rejected.len(), 1);
+    assert!(close(found.rejected[0].value, -2.5, 1e-12));
+    assert!(matches!(
+        found.rejected[0].reason,
+        Rejection::NeutralSaddle { .. }
+    ));
+}
