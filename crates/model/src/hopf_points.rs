@@ -27,7 +27,8 @@ use hopf_eval::{format_number, HopfKind, HopfNormalForm};
 pub struct ModelHopfPoint {
     /// The parameter's value.
     pub value: f64,
-    /// `omega` from Liu's `omega^2` formula.
+    /// `omega`: from Liu's `omega^2` formula where Liu's other conditions hold, otherwise the
+    /// crossing eigenvalue's imaginary part.
     pub omega: f64,
     /// `d Re(lambda) / d parameter`: `Re(-(dP/dmu)/(dP/dlambda))` at `i omega` for
     /// `P = det(lambda I - J)`, with `J'` the exact derivative of the Jacobian along the
