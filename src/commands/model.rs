@@ -13,8 +13,8 @@ use hopf_model::{
     HopfQuery, MapPlan, MapRecord, MapRequest, Model, MAP_PREFIX,
 };
 use hopf_report::model::{
-    analysis_report, hopf_points_json, hopf_points_text, map_files, map_summary, merge_summary,
-    numeric_report, search_context,
+    analysis_report, dropped_roots, hopf_points_json, hopf_points_text, map_files, map_summary,
+    merge_summary, numeric_report, rejected_lines, search_context,
 };
 
 use crate::cli::{ModelArgs, SymbolicFormat};
@@ -118,17 +118,18 @@ fn hopf(args: &ModelArgs, name: &str, model: &Model, parameter: &str) -> Outcome
     );
     query.simulate = args.simulate;
     query.max_terms = args.max_terms as f64;
-    let found = find_hopf_points(model, &query).map_err(|e| failure(name, e))?;
+    let findings = find_hopf_points(model, &query).map_err(|e| failure(name, e))?;
     let context = search_context(model, parameter, k, query.range, &values);
-    if found.is_empty() {
+    if findings.points.is_empty() {
+        let dropped = dropped_roots(&rejected_lines(parameter, &findings));
         return Err(Failure::NoResult(format!(
-            "{name}: no Hopf point of \"{}\" for {context}",
+            "{name}: no Hopf point of \"{}\" for {context}{dropped}",
             model.name
         )));
     }
     Ok(match args.format {
-        SymbolicFormat::Json => hopf_points_json(model, parameter, &found),
-        _ => hopf_points_text(model, parameter, &context, &found),
+        SymbolicFormat::Json => hopf_points_json(model, parameter, &findings),
+        _ => hopf_points_text(model, parameter, &context, &findings),
     })
 }
 

@@ -6,14 +6,14 @@ use std::path::{Path, PathBuf};
 
 use hopf_eval::format_number;
 use hopf_model::{
-    map_table, HopfReport, MapPlan, Model, ModelAnalysis, ModelFormulas, NumericAnalysis,
-    PointStatus, StabilityMap,
+    map_table, HopfFindings, HopfReport, MapPlan, Model, ModelAnalysis, ModelFormulas,
+    ModelHopfPoint, NumericAnalysis, PointStatus, StabilityMap,
 };
 
 use crate::grid::map_svg;
 use crate::hurwitz::{json_value, render};
 use crate::schema::model::{
-    HopfPointJson, HopfPointsJson, ModelAnalysisJson, SimulationJson, StateValues,
+    HopfPointJson, HopfPointsJson, ModelAnalysisJson, RejectedJson, SimulationJson, StateValues,
 };
 use crate::{to_json_text, Result, SymbolicFormat};
 
@@ -219,17 +219,60 @@ pub fn search_context(
     )
 }
 
-/// The Hopf points `found` along `parameter` as the JSON document.
-pub fn hopf_points_json(model: &Model, parameter: &str, found: &[HopfReport]) -> String {
-    let points = found
+/// The candidates `findings` rejected, each as `parameter = value: reason`.
+pub fn rejected_lines(parameter: &str, findings: &HopfFindings) -> Vec<String> {
+    findings
+        .rejected
+        .iter()
+        .map(|r| format!("{parameter} = {}: {}", format_number(r.value), r.reason))
+        .collect()
+}
+
+/// What a search without a Hopf point dropped, for its message: the first three rejected roots
+/// and how many more (empty when none was rejected).
+pub fn dropped_roots(rejected: &[String]) -> String {
+    if rejected.is_empty() {
+        return String::new();
+    }
+    let more = match rejected.len() {
+        0..=3 => String::new(),
+        n => format!("; and {} more", n - 3),
+    };
+    format!(
+        " (roots of Delta_(n-1) that are none: {}{more})",
+        rejected[..rejected.len().min(3)].join("; ")
+    )
+}
+
+/// The kind, then where the pair does not cross or the equilibrium is unstable, that.
+fn point_kind(p: &ModelHopfPoint) -> String {
+    let mut kind = p.kind.name().to_string();
+    if !p.transversal {
+        kind += ", no crossing";
+    }
+    if p.unstable_roots > 0 {
+        kind += &format!(
+            ", of an unstable equilibrium with {} unstable roots",
+            p.unstable_roots
+        );
+    }
+    kind
+}
+
+/// The Hopf points of `findings` along `parameter` as the JSON document.
+pub fn hopf_points_json(model: &Model, parameter: &str, findings: &HopfFindings) -> String {
+    let points = findings
+        .points
         .iter()
         .map(|HopfReport { point: p, onset }| HopfPointJson {
             parameter: parameter.to_string(),
             value: p.value,
             omega: p.omega,
             alpha: p.alpha,
+            transversal: p.transversal,
             l1: p.normal_form.l1,
             kind: p.kind.name(),
+            unstable_roots: p.unstable_roots,
             equilibrium: StateValues(
                 model
                     .states
@@ -240,6 +283,7 @@ pub fn hopf_points_json(model: &Model, parameter: &str, found: &[HopfReport]) ->
             ),
             c1: [p.normal_form.c1.re, p.normal_form.c1.im],
             eigenvalue: [p.eigenvalue.re, p.eigenvalue.im],
+            undefined: p.undefined().into_iter().collect(),
             simulation: onset.as_ref().map(|c| match c {
                 Ok(c) => SimulationJson::Done {
                     value: c.value,
@@ -254,16 +298,26 @@ pub fn hopf_points_json(model: &Model, parameter: &str, found: &[HopfReport]) ->
             }),
         })
         .collect();
-    to_json_text(&HopfPointsJson { points })
+    let rejected = findings
+        .rejected
+        .iter()
+        .map(|r| RejectedJson {
+            value: r.value,
+            reason: r.reason.to_string(),
+        })
+        .collect();
+    to_json_text(&HopfPointsJson { points, rejected })
 }
 
-/// The Hopf points `found` along `parameter` in words; `context` is [`search_context`].
+/// The Hopf points of `findings` along `parameter` in words, each rejected root after them;
+/// `context` is [`search_context`].
 pub fn hopf_points_text(
     model: &Model,
     parameter: &str,
     context: &str,
-    found: &[HopfReport],
+    findings: &HopfFindings,
 ) -> String {
+    let found = &findings.points;
     let mut out = format!(
         "Hopf points of \"{}\" along {context} (Liu's criterion on Delta_(n-1), checked against the eigenvalues):\n",
         model.name
@@ -281,7 +335,7 @@ pub fn hopf_points_text(
             format_number(p.omega),
             format_number(p.alpha),
             format_number(p.normal_form.l1),
-            p.kind.name(),
+            point_kind(p),
             equilibrium.join(", "),
             format_number(p.eigenvalue.re),
             p.eigenvalue.im,
@@ -301,6 +355,9 @@ pub fn hopf_points_text(
             Some(Err(e)) => out += &format!("    simulation failed: {e}\n"),
             None => {}
         }
+    }
+    for r in rejected_lines(parameter, findings) {
+        out += &format!("  not a Hopf point: {r}\n");
     }
     out += "l1 is Kuznetsov's: A q = i omega q, A^T p = -i omega p, <q, q> = 1, <p, q> = 1, l1 = Re(c1)/omega.\n";
     out

@@ -33,6 +33,18 @@ pub struct ModelAnalysisJson {
 pub struct HopfPointsJson {
     /// The Hopf points, in increasing order of the parameter.
     pub points: Vec<HopfPointJson>,
+    /// The roots of `Delta_(n-1)` that are not Hopf points, with why (left out when none).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub rejected: Vec<RejectedJson>,
+}
+
+/// A root of `Delta_(n-1)` dropped by the checks.
+#[derive(Serialize)]
+pub struct RejectedJson {
+    /// The parameter's value.
+    pub value: f64,
+    /// Why it is not a Hopf point.
+    pub reason: String,
 }
 
 /// One Hopf point.
@@ -44,18 +56,26 @@ pub struct HopfPointJson {
     pub value: f64,
     /// The frequency from Liu's `omega^2`.
     pub omega: f64,
-    /// `d Re(lambda) / d parameter`.
+    /// `d Re(lambda) / d parameter` (0 where not transversal).
     pub alpha: f64,
+    /// Whether the pair crosses the axis transversally (`|alpha|` above `1e-8 |dJ/dmu|`).
+    pub transversal: bool,
     /// Kuznetsov's first Lyapunov coefficient `Re(c1) / omega`.
     pub l1: f64,
     /// `supercritical`, `subcritical` or `degenerate`.
     pub kind: &'static str,
+    /// The eigenvalues with positive real part there besides the pair (0: a Hopf point of a
+    /// stable equilibrium).
+    pub unstable_roots: usize,
     /// The equilibrium there, state by state (an object in the model's order of states).
     pub equilibrium: StateValues,
     /// `c1` as `[re, im]`.
     pub c1: [f64; 2],
     /// The Jacobian's eigenvalue nearest `i omega`, as `[re, im]` (the cross-check).
     pub eigenvalue: [f64; 2],
+    /// The keys above written `null` (not finite numbers), each with why; left out when none.
+    #[serde(skip_serializing_if = "std::collections::BTreeMap::is_empty")]
+    pub undefined: std::collections::BTreeMap<&'static str, &'static str>,
     /// With `--simulate`, at a supercritical point: the simulation just past it.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub simulation: Option<SimulationJson>,
