@@ -689,3 +689,318 @@ fn every_value_of_a_chart_range_is_checked() {
     assert_input_error(&run, "p1 must be at most 1e7");
     assert!(!o.exists());
 }
+
+/// Input names that clash with a target language or with the generated code's own names.
+const ADVERSARIAL_NAMES: [&str; 12] = [
+    "t0", "fn", "INFINITY", "math", "end", "int", "t1", "M_PI", "match", "_sqrt", "double", "x_",
+];
+
+/// A model name that, printed raw into a header comment, would end it and inject code (a
+/// carriage return, a right-to-left override, and Python's encoding declaration to UTF-7, in
+/// which `+AAo-` is a line break).
+const ADVERSARIAL_MODEL_NAME: &str = "evil\\rimport sys; sys.exit(3)\\r#error injected\\u202E \
+     -*- coding: utf-7 -*- +AAo-raise SystemExit(4)";
+
+/// `text` with every identifier found in `renames` replaced by its new name (number tokens such
+/// as `1e-3` left whole).
+fn renamed_identifiers(text: &str, renames: &[(String, String)]) -> String {
+    let mut out = String::new();
+    let mut chars = text.char_indices().peekable();
+    while let Some((start, c)) = chars.next() {
+        if c.is_ascii_alphanumeric() || c == '_' {
+            let mut end = start + c.len_utf8();
+            while let Some(&(k, d)) = chars.peek() {
+                if !(d.is_ascii_alphanumeric() || d == '_') {
+                    break;
+                }
+                end = k + d.len_utf8();
+                chars.next();
+            }
+            let token = &text[start..end];
+            match renames.iter().find(|(old, _)| old == token) {
+                Some((_, new)) if !c.is_ascii_digit() => out += new,
+                _ => out += token,
+            }
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}
+
+/// The model of `text` with its inputs renamed to [`ADVERSARIAL_NAMES`] and its name
+/// [`ADVERSARIAL_MODEL_NAME`], written to a file whose name holds a carriage return.
+fn adversarial_model(dir: &Path, stem: &str, text: &str) -> (PathBuf, hopf_model::Model) {
+    let model = hopf_model::Model::from_toml(text).unwrap();
+    let formulas = hopf_model::model_formulas(&model, hopf_model::Formulas::All).unwrap();
+    let renames: Vec<(String, String)> = formulas
+        .inputs
+        .iter()
+        .zip(ADVERSARIAL_NAMES)
+        .map(|(old, new)| (old.clone(), new.to_string()))
+        .collect();
+    let text: Vec<String> = renamed_identifiers(text, &renames)
+        .lines()
+        .map(|l| {
+            if l.trim_start().starts_with("name =") {
+                format!("name = \"{ADVERSARIAL_MODEL_NAME}\"")
+            } else {
+                l.to_string()
+            }
+        })
+        .collect();
+    let text = text.join("\n");
+    let path = dir.join(format!("{stem}\rimport sys; sys.exit(5)\r.toml"));
+    std::fs::write(&path, &text).unwrap();
+    (path, hopf_model::Model::from_toml(&text).unwrap())
+}
+
+/// Runs `tool` and returns its standard output, which must be a success.
+fn output_of(tool: &mut Command) -> String {
+    let out = tool.output().expect("the tool runs");
+    assert!(
+        out.status.success(),
+        "{tool:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).unwrap()
+}
+
+/// Compiles or runs `code` in `lang`, calling each of `functions` at each of `points`; one line
+/// of values per point.
+fn run_generated(
+    dir: &Path,
+    lang: &str,
+    code: &str,
+    functions: &[String],
+    points: &[Vec<f64>],
+) -> String {
+    let args = |p: &[f64], wrap: &dyn Fn(f64) -> String| {
+        p.iter().map(|&v| wrap(v)).collect::<Vec<_>>().join(", ")
+    };
+    let calls = |p: &[f64], wrap: &dyn Fn(f64) -> String, prefix: &str| -> Vec<String> {
+        functions
+            .iter()
+            .map(|f| format!("{prefix}{f}({})", args(p, wrap)))
+            .collect()
+    };
+    match lang {
+        "rust" => {
+            let body: String = points
+                .iter()
+                .map(|p| {
+                    format!(
+                        "    println!(\"{}\", {});\n",
+                        vec!["{:e}"; functions.len()].join(" "),
+                        calls(p, &|v| format!("{v:?}"), "").join(", ")
+                    )
+                })
+                .collect();
+            let src = dir.join("model.rs");
+            std::fs::write(&src, format!("{code}\nfn main() {{\n{body}}}\n")).unwrap();
+            let bin = dir.join("model-rs");
+            output_of(
+                Command::new("rustc")
+                    .args(["--edition", "2021", "-o"])
+                    .arg(&bin)
+                    .arg(&src),
+            );
+            output_of(&mut Command::new(&bin))
+        }
+        "c" => {
+            let body: String = points
+                .iter()
+                .map(|p| {
+                    let prints: String = calls(p, &|v| format!("{v:?}"), "")
+                        .iter()
+                        .map(|c| format!("    printf(\"%.17g \", {c});\n"))
+                        .collect();
+                    format!("{prints}    printf(\"\\n\");\n")
+                })
+                .collect();
+            let src = dir.join("model.c");
+            std::fs::write(
+                &src,
+                format!("{code}\n#include <stdio.h>\nint main(void) {{\n{body}    return 0;\n}}\n"),
+            )
+            .unwrap();
+            let bin = dir.join("model-c");
+            output_of(
+                Command::new("cc")
+                    .args(["-std=c99", "-ffp-contract=off", "-o"])
+                    .arg(&bin)
+                    .arg(&src)
+                    .arg("-lm"),
+            );
+            output_of(&mut Command::new(&bin))
+        }
+        "python" => {
+            std::fs::write(dir.join("generated_model.py"), code).unwrap();
+            let lines: String = points
+                .iter()
+                .map(|p| {
+                    format!(
+                        "print(' '.join(repr(float(v)) for v in [{}]))\n",
+                        calls(p, &|v| format!("{v:?}"), "generated_model.").join(", ")
+                    )
+                })
+                .collect();
+            let script = format!(
+                "import sys\nsys.path.insert(0, {:?})\nimport generated_model\n{lines}",
+                dir.to_str().unwrap()
+            );
+            output_of(Command::new("python3").arg("-c").arg(script))
+        }
+        "julia" => {
+            std::fs::write(dir.join("model.jl"), code).unwrap();
+            let lines: String = points
+                .iter()
+                .map(|p| {
+                    format!(
+                        "println(join(string.([{}]), \" \"))\n",
+                        calls(p, &|v| format!("{v:?}"), "").join(", ")
+                    )
+                })
+                .collect();
+            let script = format!(
+                "include({:?})\n{lines}",
+                dir.join("model.jl").to_str().unwrap()
+            );
+            output_of(Command::new("julia").arg("-e").arg(script))
+        }
+        other => panic!("no harness for {other}"),
+    }
+}
+
+/// The values printed, one row per line (`nan` in any spelling is NaN).
+fn printed_values(text: &str) -> Vec<Vec<f64>> {
+    text.lines()
+        .map(|l| {
+            l.split_whitespace()
+                .map(|x| {
+                    if x.to_ascii_lowercase().contains("nan") {
+                        f64::NAN
+                    } else {
+                        x.parse::<f64>().unwrap_or_else(|_| panic!("{x:?}"))
+                    }
+                })
+                .collect()
+        })
+        .collect()
+}
+
+/// The languages generated code is checked in: Rust, C and Python, and Julia where installed.
+fn target_languages() -> Vec<&'static str> {
+    let mut languages = vec!["rust", "c", "python"];
+    if Command::new("julia").arg("--version").output().is_ok() {
+        languages.push("julia");
+    }
+    languages
+}
+
+/// Every example model, with inputs named as keywords, reserved names and temporaries of every
+/// target language, a model and file name that try to end the header comment, and one model
+/// with a constant beyond f64: the generated code compiles or runs and agrees with the
+/// in-process evaluator.
+#[test]
+fn generated_code_with_adversarial_names_compiles_and_agrees_in_every_language() {
+    let base = scratch_dir("codegen-adversarial");
+    let mut models: Vec<(String, String)> = std::fs::read_dir("examples/models")
+        .unwrap()
+        .flatten()
+        .map(|e| e.path())
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .map(|p| {
+            let stem = p.file_stem().unwrap().to_string_lossy().into_owned();
+            (stem, std::fs::read_to_string(&p).unwrap())
+        })
+        .collect();
+    models.sort();
+    assert!(models.len() >= 5, "{models:?}");
+    // 10^400 is beyond f64: written as the language's infinity.
+    models.push((
+        "beyond-f64".into(),
+        "[model]\nname = \"beyond\"\nstates = [\"x\", \"y\"]\nparameters = [\"a\", \"b\"]\n\
+         [equations]\nx = \"-(10^400)*x + b*y\"\ny = \"-x - a*y\"\n\
+         [equilibrium]\nx = \"0\"\ny = \"0\"\n"
+            .into(),
+    ));
+    for (stem, text) in &models {
+        let dir = base.join(stem);
+        std::fs::create_dir_all(&dir).unwrap();
+        let (path, model) = adversarial_model(&dir, stem, text);
+        let formulas = hopf_model::model_formulas(&model, hopf_model::Formulas::All).unwrap();
+        let functions: Vec<String> = formulas.outputs.iter().map(|o| o.name.clone()).collect();
+        let points: Vec<Vec<f64>> = (0..2)
+            .map(|k| {
+                (0..formulas.inputs.len())
+                    .map(|i| 0.75 + 0.5 * k as f64 + 0.125 * i as f64)
+                    .collect()
+            })
+            .collect();
+        let mut evaluator = hopf_eval::compile::Evaluator::new(&formulas.tape);
+        let expected: Vec<Vec<f64>> = points
+            .iter()
+            .map(|p| {
+                let mut out = vec![0.0; functions.len()];
+                evaluator.evaluate(p, &mut out);
+                out
+            })
+            .collect();
+        for lang in target_languages() {
+            let run = hopf(&[
+                "codegen",
+                "--model",
+                path.to_str().unwrap(),
+                "--lang",
+                lang,
+                "--what",
+                "all",
+            ]);
+            assert_eq!(run.code, 0, "{stem} {lang}: {}", run.stderr);
+            assert!(!run.stdout.contains('\r'), "{stem} {lang}");
+            assert!(!run.stdout.contains('\u{202E}'), "{stem} {lang}");
+            let got = printed_values(&run_generated(&dir, lang, &run.stdout, &functions, &points));
+            assert_eq!(got.len(), expected.len(), "{stem} {lang}");
+            for (g, w) in got.iter().zip(&expected) {
+                assert_eq!(g.len(), w.len(), "{stem} {lang}");
+                for ((gv, wv), f) in g.iter().zip(w).zip(&functions) {
+                    let same = (gv.is_nan() && wv.is_nan())
+                        || gv == wv
+                        || (gv - wv).abs() <= 1e-12 * wv.abs().max(1e-300);
+                    assert!(same, "{stem} {lang} {f}: generated {gv}, in-process {wv}");
+                }
+            }
+        }
+    }
+    // The panel's code in every language (its names are fixed) compiles or runs as well.
+    for lang in target_languages() {
+        let run = hopf(&["codegen", "--lang", lang, "--modes", "2", "--what", "all"]);
+        assert_eq!(run.code, 0, "{}", run.stderr);
+        let dir = base.join(format!("panel-{lang}"));
+        std::fs::create_dir_all(&dir).unwrap();
+        let outputs =
+            hopf_panel::formulas::panel_formulas(2, hopf_panel::formulas::Formulas::All).unwrap();
+        let functions: Vec<String> = outputs.iter().map(|o| o.name.clone()).collect();
+        let mut evaluator = hopf_eval::compile::Evaluator::new(
+            &hopf_panel::formulas::compile_panel(&outputs).unwrap(),
+        );
+        let point = vec![300.0, 0.5, 7.0];
+        let mut want = vec![0.0; functions.len()];
+        evaluator.evaluate(&point, &mut want);
+        let got = printed_values(&run_generated(
+            &dir,
+            lang,
+            &run.stdout,
+            &functions,
+            &[point],
+        ));
+        for ((gv, wv), f) in got[0].iter().zip(&want).zip(&functions) {
+            assert!(
+                (gv - wv).abs() <= 1e-12 * wv.abs().max(1e-300),
+                "panel {lang} {f}: generated {gv}, in-process {wv}"
+            );
+        }
+    }
+    std::fs::remove_dir_all(&base).ok();
+}

@@ -90,8 +90,16 @@ pub enum Error {
         /// The declared states.
         states: Vec<String>,
     },
+    /// The model declares more states than its exact analysis takes.
+    #[error("the model declares {count} states, more than the {limit} a model may have (the Jacobian's Hurwitz analysis grows too fast beyond)")]
+    TooManyStates {
+        /// The states declared.
+        count: usize,
+        /// The most a model takes ([`crate::MAX_STATES`]).
+        limit: usize,
+    },
     /// The given equilibrium does not make a right-hand side vanish.
-    #[error("the equilibrium is not one: the equation for `{state}` is {remainder} there, not 0")]
+    #[error("the equilibrium is not one: the equation for `{state}` is {} there, not 0", shown(&remainder.to_string()))]
     NotAnEquilibrium {
         /// The state whose equation does not vanish.
         state: String,
@@ -181,6 +189,12 @@ pub enum Error {
         /// What is wrong with it.
         problem: AxisProblem,
     },
+    /// A map was asked of a model with fewer states than a Hopf bifurcation needs.
+    #[error("a stability map needs a model of at least 2 states (a Hopf bifurcation needs a pair of eigenvalues); this model has {states}")]
+    MapNeedsTwoStates {
+        /// The model's states.
+        states: usize,
+    },
     /// The two axes of a map name one parameter.
     #[error("the two axes need two different parameters")]
     SameAxes {
@@ -248,6 +262,20 @@ pub enum AxisProblem {
     /// The ends are not in increasing order.
     #[error("LO must be below HI")]
     Order,
+    /// `HI - LO` overflows: the points between the ends would not be finite.
+    #[error("HI - LO must be a finite number (the points between them are computed from it)")]
+    SpanNotFinite,
+}
+
+/// `text` cut to at most 80 characters, as every echoed value is.
+fn shown(text: &str) -> String {
+    const LIMIT: usize = 80;
+    if text.chars().count() <= LIMIT {
+        text.to_string()
+    } else {
+        let head: String = text.chars().take(LIMIT - 3).collect();
+        format!("{head}...")
+    }
 }
 
 impl Error {

@@ -47,6 +47,7 @@ mod hopf_query;
 mod integrate;
 mod linear;
 mod map;
+mod map_denominator;
 mod map_job;
 mod map_plan;
 mod model;
@@ -75,4 +76,5 @@ pub use map_plan::{
 };
 pub use model::{Equilibrium, Model, ModelFormat, RootSymbol, PI_NAME};
 pub use quantities::{numeric_quantities, CompiledQuantities, Quantities};
+pub use source::MAX_STATES;
 pub use taylor::{TaylorTerms, TensorEntry};

@@ -7,6 +7,7 @@ use hopf_jobs::Shard;
 
 use crate::error::{AxisProblem, Error, Result};
 use crate::map::{stability_map, MapEvaluator, StabilityMap};
+use crate::map_denominator::vanishing_on_grid_lines;
 use crate::model::Model;
 
 /// The fewest points an axis of a map takes.
@@ -59,6 +60,9 @@ pub fn parse_axis(model: &Model, text: &str, place: &str) -> Result<(String, Map
     if lo >= hi {
         return Err(bad(AxisProblem::Order));
     }
+    if !(hi - lo).is_finite() {
+        return Err(bad(AxisProblem::SpanNotFinite));
+    }
     Ok((
         name.trim().to_string(),
         MapAxis {
@@ -105,10 +109,17 @@ pub struct MapPlan {
 }
 
 impl MapPlan {
-    /// Checks the request against `model` (two axes on two different parameters, at most
+    /// Checks the request against `model` (at least 2 states, two axes on two different parameters, at most
     /// [`MAX_MAP_POINTS`] points, an exact equilibrium, a value for every other parameter),
-    /// analyses it within the budget and compiles the map's quantities.
+    /// analyses it within the budget, refuses it where the denominator `D` vanishes on a
+    /// grid line (found exactly, whatever rows a shard computes) and compiles the map's
+    /// quantities.
     pub fn new(model: &Model, request: &MapRequest) -> Result<MapPlan> {
+        if model.states.len() < 2 {
+            return Err(Error::MapNeedsTwoStates {
+                states: model.states.len(),
+            });
+        }
         let (x_name, x) = parse_axis(model, request.x, request.axis_place)?;
         let (y_name, y) = parse_axis(model, request.y, request.axis_place)?;
         if x.parameter == y.parameter {
@@ -128,6 +139,20 @@ impl MapPlan {
             &[x.parameter, y.parameter],
         )?;
         let analysis = model.analyse(request.max_terms)?;
+        let vars = model.parameter_vars();
+        let mut at: Vec<f64> = vec![0.0; vars.len()];
+        at[..values.len()].copy_from_slice(&values);
+        if let Some(pi) = vars.index_of(crate::PI_NAME) {
+            at[pi] = std::f64::consts::PI;
+        }
+        if let Some((x, y)) = vanishing_on_grid_lines(
+            &analysis.linearisation.denominator_factors,
+            &at,
+            (x.parameter, &x),
+            (y.parameter, &y),
+        ) {
+            return Err(Error::DenominatorVanishes { x, y });
+        }
         let evaluator = MapEvaluator::for_model(model, &analysis)?;
         Ok(MapPlan {
             x_name,

@@ -44,6 +44,10 @@ impl RawModel {
     }
 }
 
+/// The most states a model declares: the size of the largest matrix whose Hurwitz analysis
+/// is attempted.
+pub const MAX_STATES: usize = 40;
+
 /// Names the characteristic polynomial and the constants reserve.
 const RESERVED: [(&str, &str); 2] = [
     (
@@ -65,6 +69,12 @@ pub(crate) fn check_names(raw: &RawModel) -> Result<(), Error> {
                 .into(),
         });
     }
+    if raw.states.len() > MAX_STATES {
+        return Err(Error::TooManyStates {
+            count: raw.states.len(),
+            limit: MAX_STATES,
+        });
+    }
     let declared = raw
         .states
         .iter()
@@ -80,6 +90,13 @@ pub(crate) fn check_names(raw: &RawModel) -> Result<(), Error> {
                 place,
                 why: "is not an identifier (letters, digits and `_`, not starting with a digit)"
                     .into(),
+            });
+        }
+        if n.name.bytes().all(|b| b == b'_') {
+            return Err(Error::BadName {
+                name: n.name.clone(),
+                place,
+                why: "is only underscores, which generated Julia code cannot read back".into(),
             });
         }
         if let Some((_, why)) = RESERVED.iter().find(|(r, _)| *r == n.name) {

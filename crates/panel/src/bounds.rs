@@ -1,16 +1,25 @@
 //! The bounds of the panel's dimensionless inputs, checked in one place before any work:
 //! `p2` positive, finite and at least [`MIN_P2`]; `R_T` finite and, for two modes, below
-//! [`criterion_r_t_limit`]; `p1` finite and not negative.
+//! [`criterion_r_t_limit`]; `p1` finite and not negative; each at most [`MAX_P2`],
+//! [`MAX_R_T`] (in magnitude) and [`MAX_P1`].
 
 use std::fmt;
 
 use crate::error::{Error, Result};
-use crate::flutter::criterion_r_t_limit;
+use crate::flutter::{criterion_r_t_limit, MAX_P1};
 
 /// The smallest p2 the dimensionless solvers take: below it the eigenvalue baselines cannot
 /// resolve the crossing (real parts near `-p2/2` drown in rounding; at p2 = 1e-10 they are off
 /// by 2e-6 relative), so no method is offered a point some method would get wrong.
 pub const MIN_P2: f64 = 1e-6;
+
+/// The largest p2 any command takes: far beyond a physical panel's damping (of order 1), and
+/// where the flutter point moves past the search's [`MAX_P1`].
+pub const MAX_P2: f64 = 1.0e7;
+
+/// The largest magnitude of `R_T` any command takes: far beyond the buckling loads (of order
+/// `pi^2` per mode), where an integration of the heated panel would need ever smaller steps.
+pub const MAX_R_T: f64 = 1.0e7;
 
 /// A dimensionless input of the panel.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -47,6 +56,12 @@ pub enum PointBound {
     RtBelowTwoModeLimit(f64),
     /// `p1` is negative or not finite.
     P1NotNegative,
+    /// `p2` is above [`MAX_P2`].
+    P2AtMostMax,
+    /// `|R_T|` is above [`MAX_R_T`].
+    RtAtMostMax,
+    /// `p1` is above [`MAX_P1`].
+    P1AtMostMax,
 }
 
 impl fmt::Display for PointBound {
@@ -69,6 +84,18 @@ impl fmt::Display for PointBound {
             PointBound::P1NotNegative => {
                 f.write_str(" is not allowed: p1 must be finite and not negative")
             }
+            PointBound::P2AtMostMax => write!(
+                f,
+                " is not allowed: p2 must be at most {MAX_P2:e}, where the panel model is meaningful"
+            ),
+            PointBound::RtAtMostMax => write!(
+                f,
+                " is not allowed: R_T must be at most {MAX_R_T:e} in magnitude, where the panel model is meaningful"
+            ),
+            PointBound::P1AtMostMax => write!(
+                f,
+                " is not allowed: p1 must be at most {MAX_P1:e}, as far as the flutter search goes"
+            ),
         }
     }
 }
@@ -106,8 +133,14 @@ pub fn check_point_values(modes: Option<usize>, p2: &[f64], r_t: &[f64]) -> Resu
     if let Some(k) = p2.iter().position(|&x| x < MIN_P2) {
         return Err(out(Quantity::P2, p2, k, PointBound::P2AtLeastMin));
     }
+    if let Some(k) = p2.iter().position(|&x| x > MAX_P2) {
+        return Err(out(Quantity::P2, p2, k, PointBound::P2AtMostMax));
+    }
     if let Some(k) = r_t.iter().position(|x| !x.is_finite()) {
         return Err(out(Quantity::RT, r_t, k, PointBound::RtFinite));
+    }
+    if let Some(k) = r_t.iter().position(|x| x.abs() > MAX_R_T) {
+        return Err(out(Quantity::RT, r_t, k, PointBound::RtAtMostMax));
     }
     if let Some(modes) = modes {
         for (k, &x) in r_t.iter().enumerate() {
@@ -124,15 +157,26 @@ pub fn check_point_values(modes: Option<usize>, p2: &[f64], r_t: &[f64]) -> Resu
     Ok(())
 }
 
-/// Checks `p1` values: each finite and not negative.
+/// Checks `p1` values: each finite, not negative and at most [`MAX_P1`].
+///
+/// ```
+/// use hopf_panel::{check_p1_values, Error, PointBound};
+/// assert!(check_p1_values(&[0.0, 1e7]).is_ok());
+/// let e = check_p1_values(&[0.0, 7e307]).unwrap_err();
+/// assert!(matches!(e, Error::PointOutOfBounds { index: 1, bound: PointBound::P1AtMostMax, .. }));
+/// ```
 pub fn check_p1_values(p1: &[f64]) -> Result<()> {
-    match p1.iter().position(|v| !(v.is_finite() && *v >= 0.0)) {
-        Some(index) => Err(Error::PointOutOfBounds {
-            quantity: Quantity::P1,
-            index,
-            value: p1[index],
-            bound: PointBound::P1NotNegative,
-        }),
+    let out = |index: usize, bound| Error::PointOutOfBounds {
+        quantity: Quantity::P1,
+        index,
+        value: p1[index],
+        bound,
+    };
+    if let Some(index) = p1.iter().position(|v| !(v.is_finite() && *v >= 0.0)) {
+        return Err(out(index, PointBound::P1NotNegative));
+    }
+    match p1.iter().position(|&v| v > MAX_P1) {
+        Some(index) => Err(out(index, PointBound::P1AtMostMax)),
         None => Ok(()),
     }
 }

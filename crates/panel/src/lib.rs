@@ -45,7 +45,9 @@ pub mod simulate;
 pub mod sweep;
 mod trig;
 
-pub use bounds::{check_p1_values, check_point_values, PointBound, Quantity, MIN_P2};
+pub use bounds::{
+    check_p1_values, check_point_values, PointBound, Quantity, MAX_P2, MAX_R_T, MIN_P2,
+};
 pub use closed_form::TwoModeFlutter;
 pub use derivation::{analyse_panel, derive_panel, PanelAnalysis, MAX_BAREISS_MODES};
 pub use error::{Error, NoFlutterSpeed, Result};

@@ -1,6 +1,8 @@
 //! Code generation from a tape: Rust, C, Python and Julia functions, one per output, each
 //! computing only the instructions its output needs; and LaTeX from the polynomials.
 
+use super::names::comment_text;
+pub use super::names::{argument_name, C_RESERVED, JULIA_RESERVED, PYTHON_RESERVED, RUST_RESERVED};
 use super::tape::{Constant, Instr, Slot, Tape};
 use super::Output;
 
@@ -24,6 +26,7 @@ struct Syntax {
     comment: &'static str,
     pi: &'static str,
     sqrt: &'static str,
+    infinity: &'static str,
 }
 
 impl Language {
@@ -34,26 +37,31 @@ impl Language {
                 comment: "//!",
                 pi: "std::f64::consts::PI",
                 sqrt: ".sqrt()",
+                infinity: "f64::INFINITY",
             },
             Language::C => Syntax {
                 comment: "//",
                 pi: "M_PI",
                 sqrt: "sqrt",
+                infinity: "INFINITY",
             },
             Language::Python => Syntax {
                 comment: "#",
                 pi: "math.pi",
                 sqrt: "_sqrt",
+                infinity: "math.inf",
             },
             Language::Julia => Syntax {
                 comment: "#",
                 pi: "pi",
                 sqrt: "sqrt",
+                infinity: "Inf",
             },
             Language::Latex => Syntax {
                 comment: "%",
                 pi: "\\pi",
                 sqrt: "\\sqrt",
+                infinity: "\\infty",
             },
         }
     }
@@ -74,8 +82,17 @@ fn latex_symbol(output: &Output) -> String {
     }
 }
 
-/// A float literal that parses back to the same `f64` in every target language.
-fn literal(x: f64) -> String {
+/// A float literal that parses back to the same `f64` in every target language; a value
+/// beyond the range of `f64` is the language's infinity (the header says which constants).
+fn literal(x: f64, language: Language) -> String {
+    if x.is_infinite() {
+        let infinity = language.syntax().infinity;
+        return if x > 0.0 {
+            infinity.to_string()
+        } else {
+            format!("(-{infinity})")
+        };
+    }
     let s = format!("{x:?}");
     if s.contains('.') || s.contains('e') || s.contains("inf") || s.contains("NaN") {
         s
@@ -91,8 +108,8 @@ fn operand(tape: &Tape, s: Slot, language: Language) -> String {
             Constant::Named { name, value } if name == "pi" && *value == std::f64::consts::PI => {
                 language.syntax().pi.to_string()
             }
-            Constant::Named { value, .. } => literal(*value),
-            Constant::Rational(r) => literal(hopf_poly::rational_to_f64(r)),
+            Constant::Named { value, .. } => literal(*value, language),
+            Constant::Rational(r) => literal(hopf_poly::rational_to_f64(r), language),
         },
         Slot::Temp(t) => format!("t{t}"),
     }
@@ -157,13 +174,70 @@ fn function(tape: &Tape, k: usize, name: &str, language: Language) -> String {
     }
 }
 
-/// The whole file for `outputs` compiled into `tape`, with a header comment `about`.
+/// The header lines that say which inputs are renamed (see [`argument_name`]) and which
+/// constants are beyond `f64`, empty where none is.
+fn caveats(tape: &Tape, language: Language) -> Vec<String> {
+    let mut lines = Vec::new();
+    let renamed: Vec<String> = tape
+        .inputs
+        .iter()
+        .map(|n| (n, argument_name(n, language)))
+        .filter(|(n, a)| n != &a)
+        .map(|(n, a)| format!("{n} -> {a}"))
+        .collect();
+    if !renamed.is_empty() {
+        lines.push(format!(
+            "Arguments renamed (a keyword or reserved name of the language, a name the code uses \
+             such as the temporaries t0, t1.., or a name ending in `_`, gets `_` appended): {}.",
+            renamed.join(", ")
+        ));
+    }
+    let beyond: Vec<String> = tape
+        .constants
+        .iter()
+        .filter_map(|c| match c {
+            Constant::Rational(r) if hopf_poly::rational_to_f64(r).is_infinite() => {
+                let text = r.to_string();
+                Some(if text.chars().count() > 40 {
+                    format!("{}... ({} digits)", &text[..37], text.len())
+                } else {
+                    text
+                })
+            }
+            _ => None,
+        })
+        .collect();
+    if !beyond.is_empty() {
+        lines.push(format!(
+            "Constants beyond the range of f64, written as infinity: {}.",
+            beyond.join(", ")
+        ));
+    }
+    lines
+}
+
+/// The whole file for `outputs` compiled into `tape`, with a header comment `about` (every
+/// control or bidirectional formatting character shown as `<U+XXXX>`); inputs that would clash
+/// with the language are renamed by [`argument_name`], as the header states.
 pub fn generate(tape: &Tape, outputs: &[Output], language: Language, about: &str) -> String {
     let syntax = language.syntax();
     let mut out = String::new();
-    for line in about.lines() {
-        out += &format!("{} {line}\n", syntax.comment);
+    let renamed = Tape {
+        inputs: tape
+            .inputs
+            .iter()
+            .map(|n| argument_name(n, language))
+            .collect(),
+        ..tape.clone()
+    };
+    let header = about
+        .lines()
+        .map(str::to_string)
+        .chain(caveats(tape, language));
+    for line in header {
+        out += &format!("{} {}\n", syntax.comment, comment_text(&line, language));
     }
+    let tape = &renamed;
     out += &format!(
         "{} Generated by hopf {} from exact polynomials (Horner form, shared subexpressions); do not edit.\n",
         syntax.comment,

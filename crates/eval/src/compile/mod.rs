@@ -6,6 +6,7 @@
 pub mod codegen;
 mod evaluator;
 mod horner;
+mod names;
 mod tape;
 
 use hopf_poly::{BigRational, Poly, VarMap};
