@@ -1004,3 +1004,325 @@ fn generated_code_with_adversarial_names_compiles_and_agrees_in_every_language()
     }
     std::fs::remove_dir_all(&base).ok();
 }
+
+/// `hopf model FILE` with `args`, as a run.
+fn model_run(file: &Path, args: &[&str]) -> crate::common::Run {
+    let mut a = vec!["model", file.to_str().unwrap()];
+    a.extend(args);
+    hopf(&a)
+}
+
+/// A 2-state model whose Jacobian at the equilibrium has the denominator `denominator` in `b`.
+fn model_with_denominator(name: &str, denominator: &str) -> PathBuf {
+    scratch_file(
+        name,
+        &format!(
+            "[model]\nstates = [\"x\", \"y\"]\nparameters = [\"a\", \"b\"]\n[equations]\n\
+             x = \"a - x/({denominator}) + y - y\"\ny = \"x - y\"\n\
+             [equilibrium]\nx = \"a*({denominator})\"\ny = \"a*({denominator})\"\n\
+             [values]\na = 1\nb = 3\n"
+        ),
+    )
+}
+
+#[test]
+fn map_shard_files_outside_one_to_n_are_refused_by_name() {
+    for planted in ["1-of-0", "4-of-3", "0-of-3"] {
+        let out = scratch_dir(&format!("map-names-{planted}"));
+        let o = out.to_str().unwrap();
+        for i in 1..=3 {
+            let shard = format!("{i}/3");
+            let run = hopf(&[
+                "model",
+                "examples/models/selkov.toml",
+                "--map",
+                "a=0:0.14:3",
+                "--map",
+                "b=0.05:1.2:3",
+                "--out",
+                o,
+                "--shard",
+                &shard,
+            ]);
+            assert_eq!(run.code, 0, "{}", run.stderr);
+        }
+        let name = format!("map.shard-{planted}.csv");
+        std::fs::copy(out.join("map.shard-1-of-3.csv"), out.join(&name)).unwrap();
+        std::fs::copy(
+            out.join("map.shard-1-of-3.json"),
+            out.join(name.replace(".csv", ".json")),
+        )
+        .unwrap();
+        let run = hopf(&[
+            "model",
+            "examples/models/selkov.toml",
+            "--merge",
+            "--out",
+            o,
+        ]);
+        assert_input_error(&run, &name);
+        assert!(run.stderr.contains("not a shard file"), "{}", run.stderr);
+        assert!(!out.join("map.csv").exists());
+        std::fs::remove_dir_all(&out).ok();
+    }
+}
+
+#[test]
+fn map_shards_made_from_a_model_file_edited_between_shards_are_refused() {
+    let base = scratch_dir("map-edited");
+    let (model, out) = (base.join("selkov.toml"), base.join("out"));
+    let text = std::fs::read_to_string("examples/models/selkov.toml").unwrap();
+    let axes = ["--map", "a=0:0.14:3", "--map", "b=0.05:1.2:3"];
+    for i in 1..=2 {
+        // The second shard sees another model under the same name.
+        let edited = if i == 1 {
+            text.clone()
+        } else {
+            text.replace("x = \"-x + a*y + x^2*y\"", "x = \"2*(-x + a*y + x^2*y)\"")
+        };
+        assert_ne!(i == 2, edited == text);
+        std::fs::write(&model, &edited).unwrap();
+        let shard = format!("{i}/2");
+        let mut args = axes.to_vec();
+        args.extend(["--out", out.to_str().unwrap(), "--shard", &shard]);
+        let run = model_run(&model, &args);
+        assert_eq!(run.code, 0, "{}", run.stderr);
+    }
+    let run = model_run(&model, &["--merge", "--out", out.to_str().unwrap()]);
+    assert_input_error(&run, "differs");
+    assert!(!out.join("map.csv").exists());
+    std::fs::remove_dir_all(&base).ok();
+}
+
+/// Values of `a` so close that their printed forms repeat: the map's merge places rows by index.
+#[test]
+fn a_map_whose_printed_coordinates_repeat_merges() {
+    let base = scratch_dir("narrow-map");
+    let (whole, shards) = (base.join("whole"), base.join("shards"));
+    let model = Path::new("examples/models/selkov.toml");
+    let axes = [
+        "--map",
+        "b=0.05:1.2:4",
+        "--map",
+        "a=1:1.0000000000000004:50",
+    ];
+    let mut args = axes.to_vec();
+    args.extend(["--out", whole.to_str().unwrap()]);
+    assert_eq!(model_run(model, &args).code, 0);
+    let csv = std::fs::read_to_string(whole.join("map.csv")).unwrap();
+    let printed: Vec<&str> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').nth(1).unwrap())
+        .collect();
+    assert!(
+        printed.windows(5).any(|w| w[0] == w[4]),
+        "coordinates repeat: {printed:?}"
+    );
+    for i in 1..=2 {
+        let shard = format!("{i}/2");
+        let mut args = axes.to_vec();
+        args.extend(["--out", shards.to_str().unwrap(), "--shard", &shard]);
+        assert_eq!(model_run(model, &args).code, 0);
+    }
+    let run = model_run(model, &["--merge", "--out", shards.to_str().unwrap()]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    assert_eq!(
+        std::fs::read_to_string(shards.join("map.csv")).unwrap(),
+        csv
+    );
+    std::fs::remove_dir_all(&base).ok();
+}
+
+/// `D = b` over `b = -1, 1`: no grid point has `D = 0`, each shard sees one sign, yet `D`
+/// vanishes at `b = 0`; every shard refuses the map as the whole map is refused.
+#[test]
+fn a_map_over_which_the_denominator_vanishes_is_refused_in_every_shard() {
+    let model = model_with_denominator("d-b.toml", "b");
+    let out = scratch_dir("map-d-b");
+    let o = out.join("o");
+    let axes = [
+        "--map",
+        "a=0:1:3",
+        "--map",
+        "b=-1:1:2",
+        "--out",
+        o.to_str().unwrap(),
+    ];
+    assert_input_error(&model_run(&model, &axes), "vanishes");
+    for i in 1..=2 {
+        let shard = format!("{i}/2");
+        let mut args = axes.to_vec();
+        args.extend(["--shard", &shard]);
+        assert_input_error(&model_run(&model, &args), "vanishes");
+    }
+    assert!(!o.exists() || listing(&o).iter().all(|n| !n.starts_with("map")));
+    // Roots between grid points, where D keeps its sign at every point: found exactly.
+    for (name, d, axis) in [
+        ("d-double.toml", "(b - 1)^2", "b=0:2:4"),
+        ("d-two.toml", "(b - 1/3)*(b - 2/5)", "b=0:1:2"),
+    ] {
+        let model = model_with_denominator(name, d);
+        let run = model_run(
+            &model,
+            &[
+                "--map",
+                "a=0:1:3",
+                "--map",
+                axis,
+                "--out",
+                o.to_str().unwrap(),
+            ],
+        );
+        assert_input_error(&run, "vanishes");
+    }
+    // D = b^2 + 1 never vanishes: the map is written.
+    let model = model_with_denominator("d-none.toml", "b^2 + 1");
+    let run = model_run(
+        &model,
+        &[
+            "--map",
+            "a=0:1:3",
+            "--map",
+            "b=-1:1:2",
+            "--out",
+            o.to_str().unwrap(),
+        ],
+    );
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    std::fs::remove_dir_all(&out).ok();
+}
+
+#[test]
+fn map_axes_whose_span_or_points_are_not_finite_are_refused() {
+    let out = scratch_dir("map-infinite");
+    let o = out.join("o");
+    let run = hopf(&[
+        "model",
+        "examples/models/selkov.toml",
+        "--map",
+        "a=-1e308:1e308:5",
+        "--map",
+        "b=0.05:1.2:3",
+        "--out",
+        o.to_str().unwrap(),
+    ]);
+    assert_input_error(&run, "HI - LO must be a finite number");
+    assert!(!o.exists());
+}
+
+#[test]
+fn a_map_of_a_one_state_model_says_it_needs_two_states() {
+    let model = scratch_file(
+        "one-state.toml",
+        "[model]\nstates = [\"x\"]\nparameters = [\"a\", \"b\"]\n[equations]\nx = \"a - b*x\"\n\
+         [equilibrium]\nx = \"a/b\"\n[values]\na = 1\nb = 2\n",
+    );
+    let out = scratch_dir("map-one-state");
+    let o = out.join("o");
+    let run = model_run(
+        &model,
+        &[
+            "--map",
+            "a=0:1:3",
+            "--map",
+            "b=1:2:3",
+            "--out",
+            o.to_str().unwrap(),
+        ],
+    );
+    assert_input_error(&run, "needs a model of at least 2 states");
+    assert!(!o.exists());
+}
+
+#[test]
+fn models_with_more_states_than_the_analysis_takes_are_refused_at_once() {
+    for n in [41, 200, 10_000] {
+        let states: Vec<String> = (0..n).map(|k| format!("\"x{k}\"")).collect();
+        let equations: String = (0..n).map(|k| format!("x{k} = \"-x{k}\"\n")).collect();
+        let equilibrium: String = (0..n).map(|k| format!("x{k} = \"0\"\n")).collect();
+        let model = scratch_file(
+            &format!("states-{n}.toml"),
+            &format!(
+                "[model]\nstates = [{}]\nparameters = [\"a\"]\n[equations]\n{equations}\
+                 [equilibrium]\n{equilibrium}",
+                states.join(", ")
+            ),
+        );
+        assert_input_error(
+            &model_run(&model, &[]),
+            &format!("declares {n} states, more than the 40"),
+        );
+    }
+}
+
+#[test]
+fn a_large_remainder_of_a_wrong_equilibrium_is_cut_to_80_characters() {
+    let sum: Vec<String> = (0..2000).map(|k| format!("{k}*a^{}", k % 7)).collect();
+    let model = scratch_file(
+        "not-equilibrium.toml",
+        &format!(
+            "[model]\nstates = [\"x\", \"y\"]\nparameters = [\"a\"]\n[equations]\n\
+             x = \"-x + {}\"\ny = \"-y\"\n[equilibrium]\nx = \"0\"\ny = \"0\"\n",
+            sum.join(" + ")
+        ),
+    );
+    let run = model_run(&model, &[]);
+    assert_input_error(&run, "the equilibrium is not one");
+    assert!(run.stderr.contains("..."), "{}", run.stderr);
+    assert!(run.stderr.len() < 400, "{} bytes", run.stderr.len());
+}
+
+#[test]
+fn lco_values_beyond_the_model_s_range_are_refused_at_once() {
+    let out = scratch_dir("lco-bounds");
+    let o = out.join("o");
+    let run = hopf(&[
+        "lco",
+        "--modes",
+        "2",
+        "--p2",
+        "0.1",
+        "--rt",
+        "0",
+        "--p1",
+        "7e307",
+        "--out",
+        o.to_str().unwrap(),
+    ]);
+    // Refused before any integration (the front end's exit code for this bound is wired by
+    // the lead: the library error is PointOutOfBounds { bound: P1AtMostMax }).
+    assert_ne!(run.code, 0);
+    assert!(
+        run.stderr.contains("p1 must be at most 1e7"),
+        "{}",
+        run.stderr
+    );
+    assert!(!o.exists());
+    for (flag, value, words) in [
+        ("--p2", "1e300", "p2 must be at most 1e7"),
+        ("--rt", "-1e300", "R_T must be at most 1e7 in magnitude"),
+    ] {
+        let mut args = vec![
+            "lco", "--modes", "2", "--p2", "0.1", "--rt", "0", "--p1", "100",
+        ];
+        let k = args.iter().position(|a| *a == flag).unwrap();
+        args[k + 1] = value;
+        assert_input_error(&hopf(&args), words);
+    }
+    let run = hopf(&[
+        "regions",
+        "--modes",
+        "2",
+        "--p2",
+        "1e300",
+        "--p1",
+        "0:10:2",
+        "--rt",
+        "0:1:2",
+        "--out",
+        o.to_str().unwrap(),
+    ]);
+    assert_input_error(&run, "p2 must be at most 1e7");
+    assert!(!o.exists());
+}
