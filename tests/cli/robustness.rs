@@ -1326,3 +1326,20 @@ fn lco_values_beyond_the_model_s_range_are_refused_at_once() {
     assert_input_error(&run, "p2 must be at most 1e7");
     assert!(!o.exists());
 }
+
+/// `Integer` is called by SymPy's parser on every number: a parameter of that name could not
+/// be read back from the JSON; it is refused by the list taken from SymPy's namespace.
+#[test]
+fn a_parameter_named_as_a_sympy_parser_function_is_refused() {
+    let model = scratch_file(
+        "integer.toml",
+        "[model]\nstates = [\"x\", \"y\"]\nparameters = [\"Integer\"]\n[equations]\n\
+         x = \"-Integer*x + y\"\ny = \"-x - y\"\n[equilibrium]\nx = \"0\"\ny = \"0\"\n",
+    );
+    assert_input_error(&model_run(&model, &["--format", "json"]), "Integer");
+    let matrix = scratch_file("integer.txt", "Integer, 1\n-1, 0");
+    assert_input_error(
+        &hopf(&["hurwitz", matrix.to_str().unwrap(), "--format", "json"]),
+        "Integer",
+    );
+}
