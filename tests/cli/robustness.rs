@@ -1343,3 +1343,43 @@ fn a_parameter_named_as_a_sympy_parser_function_is_refused() {
         "Integer",
     );
 }
+
+/// Parameters near 1e300: the coefficients overflow f64, so the points are `overflow`, not a
+/// class read from signs of infinities (every point was `fold`).
+#[test]
+fn map_points_whose_quantities_overflow_are_marked_overflow() {
+    let out = scratch_dir("map-overflow");
+    let run = hopf(&[
+        "model",
+        "examples/models/brusselator.toml",
+        "--map",
+        "a=1e300:2e300:3",
+        "--map",
+        "b=1e300:2e300:3",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let csv = std::fs::read_to_string(out.join("map.csv")).unwrap();
+    let statuses: Vec<&str> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').nth(3).unwrap())
+        .collect();
+    assert_eq!(statuses, ["overflow"; 9], "{csv}");
+    // Ordinary values are classified as before.
+    let run = hopf(&[
+        "model",
+        "examples/models/brusselator.toml",
+        "--map",
+        "a=0.5:2:3",
+        "--map",
+        "b=1:3:3",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let csv = std::fs::read_to_string(out.join("map.csv")).unwrap();
+    assert!(!csv.contains("overflow"), "{csv}");
+    std::fs::remove_dir_all(&out).ok();
+}

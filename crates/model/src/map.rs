@@ -46,17 +46,21 @@ pub enum PointStatus {
     Degenerate,
     /// The equilibrium does not exist there (a root symbol's square is negative).
     NoEquilibrium,
+    /// A quantity or its rounding scale overflows `f64` there: no sign is decided, no class is
+    /// given.
+    Overflow,
 }
 
 impl PointStatus {
     /// Every status.
-    pub const ALL: [PointStatus; 6] = [
+    pub const ALL: [PointStatus; 7] = [
         PointStatus::Stable,
         PointStatus::Unstable,
         PointStatus::OnHopfCurve,
         PointStatus::OnFoldCurve,
         PointStatus::Degenerate,
         PointStatus::NoEquilibrium,
+        PointStatus::Overflow,
     ];
 
     /// The status whose CSV word is `name`.
@@ -73,6 +77,7 @@ impl PointStatus {
             PointStatus::OnFoldCurve => "fold",
             PointStatus::Degenerate => "degenerate",
             PointStatus::NoEquilibrium => "no_equilibrium",
+            PointStatus::Overflow => "overflow",
         }
     }
 }
@@ -277,6 +282,7 @@ struct Buffers {
     scales: Vec<f64>,
     squares: Vec<f64>,
     missing: Vec<bool>,
+    overflow: Vec<bool>,
     codes: Vec<f64>,
     index: Vec<f64>,
     point_codes: Vec<i8>,
@@ -378,6 +384,14 @@ impl MapEvaluator {
         b.values.resize((n + 1) * m, 0.0);
         b.scales.resize(n, 0.0);
         self.values.evaluate_batch(&b.inputs, &mut b.values);
+        // A quantity (or D) that is not finite has overflowed: its sign is not known.
+        b.overflow.clear();
+        b.overflow.resize(m, false);
+        for t in 0..=n {
+            for (o, v) in b.overflow.iter_mut().zip(&b.values[t * m..(t + 1) * m]) {
+                *o |= !v.is_finite();
+            }
+        }
         // The scales are polynomials with non-negative coefficients at the inputs' magnitudes,
         // so at the largest magnitude of each input over the batch they bound every point's.
         // Only the varying parameter and the root symbols change along a batch.
@@ -407,6 +421,8 @@ impl MapEvaluator {
                     b.abs_inputs
                         .extend((0..self.inputs).map(|i| b.inputs[i * m + j].abs()));
                     self.scales.evaluate(&b.abs_inputs, &mut b.scales);
+                    // A point's own rounding scale beyond f64 leaves its signs undecidable.
+                    b.overflow[j] |= b.scales.iter().any(|s| !s.is_finite());
                     recheck(&b.values, &b.scales, m, j, &self.layout, &mut b.codes);
                 }
             }
@@ -433,17 +449,25 @@ impl MapEvaluator {
             fold_side: 0,
             liu_positive: false,
         };
+        let overflow = MapPoint {
+            status: PointStatus::Overflow,
+            ..no_equilibrium
+        };
         match &self.layout.table {
             Some(table) => {
                 batch
                     .points
-                    .extend(b.index.iter().zip(&b.missing).map(|(&i, &gone)| {
-                        if gone {
-                            no_equilibrium
-                        } else {
-                            table[i as usize]
-                        }
-                    }))
+                    .extend(b.index.iter().zip(&b.missing).zip(&b.overflow).map(
+                        |((&i, &gone), &over)| {
+                            if gone {
+                                no_equilibrium
+                            } else if over {
+                                overflow
+                            } else {
+                                table[i as usize]
+                            }
+                        },
+                    ))
             }
             None => {
                 for j in 0..m {
@@ -452,26 +476,26 @@ impl MapEvaluator {
                         .extend((0..n).map(|t| b.codes[t * m + j] as i8));
                     batch.points.push(if b.missing[j] {
                         no_equilibrium
+                    } else if b.overflow[j] {
+                        overflow
                     } else {
                         classify_codes(&b.point_codes, &self.layout)
                     });
                 }
             }
         }
-        // One vectorisable pass for the signs of D; the positions only where one occurs.
+        // One vectorisable pass for the signs of D; the positions only where one occurs. A
+        // point whose values overflowed says nothing about D.
         let (mut zero, mut positive, mut negative) = (false, false, false);
-        for (&dj, &gone) in d.iter().zip(&b.missing) {
-            positive |= !gone & (dj > 0.0);
-            negative |= !gone & (dj < 0.0);
-            // Zero, NaN and infinities: neither strictly between -inf and 0 nor 0 and inf.
-            zero |=
-                !gone & !((dj > 0.0 && dj < f64::INFINITY) || (dj < 0.0 && dj > f64::NEG_INFINITY));
+        for ((&dj, &gone), &over) in d.iter().zip(&b.missing).zip(&b.overflow) {
+            let seen = !gone & !over;
+            positive |= seen & (dj > 0.0);
+            negative |= seen & (dj < 0.0);
+            zero |= seen & (dj == 0.0);
         }
-        let present = |j: &usize| !b.missing[*j];
+        let present = |j: &usize| !b.missing[*j] && !b.overflow[*j];
         if zero {
-            batch.zero = (0..m)
-                .filter(present)
-                .find(|&j| d[j] == 0.0 || !d[j].is_finite());
+            batch.zero = (0..m).filter(present).find(|&j| d[j] == 0.0);
         }
         if positive {
             batch.positive = (0..m).filter(present).find(|&j| d[j] > 0.0);
