@@ -1383,3 +1383,43 @@ fn map_points_whose_quantities_overflow_are_marked_overflow() {
     assert!(!csv.contains("overflow"), "{csv}");
     std::fs::remove_dir_all(&out).ok();
 }
+
+/// A model whose `x` equation is `-x + y*(rest)`, with the equilibrium at the origin.
+fn model_with_product(name: &str, rest: &str) -> PathBuf {
+    scratch_file(
+        name,
+        &format!(
+            "[model]\nstates = [\"x\", \"y\"]\nparameters = [\"a\", \"b\", \"c\", \"d\"]\n\
+             [equations]\nx = \"-x + y*({rest})\"\ny = \"-y\"\n\
+             [equilibrium]\nx = \"0\"\ny = \"0\"\n"
+        ),
+    )
+}
+
+/// Products of powers, and products of very many factors, fall under the work estimate of
+/// powers: refused with the estimate before the work (the dense buffer asked 7.8 GB; 20,000
+/// factors ran for minutes).
+#[test]
+fn products_of_powers_and_of_many_factors_are_refused_with_an_estimate() {
+    let powers = model_with_product(
+        "product-of-powers.toml",
+        "(a - x)*(a+b+c+d+x)^20*(a+b+c+d+x)^20",
+    );
+    assert_input_error(&model_run(&powers, &[]), "word operations");
+    let factors: Vec<&str> = (0..20_000)
+        .map(|k| if k % 2 == 0 { "(a - x)" } else { "(x + a)" })
+        .collect();
+    let many = model_with_product("many-factors.toml", &factors.join("*"));
+    assert_input_error(&model_run(&many, &[]), "word operations");
+    let matrix = scratch_file(
+        "product-of-powers.txt",
+        "(a - x)*(a+b+c+d+x)^20*(a+b+c+d+x)^20, 1\n-1, 0",
+    );
+    assert_input_error(
+        &hopf(&["hurwitz", matrix.to_str().unwrap()]),
+        "word operations",
+    );
+    // A modest product is still computed.
+    let small = model_with_product("small-product.toml", "(a - x)*(a+b+x)^3*(c+d)^2");
+    assert_eq!(model_run(&small, &[]).code, 0);
+}

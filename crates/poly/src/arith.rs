@@ -15,7 +15,11 @@ const MAX_POWER_TERMS: f64 = 5.0e6;
 /// Most machine-word operations a power may take (a few seconds here: `(1+x)^2000`, 2.6e8 by
 /// the estimate, takes 0.3 s): its last squaring multiplies about `(T/2)^2` pairs of
 /// coefficients of about `B/2` bits.
-const MAX_POWER_WORK: f64 = 5.0e9;
+pub(crate) const MAX_POWER_WORK: f64 = 5.0e9;
+/// What one product of two small coefficients (multiply, add into the sum, the term's
+/// bookkeeping) costs in machine-word operations, beyond the words multiplied: about 60 ns
+/// against about 1 ns a word operation by the calibration of [`MAX_POWER_WORK`].
+const PAIR_WORK: f64 = 64.0;
 /// Most bits a constant power may produce before it is refused as too large.
 const MAX_CONSTANT_BITS: u64 = 1 << 20;
 
@@ -153,6 +157,33 @@ fn constant_pow(c: &BigRational, e: u32) -> Result<BigRational> {
     let n = num_traits::pow::pow(c.numer().clone(), e as usize);
     let d = num_traits::pow::pow(c.denom().clone(), e as usize);
     Ok(BigRational::new(n, d))
+}
+
+/// Machine-word operations of the product `a * b` by the estimate powers use: every pair of
+/// terms multiplies coefficients of `bits_a` and `bits_b` bits, plus [`PAIR_WORK`] a pair.
+pub(crate) fn estimated_product_work(a: &Poly, b: &Poly) -> f64 {
+    if a.nterms() <= 1 || b.nterms() <= 1 {
+        return (a.nterms() + b.nterms()) as f64;
+    }
+    let words = |p: &Poly| -> f64 {
+        let bits = p
+            .coefficients()
+            .iter()
+            .map(|c| c.numer().bits().max(c.denom().bits()))
+            .max()
+            .unwrap_or(0);
+        (bits as f64 / 64.0).max(1.0)
+    };
+    a.nterms() as f64 * b.nterms() as f64 * (words(a) * words(b) + PAIR_WORK)
+}
+
+/// Machine-word operations of `p^e` by [`estimated_power_work`] (0 for a single term).
+pub(crate) fn estimated_power_work_of(p: &Poly, e: u32) -> f64 {
+    if p.nterms() <= 1 || e <= 1 {
+        0.0
+    } else {
+        estimated_power_work(p, e).0
+    }
 }
 
 /// An upper bound for the number of terms of `p^e`: monomials of bounded degree in each

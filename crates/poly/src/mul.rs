@@ -90,7 +90,11 @@ impl Poly {
         let products = a.nterms() * b.nterms();
         let method = match method {
             MulMethod::Auto if products <= SCHOOLBOOK_PRODUCTS => MulMethod::Schoolbook,
-            MulMethod::Auto if dense_entries <= 4 * products as u64 => MulMethod::Dense,
+            MulMethod::Auto
+                if dense_entries <= 4 * products as u64 && dense_entries <= MAX_DENSE_ENTRIES =>
+            {
+                MulMethod::Dense
+            }
             MulMethod::Auto => MulMethod::Heap,
             MulMethod::Dense if dense_entries > MAX_DENSE_ENTRIES => MulMethod::Heap,
             m => m,

@@ -263,6 +263,10 @@ pub(crate) trait Algebra: Sized {
     fn divided_by(self, rhs: Self) -> std::result::Result<Self, String>;
     /// `self ^ e`.
     fn power(self, e: u32) -> Result<Self>;
+    /// Machine-word operations of `self * rhs` (and of `self / rhs`), by estimate.
+    fn product_work(&self, rhs: &Self) -> f64;
+    /// Machine-word operations of `self ^ e`, by estimate.
+    fn power_work(&self, e: u32) -> f64;
     /// The sum of `items` (all over one variable map), `first` first.
     fn sum(first: Self, rest: Vec<Self>) -> Result<Self> {
         rest.into_iter().try_fold(first, Self::plus)
@@ -319,6 +323,12 @@ impl Algebra for Poly {
     fn power(self, e: u32) -> Result<Poly> {
         self.pow(e)
     }
+    fn product_work(&self, rhs: &Poly) -> f64 {
+        crate::arith::estimated_product_work(self, rhs)
+    }
+    fn power_work(&self, e: u32) -> f64 {
+        crate::arith::estimated_power_work_of(self, e)
+    }
 }
 
 /// Recursive-descent parser over the token list.
@@ -329,6 +339,9 @@ struct Parser {
     depth: usize,
     /// Whether names outside the starting map are refused (a closed vocabulary).
     closed: bool,
+    /// The machine-word operations of the products and powers so far, by estimate: the whole
+    /// expression stays within the budget of one power.
+    work: f64,
 }
 
 impl Parser {
@@ -366,6 +379,26 @@ impl Parser {
         Ok(())
     }
 
+    /// Adds `work` to the expression's estimate, refusing it (at the operator `at`) past
+    /// [`crate::arith::MAX_POWER_WORK`].
+    fn charge(&mut self, work: f64, at: &Spanned) -> Result<()> {
+        self.work += work;
+        let limit = crate::arith::MAX_POWER_WORK;
+        if self.work > limit {
+            return Err(error_at(
+                at.line,
+                at.column,
+                Error::TooLarge(format!(
+                    "the products and powers up to here take about {:.1e} word operations, \
+                     more than the {limit:.0e} allowed",
+                    self.work
+                ))
+                .to_string(),
+            ));
+        }
+        Ok(())
+    }
+
     /// expr = term (('+' | '-') term)*, summed in one pass.
     fn expr<T: Algebra>(&mut self) -> Result<T> {
         let first: T = self.term()?;
@@ -391,13 +424,15 @@ impl Parser {
         loop {
             match self.peek().token {
                 Token::Star => {
-                    self.advance();
+                    let at = self.advance();
                     let rhs = self.unary()?;
+                    self.charge(acc.product_work(&rhs), &at)?;
                     acc = acc.times(rhs).map_err(|e| self.locate(e))?;
                 }
                 Token::Slash => {
                     let at = self.advance();
                     let rhs = self.unary()?;
+                    self.charge(acc.product_work(&rhs), &at)?;
                     acc = acc
                         .divided_by(rhs)
                         .map_err(|message| error_at(at.line, at.column, message))?;
@@ -441,6 +476,7 @@ impl Parser {
         self.depth -= 1;
         let e = integer_exponent(exponent.as_constant())
             .map_err(|message| error_at(exponent_start.line, exponent_start.column, message))?;
+        self.charge(base.power_work(e), &at)?;
         base.power(e).map_err(|err| match err {
             Error::ExponentOverflow { .. } | Error::TooLarge(_) => {
                 error_at(at.line, at.column, err.to_string())
@@ -636,6 +672,7 @@ pub(crate) fn parse_algebra<T: Algebra>(
             vars,
             depth: 0,
             closed,
+            work: 0.0,
         };
         if parser.peek().token == Token::End {
             return Err(parser.unexpected("an expression"));

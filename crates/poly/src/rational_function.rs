@@ -280,4 +280,15 @@ impl Algebra for RationalFunction {
     fn power(self, e: u32) -> Result<RationalFunction> {
         self.pow(e)
     }
+    fn product_work(&self, rhs: &RationalFunction) -> f64 {
+        use crate::arith::estimated_product_work as work;
+        work(&self.numerator, &rhs.numerator)
+            + work(&self.denominator, &rhs.denominator)
+            + work(&self.numerator, &rhs.denominator)
+            + work(&self.denominator, &rhs.numerator)
+    }
+    fn power_work(&self, e: u32) -> f64 {
+        crate::arith::estimated_power_work_of(&self.numerator, e)
+            + crate::arith::estimated_power_work_of(&self.denominator, e)
+    }
 }
