@@ -81,7 +81,7 @@ impl Poly {
             return Ok(product);
         }
         let Some(packing) = Packing::new(&bounds) else {
-            return Ok(mul_unpacked(a, b));
+            return mul_unpacked(a, b);
         };
         let dense_entries: u64 = bounds
             .iter()
@@ -100,7 +100,7 @@ impl Poly {
             m => m,
         };
         let out = match method {
-            MulMethod::Schoolbook => mul_schoolbook(a, b, &packing),
+            MulMethod::Schoolbook => mul_schoolbook(a, b, &packing)?,
             MulMethod::Dense => mul_dense(a, b, &bounds),
             _ => mul_heap(a, b, &packing),
         };
@@ -177,16 +177,27 @@ fn mul_by_monomial(a: &Poly, b: &Poly) -> Poly {
     out
 }
 
+/// `Vec::with_capacity(n)`, or [`Error::TooLarge`] when the memory cannot be had.
+fn vec_for<T>(n: usize, what: &str) -> Result<Vec<T>> {
+    let mut v = Vec::new();
+    v.try_reserve_exact(n).map_err(|_| {
+        Error::TooLarge(format!(
+            "{what}: the memory for {n} term products could not be allocated"
+        ))
+    })?;
+    Ok(v)
+}
+
 /// Product over exponent vectors when packing does not fit in 64 bits.
-fn mul_unpacked(a: &Poly, b: &Poly) -> Poly {
-    let mut terms = Vec::with_capacity(a.nterms() * b.nterms());
+fn mul_unpacked(a: &Poly, b: &Poly) -> Result<Poly> {
+    let mut terms = vec_for(a.nterms() * b.nterms(), "a product")?;
     for (ca, ea) in a.terms() {
         for (cb, eb) in b.terms() {
             let e: Vec<u16> = ea.iter().zip(eb).map(|(x, y)| x + y).collect();
             terms.push((coeff::mul(ca, cb), e));
         }
     }
-    Poly::from_terms(&a.vars, terms)
+    Ok(Poly::from_terms(&a.vars, terms))
 }
 
 /// Writes `(key, coefficient)` pairs, sorted descending by key with like keys adjacent, into a
@@ -232,17 +243,17 @@ fn packed_keys(p: &Poly, packing: &Packing) -> Vec<u64> {
         .collect()
 }
 
-fn mul_schoolbook(a: &Poly, b: &Poly, packing: &Packing) -> Poly {
+fn mul_schoolbook(a: &Poly, b: &Poly, packing: &Packing) -> Result<Poly> {
     let ka = packed_keys(a, packing);
     let kb = packed_keys(b, packing);
-    let mut pairs = Vec::with_capacity(ka.len() * kb.len());
+    let mut pairs = vec_for(ka.len() * kb.len(), "a product")?;
     for (i, &x) in ka.iter().enumerate() {
         for (j, &y) in kb.iter().enumerate() {
             pairs.push((x + y, coeff::mul(&a.coeffs[i], &b.coeffs[j])));
         }
     }
     pairs.sort_unstable_by_key(|p| std::cmp::Reverse(p.0));
-    collect_sorted(a, packing, pairs.into_iter())
+    Ok(collect_sorted(a, packing, pairs.into_iter()))
 }
 
 fn mul_dense(a: &Poly, b: &Poly, bounds: &[u32]) -> Poly {

@@ -73,7 +73,9 @@ impl Poly {
     pub fn from_terms(vars: &VarMap, mut terms: Vec<(BigRational, Vec<u16>)>) -> Poly {
         let n = vars.len();
         debug_assert!(terms.iter().all(|(_, e)| e.len() == n));
-        terms.sort_by(|a, b| b.1.cmp(&a.1));
+        // Unstable: no scratch buffer as large as the terms (like terms are summed exactly, in
+        // any order).
+        terms.sort_unstable_by(|a, b| b.1.cmp(&a.1));
         let mut p = Poly::zero_in(vars);
         for (c, e) in terms {
             let last = p.coeffs.len();
