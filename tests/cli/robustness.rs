@@ -1423,3 +1423,31 @@ fn products_of_powers_and_of_many_factors_are_refused_with_an_estimate() {
     let small = model_with_product("small-product.toml", "(a - x)*(a+b+x)^3*(c+d)^2");
     assert_eq!(model_run(&small, &[]).code, 0);
 }
+
+/// A denominator of `roots` root symbols: freeing it of them is estimated and refused before
+/// the work (16 roots asked for 2.9 TB; 8 ran for over a minute); one root is still freed.
+#[test]
+fn freeing_a_denominator_of_many_root_symbols_is_refused_with_an_estimate() {
+    let model = |roots: usize| {
+        let names: Vec<String> = (1..=roots).map(|k| format!("s{k}")).collect();
+        let table: String = names
+            .iter()
+            .enumerate()
+            .map(|(k, s)| format!("{s} = \"a + {}\"\n", k + 1))
+            .collect();
+        scratch_file(
+            &format!("roots-{roots}.toml"),
+            &format!(
+                "[model]\nstates = [\"x\", \"y\"]\nparameters = [\"a\"]\n[equations]\n\
+                 x = \"-x + y/(1 + {})\"\ny = \"-y\"\n[roots]\n{table}\
+                 [equilibrium]\nx = \"0\"\ny = \"0\"\n",
+                names.join(" + ")
+            ),
+        )
+    };
+    for roots in [16, 8] {
+        assert_input_error(&model_run(&model(roots), &[]), "word operations");
+    }
+    let run = model_run(&model(1), &[]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+}

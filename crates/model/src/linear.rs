@@ -99,6 +99,43 @@ fn vanishing(place: &str, denominator: &Poly) -> Error {
     }
 }
 
+/// The budget of machine-word operations for freeing one denominator of its root symbols: that
+/// of one power in hopf-poly (a few seconds).
+const MAX_RATIONALISATION_WORK: f64 = 5.0e9;
+
+/// What one product of two terms costs in machine-word operations (as hopf-poly estimates
+/// products), beyond the words of the coefficients.
+const PAIR_WORK: f64 = 64.0;
+
+/// Refuses, before any work, to free `d` of its root symbols when the estimate passes
+/// [`MAX_RATIONALISATION_WORK`]: each symbol's conjugate multiplies both `n` and `d`, and the
+/// product of `T`-term polynomials may have up to `T^2` terms before the relations reduce it.
+fn refuse_large_rationalisation(
+    n: &Poly,
+    d: &Poly,
+    rules: &[SquareRule],
+) -> Result<(), hopf_poly::Error> {
+    let symbols = rules
+        .iter()
+        .filter(|r| d.degree_in(&r.variable) > 0)
+        .count();
+    let mut terms = n.nterms().max(d.nterms()) as f64;
+    let mut work = 0.0;
+    for _ in 0..symbols {
+        work += 2.0 * terms * terms * PAIR_WORK;
+        terms *= terms;
+        if work > MAX_RATIONALISATION_WORK {
+            return Err(hopf_poly::Error::TooLarge(format!(
+                "freeing a denominator of {} terms of its {symbols} root symbols: about \
+                 {work:.1e} word operations by estimate, more than the \
+                 {MAX_RATIONALISATION_WORK:.0e} allowed",
+                d.nterms()
+            )));
+        }
+    }
+    Ok(())
+}
+
 /// The numerator and denominator of `f` reduced modulo the relations, the denominator free of
 /// their symbols: each symbol's conjugate (`s -> -s`) multiplies both.
 fn rationalise(
@@ -111,6 +148,7 @@ fn rationalise(
     };
     let mut n = reduce(f.numerator(), rules).map_err(lift)?;
     let mut d = reduce(f.denominator(), rules).map_err(lift)?;
+    refuse_large_rationalisation(&n, &d, rules)?;
     for rule in rules {
         if d.degree_in(&rule.variable) == 0 {
             continue;
