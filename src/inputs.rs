@@ -4,8 +4,8 @@
 use std::io::Read;
 use std::path::Path;
 
-use hopf_derive::sympy_unreadable_name;
 use hopf_eval::format_number;
+use hopf_derive::sympy_unreadable_name;
 use hopf_model::{Model, ModelFormat};
 use hopf_panel::{check_point_values, Error, Quantity};
 

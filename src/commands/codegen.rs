@@ -6,8 +6,8 @@ use hopf_panel::formulas::panel_code;
 
 use crate::cli::{CodegenArgs, WhatArg};
 use crate::convert::{formulas, language};
-use crate::failure::{Failure, Outcome};
 use crate::inputs::read_model_file;
+use crate::failure::{Failure, Outcome};
 
 /// Generates the file and returns it whole.
 pub fn run(args: &CodegenArgs) -> Outcome {

@@ -10,21 +10,11 @@ use std::process::Command;
 /// Each workspace package and the names of its normal (non-dev, non-build) dependencies.
 fn workspace_dependencies() -> BTreeMap<String, Vec<String>> {
     let out = Command::new(env!("CARGO"))
-        .args([
-            "metadata",
-            "--format-version",
-            "1",
-            "--no-deps",
-            "--offline",
-        ])
+        .args(["metadata", "--format-version", "1", "--no-deps", "--offline"])
         .current_dir(env!("CARGO_MANIFEST_DIR"))
         .output()
         .expect("cargo metadata runs");
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let doc: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     doc["packages"]
         .as_array()
@@ -80,20 +70,14 @@ fn dependencies_point_one_way_and_the_generic_crates_stay_lean() {
     }
     assert!(!closure(&deps, "hopf-model").contains("hopf-panel"));
     for domain in ["hopf-derive", "hopf-eval", "hopf-panel", "hopf-model"] {
-        assert!(
-            !closure(&deps, "hopf-jobs").contains(domain),
-            "hopf-jobs uses {domain}"
-        );
+        assert!(!closure(&deps, "hopf-jobs").contains(domain), "hopf-jobs uses {domain}");
     }
     let derive = closure(&deps, "hopf-derive");
     for heavy in ["nalgebra", "ode_solvers", "toml", "serde"] {
         assert!(!derive.contains(heavy), "hopf-derive depends on {heavy}");
     }
     assert!(!closure(&deps, "hopf-eval").contains("toml"));
-    assert!(
-        !deps["hopf"].contains(&"rayon".to_string()),
-        "the binary uses rayon"
-    );
+    assert!(!deps["hopf"].contains(&"rayon".to_string()), "the binary uses rayon");
 }
 
 /// Every `.rs` file under `dir`.
@@ -183,11 +167,7 @@ fn library_sources_name_no_command_line_option() {
             }
         }
     }
-    assert!(
-        found.is_empty(),
-        "library code names options:\n{}",
-        found.join("\n")
-    );
+    assert!(found.is_empty(), "library code names options:\n{}", found.join("\n"));
 }
 
 #[test]
@@ -226,9 +206,5 @@ fn every_source_file_says_what_it_is() {
             }
         }
     }
-    assert!(
-        missing.is_empty(),
-        "files without a //! line:\n{}",
-        missing.join("\n")
-    );
+    assert!(missing.is_empty(), "files without a //! line:\n{}", missing.join("\n"));
 }

@@ -1,7 +1,7 @@
 //! End-to-end tests of the `hopf` binary, one test binary for all subcommands.
 
-mod architecture;
 mod cli_reference;
+mod architecture;
 mod codegen;
 mod common;
 mod converge;
