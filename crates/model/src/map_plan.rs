@@ -109,8 +109,9 @@ pub struct MapPlan {
 }
 
 impl MapPlan {
-    /// Checks the request against `model` (at least 2 states, two axes on two different parameters, at most
-    /// [`MAX_MAP_POINTS`] points, an exact equilibrium, a value for every other parameter),
+    /// Checks the request against `model` (at least 2 states, two axes on two different
+    /// parameters, at most [`MAX_MAP_POINTS`] points, an exact equilibrium, a value for every
+    /// other parameter),
     /// analyses it within the budget, refuses it where the denominator `D` vanishes on a
     /// grid line (found exactly, whatever rows a shard computes) and compiles the map's
     /// quantities.
