@@ -733,3 +733,765 @@ fn svg_text_is_escaped_and_stripped_of_control_characters() {
     );
     assert!(!text.contains('\u{202e}') && !text.contains('\u{1}'));
 }
+
+/// Input names that clash with a target language or with the generated code's own names.
+const ADVERSARIAL_NAMES: [&str; 12] = [
+    "t0", "fn", "INFINITY", "math", "end", "int", "t1", "M_PI", "match", "_sqrt", "double", "x_",
+];
+
+/// A model name that, printed raw into a header comment, would end it and inject code (a
+/// carriage return, a right-to-left override, and Python's encoding declaration to UTF-7, in
+/// which `+AAo-` is a line break).
+const ADVERSARIAL_MODEL_NAME: &str = "evil\\rimport sys; sys.exit(3)\\r#error injected\\u202E \
+     -*- coding: utf-7 -*- +AAo-raise SystemExit(4)";
+
+/// `text` with every identifier found in `renames` replaced by its new name (number tokens such
+/// as `1e-3` left whole).
+fn renamed_identifiers(text: &str, renames: &[(String, String)]) -> String {
+    let mut out = String::new();
+    let mut chars = text.char_indices().peekable();
+    while let Some((start, c)) = chars.next() {
+        if c.is_ascii_alphanumeric() || c == '_' {
+            let mut end = start + c.len_utf8();
+            while let Some(&(k, d)) = chars.peek() {
+                if !(d.is_ascii_alphanumeric() || d == '_') {
+                    break;
+                }
+                end = k + d.len_utf8();
+                chars.next();
+            }
+            let token = &text[start..end];
+            match renames.iter().find(|(old, _)| old == token) {
+                Some((_, new)) if !c.is_ascii_digit() => out += new,
+                _ => out += token,
+            }
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}
+
+/// The model of `text` with its inputs renamed to [`ADVERSARIAL_NAMES`] and its name
+/// [`ADVERSARIAL_MODEL_NAME`], written to a file whose name holds a carriage return.
+fn adversarial_model(dir: &Path, stem: &str, text: &str) -> (PathBuf, hopf_model::Model) {
+    let model = hopf_model::Model::from_toml(text).unwrap();
+    let formulas = hopf_model::model_formulas(&model, hopf_model::Formulas::All).unwrap();
+    let renames: Vec<(String, String)> = formulas
+        .inputs
+        .iter()
+        .zip(ADVERSARIAL_NAMES)
+        .map(|(old, new)| (old.clone(), new.to_string()))
+        .collect();
+    let text: Vec<String> = renamed_identifiers(text, &renames)
+        .lines()
+        .map(|l| {
+            if l.trim_start().starts_with("name =") {
+                format!("name = \"{ADVERSARIAL_MODEL_NAME}\"")
+            } else {
+                l.to_string()
+            }
+        })
+        .collect();
+    let text = text.join("\n");
+    let path = dir.join(format!("{stem}\rimport sys; sys.exit(5)\r.toml"));
+    std::fs::write(&path, &text).unwrap();
+    (path, hopf_model::Model::from_toml(&text).unwrap())
+}
+
+/// Runs `tool` and returns its standard output, which must be a success.
+fn output_of(tool: &mut Command) -> String {
+    let out = tool.output().expect("the tool runs");
+    assert!(
+        out.status.success(),
+        "{tool:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).unwrap()
+}
+
+/// Compiles or runs `code` in `lang`, calling each of `functions` at each of `points`; one line
+/// of values per point.
+fn run_generated(
+    dir: &Path,
+    lang: &str,
+    code: &str,
+    functions: &[String],
+    points: &[Vec<f64>],
+) -> String {
+    let args = |p: &[f64], wrap: &dyn Fn(f64) -> String| {
+        p.iter().map(|&v| wrap(v)).collect::<Vec<_>>().join(", ")
+    };
+    let calls = |p: &[f64], wrap: &dyn Fn(f64) -> String, prefix: &str| -> Vec<String> {
+        functions
+            .iter()
+            .map(|f| format!("{prefix}{f}({})", args(p, wrap)))
+            .collect()
+    };
+    match lang {
+        "rust" => {
+            let body: String = points
+                .iter()
+                .map(|p| {
+                    format!(
+                        "    println!(\"{}\", {});\n",
+                        vec!["{:e}"; functions.len()].join(" "),
+                        calls(p, &|v| format!("{v:?}"), "").join(", ")
+                    )
+                })
+                .collect();
+            let src = dir.join("model.rs");
+            std::fs::write(&src, format!("{code}\nfn main() {{\n{body}}}\n")).unwrap();
+            let bin = dir.join("model-rs");
+            output_of(
+                Command::new("rustc")
+                    .args(["--edition", "2021", "-o"])
+                    .arg(&bin)
+                    .arg(&src),
+            );
+            output_of(&mut Command::new(&bin))
+        }
+        "c" => {
+            let body: String = points
+                .iter()
+                .map(|p| {
+                    let prints: String = calls(p, &|v| format!("{v:?}"), "")
+                        .iter()
+                        .map(|c| format!("    printf(\"%.17g \", {c});\n"))
+                        .collect();
+                    format!("{prints}    printf(\"\\n\");\n")
+                })
+                .collect();
+            let src = dir.join("model.c");
+            std::fs::write(
+                &src,
+                format!("{code}\n#include <stdio.h>\nint main(void) {{\n{body}    return 0;\n}}\n"),
+            )
+            .unwrap();
+            let bin = dir.join("model-c");
+            output_of(
+                Command::new("cc")
+                    .args(["-std=c99", "-ffp-contract=off", "-o"])
+                    .arg(&bin)
+                    .arg(&src)
+                    .arg("-lm"),
+            );
+            output_of(&mut Command::new(&bin))
+        }
+        "python" => {
+            std::fs::write(dir.join("generated_model.py"), code).unwrap();
+            let lines: String = points
+                .iter()
+                .map(|p| {
+                    format!(
+                        "print(' '.join(repr(float(v)) for v in [{}]))\n",
+                        calls(p, &|v| format!("{v:?}"), "generated_model.").join(", ")
+                    )
+                })
+                .collect();
+            let script = format!(
+                "import sys\nsys.path.insert(0, {:?})\nimport generated_model\n{lines}",
+                dir.to_str().unwrap()
+            );
+            output_of(Command::new("python3").arg("-c").arg(script))
+        }
+        "julia" => {
+            std::fs::write(dir.join("model.jl"), code).unwrap();
+            let lines: String = points
+                .iter()
+                .map(|p| {
+                    format!(
+                        "println(join(string.([{}]), \" \"))\n",
+                        calls(p, &|v| format!("{v:?}"), "").join(", ")
+                    )
+                })
+                .collect();
+            let script = format!(
+                "include({:?})\n{lines}",
+                dir.join("model.jl").to_str().unwrap()
+            );
+            output_of(Command::new("julia").arg("-e").arg(script))
+        }
+        other => panic!("no harness for {other}"),
+    }
+}
+
+/// The values printed, one row per line (`nan` in any spelling is NaN).
+fn printed_values(text: &str) -> Vec<Vec<f64>> {
+    text.lines()
+        .map(|l| {
+            l.split_whitespace()
+                .map(|x| {
+                    if x.to_ascii_lowercase().contains("nan") {
+                        f64::NAN
+                    } else {
+                        x.parse::<f64>().unwrap_or_else(|_| panic!("{x:?}"))
+                    }
+                })
+                .collect()
+        })
+        .collect()
+}
+
+/// The languages generated code is checked in: Rust, C and Python, and Julia where installed.
+fn target_languages() -> Vec<&'static str> {
+    let mut languages = vec!["rust", "c", "python"];
+    if Command::new("julia").arg("--version").output().is_ok() {
+        languages.push("julia");
+    }
+    languages
+}
+
+/// Every example model, with inputs named as keywords, reserved names and temporaries of every
+/// target language, a model and file name that try to end the header comment, and one model
+/// with a constant beyond f64: the generated code compiles or runs and agrees with the
+/// in-process evaluator.
+#[test]
+fn generated_code_with_adversarial_names_compiles_and_agrees_in_every_language() {
+    let base = scratch_dir("codegen-adversarial");
+    let mut models: Vec<(String, String)> = std::fs::read_dir("examples/models")
+        .unwrap()
+        .flatten()
+        .map(|e| e.path())
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .map(|p| {
+            let stem = p.file_stem().unwrap().to_string_lossy().into_owned();
+            (stem, std::fs::read_to_string(&p).unwrap())
+        })
+        .collect();
+    models.sort();
+    assert!(models.len() >= 5, "{models:?}");
+    // 10^400 is beyond f64: written as the language's infinity.
+    models.push((
+        "beyond-f64".into(),
+        "[model]\nname = \"beyond\"\nstates = [\"x\", \"y\"]\nparameters = [\"a\", \"b\"]\n\
+         [equations]\nx = \"-(10^400)*x + b*y\"\ny = \"-x - a*y\"\n\
+         [equilibrium]\nx = \"0\"\ny = \"0\"\n"
+            .into(),
+    ));
+    for (stem, text) in &models {
+        let dir = base.join(stem);
+        std::fs::create_dir_all(&dir).unwrap();
+        let (path, model) = adversarial_model(&dir, stem, text);
+        let formulas = hopf_model::model_formulas(&model, hopf_model::Formulas::All).unwrap();
+        let functions: Vec<String> = formulas.outputs.iter().map(|o| o.name.clone()).collect();
+        let points: Vec<Vec<f64>> = (0..2)
+            .map(|k| {
+                (0..formulas.inputs.len())
+                    .map(|i| 0.75 + 0.5 * k as f64 + 0.125 * i as f64)
+                    .collect()
+            })
+            .collect();
+        let mut evaluator = hopf_eval::compile::Evaluator::new(&formulas.tape);
+        let expected: Vec<Vec<f64>> = points
+            .iter()
+            .map(|p| {
+                let mut out = vec![0.0; functions.len()];
+                evaluator.evaluate(p, &mut out);
+                out
+            })
+            .collect();
+        for lang in target_languages() {
+            let run = hopf(&[
+                "codegen",
+                "--model",
+                path.to_str().unwrap(),
+                "--lang",
+                lang,
+                "--what",
+                "all",
+            ]);
+            assert_eq!(run.code, 0, "{stem} {lang}: {}", run.stderr);
+            assert!(!run.stdout.contains('\r'), "{stem} {lang}");
+            assert!(!run.stdout.contains('\u{202E}'), "{stem} {lang}");
+            let got = printed_values(&run_generated(&dir, lang, &run.stdout, &functions, &points));
+            assert_eq!(got.len(), expected.len(), "{stem} {lang}");
+            for (g, w) in got.iter().zip(&expected) {
+                assert_eq!(g.len(), w.len(), "{stem} {lang}");
+                for ((gv, wv), f) in g.iter().zip(w).zip(&functions) {
+                    let same = (gv.is_nan() && wv.is_nan())
+                        || gv == wv
+                        || (gv - wv).abs() <= 1e-12 * wv.abs().max(1e-300);
+                    assert!(same, "{stem} {lang} {f}: generated {gv}, in-process {wv}");
+                }
+            }
+        }
+    }
+    // The panel's code in every language (its names are fixed) compiles or runs as well.
+    for lang in target_languages() {
+        let run = hopf(&["codegen", "--lang", lang, "--modes", "2", "--what", "all"]);
+        assert_eq!(run.code, 0, "{}", run.stderr);
+        let dir = base.join(format!("panel-{lang}"));
+        std::fs::create_dir_all(&dir).unwrap();
+        let outputs =
+            hopf_panel::formulas::panel_formulas(2, hopf_panel::formulas::Formulas::All).unwrap();
+        let functions: Vec<String> = outputs.iter().map(|o| o.name.clone()).collect();
+        let mut evaluator = hopf_eval::compile::Evaluator::new(
+            &hopf_panel::formulas::compile_panel(&outputs).unwrap(),
+        );
+        let point = vec![300.0, 0.5, 7.0];
+        let mut want = vec![0.0; functions.len()];
+        evaluator.evaluate(&point, &mut want);
+        let got = printed_values(&run_generated(
+            &dir,
+            lang,
+            &run.stdout,
+            &functions,
+            &[point],
+        ));
+        for ((gv, wv), f) in got[0].iter().zip(&want).zip(&functions) {
+            assert!(
+                (gv - wv).abs() <= 1e-12 * wv.abs().max(1e-300),
+                "panel {lang} {f}: generated {gv}, in-process {wv}"
+            );
+        }
+    }
+    std::fs::remove_dir_all(&base).ok();
+}
+
+/// `hopf model FILE` with `args`, as a run.
+fn model_run(file: &Path, args: &[&str]) -> crate::common::Run {
+    let mut a = vec!["model", file.to_str().unwrap()];
+    a.extend(args);
+    hopf(&a)
+}
+
+/// A 2-state model whose Jacobian at the equilibrium has the denominator `denominator` in `b`.
+fn model_with_denominator(name: &str, denominator: &str) -> PathBuf {
+    scratch_file(
+        name,
+        &format!(
+            "[model]\nstates = [\"x\", \"y\"]\nparameters = [\"a\", \"b\"]\n[equations]\n\
+             x = \"a - x/({denominator}) + y - y\"\ny = \"x - y\"\n\
+             [equilibrium]\nx = \"a*({denominator})\"\ny = \"a*({denominator})\"\n\
+             [values]\na = 1\nb = 3\n"
+        ),
+    )
+}
+
+#[test]
+fn map_shard_files_outside_one_to_n_are_refused_by_name() {
+    for planted in ["1-of-0", "4-of-3", "0-of-3"] {
+        let out = scratch_dir(&format!("map-names-{planted}"));
+        let o = out.to_str().unwrap();
+        for i in 1..=3 {
+            let shard = format!("{i}/3");
+            let run = hopf(&[
+                "model",
+                "examples/models/selkov.toml",
+                "--map",
+                "a=0:0.14:3",
+                "--map",
+                "b=0.05:1.2:3",
+                "--out",
+                o,
+                "--shard",
+                &shard,
+            ]);
+            assert_eq!(run.code, 0, "{}", run.stderr);
+        }
+        let name = format!("map.shard-{planted}.csv");
+        std::fs::copy(out.join("map.shard-1-of-3.csv"), out.join(&name)).unwrap();
+        std::fs::copy(
+            out.join("map.shard-1-of-3.json"),
+            out.join(name.replace(".csv", ".json")),
+        )
+        .unwrap();
+        let run = hopf(&[
+            "model",
+            "examples/models/selkov.toml",
+            "--merge",
+            "--out",
+            o,
+        ]);
+        assert_input_error(&run, &name);
+        assert!(run.stderr.contains("not a shard file"), "{}", run.stderr);
+        assert!(!out.join("map.csv").exists());
+        std::fs::remove_dir_all(&out).ok();
+    }
+}
+
+#[test]
+fn map_shards_made_from_a_model_file_edited_between_shards_are_refused() {
+    let base = scratch_dir("map-edited");
+    let (model, out) = (base.join("selkov.toml"), base.join("out"));
+    let text = std::fs::read_to_string("examples/models/selkov.toml").unwrap();
+    let axes = ["--map", "a=0:0.14:3", "--map", "b=0.05:1.2:3"];
+    for i in 1..=2 {
+        // The second shard sees another model under the same name.
+        let edited = if i == 1 {
+            text.clone()
+        } else {
+            text.replace("x = \"-x + a*y + x^2*y\"", "x = \"2*(-x + a*y + x^2*y)\"")
+        };
+        assert_ne!(i == 2, edited == text);
+        std::fs::write(&model, &edited).unwrap();
+        let shard = format!("{i}/2");
+        let mut args = axes.to_vec();
+        args.extend(["--out", out.to_str().unwrap(), "--shard", &shard]);
+        let run = model_run(&model, &args);
+        assert_eq!(run.code, 0, "{}", run.stderr);
+    }
+    let run = model_run(&model, &["--merge", "--out", out.to_str().unwrap()]);
+    assert_input_error(&run, "differs");
+    assert!(!out.join("map.csv").exists());
+    std::fs::remove_dir_all(&base).ok();
+}
+
+/// Values of `a` so close that their printed forms repeat: the map's merge places rows by index.
+#[test]
+fn a_map_whose_printed_coordinates_repeat_merges() {
+    let base = scratch_dir("narrow-map");
+    let (whole, shards) = (base.join("whole"), base.join("shards"));
+    let model = Path::new("examples/models/selkov.toml");
+    let axes = [
+        "--map",
+        "b=0.05:1.2:4",
+        "--map",
+        "a=1:1.0000000000000004:50",
+    ];
+    let mut args = axes.to_vec();
+    args.extend(["--out", whole.to_str().unwrap()]);
+    assert_eq!(model_run(model, &args).code, 0);
+    let csv = std::fs::read_to_string(whole.join("map.csv")).unwrap();
+    let printed: Vec<&str> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').nth(1).unwrap())
+        .collect();
+    assert!(
+        printed.windows(5).any(|w| w[0] == w[4]),
+        "coordinates repeat: {printed:?}"
+    );
+    for i in 1..=2 {
+        let shard = format!("{i}/2");
+        let mut args = axes.to_vec();
+        args.extend(["--out", shards.to_str().unwrap(), "--shard", &shard]);
+        assert_eq!(model_run(model, &args).code, 0);
+    }
+    let run = model_run(model, &["--merge", "--out", shards.to_str().unwrap()]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    assert_eq!(
+        std::fs::read_to_string(shards.join("map.csv")).unwrap(),
+        csv
+    );
+    std::fs::remove_dir_all(&base).ok();
+}
+
+/// `D = b` over `b = -1, 1`: no grid point has `D = 0`, each shard sees one sign, yet `D`
+/// vanishes at `b = 0`; every shard refuses the map as the whole map is refused.
+#[test]
+fn a_map_over_which_the_denominator_vanishes_is_refused_in_every_shard() {
+    let model = model_with_denominator("d-b.toml", "b");
+    let out = scratch_dir("map-d-b");
+    let o = out.join("o");
+    let axes = [
+        "--map",
+        "a=0:1:3",
+        "--map",
+        "b=-1:1:2",
+        "--out",
+        o.to_str().unwrap(),
+    ];
+    assert_input_error(&model_run(&model, &axes), "vanishes");
+    for i in 1..=2 {
+        let shard = format!("{i}/2");
+        let mut args = axes.to_vec();
+        args.extend(["--shard", &shard]);
+        assert_input_error(&model_run(&model, &args), "vanishes");
+    }
+    assert!(!o.exists() || listing(&o).iter().all(|n| !n.starts_with("map")));
+    // Roots between grid points, where D keeps its sign at every point: found exactly.
+    for (name, d, axis) in [
+        ("d-double.toml", "(b - 1)^2", "b=0:2:4"),
+        ("d-two.toml", "(b - 1/3)*(b - 2/5)", "b=0:1:2"),
+    ] {
+        let model = model_with_denominator(name, d);
+        let run = model_run(
+            &model,
+            &[
+                "--map",
+                "a=0:1:3",
+                "--map",
+                axis,
+                "--out",
+                o.to_str().unwrap(),
+            ],
+        );
+        assert_input_error(&run, "vanishes");
+    }
+    // D = b^2 + 1 never vanishes: the map is written.
+    let model = model_with_denominator("d-none.toml", "b^2 + 1");
+    let run = model_run(
+        &model,
+        &[
+            "--map",
+            "a=0:1:3",
+            "--map",
+            "b=-1:1:2",
+            "--out",
+            o.to_str().unwrap(),
+        ],
+    );
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    std::fs::remove_dir_all(&out).ok();
+}
+
+#[test]
+fn map_axes_whose_span_or_points_are_not_finite_are_refused() {
+    let out = scratch_dir("map-infinite");
+    let o = out.join("o");
+    let run = hopf(&[
+        "model",
+        "examples/models/selkov.toml",
+        "--map",
+        "a=-1e308:1e308:5",
+        "--map",
+        "b=0.05:1.2:3",
+        "--out",
+        o.to_str().unwrap(),
+    ]);
+    assert_input_error(&run, "HI - LO must be a finite number");
+    assert!(!o.exists());
+}
+
+#[test]
+fn a_map_of_a_one_state_model_says_it_needs_two_states() {
+    let model = scratch_file(
+        "one-state.toml",
+        "[model]\nstates = [\"x\"]\nparameters = [\"a\", \"b\"]\n[equations]\nx = \"a - b*x\"\n\
+         [equilibrium]\nx = \"a/b\"\n[values]\na = 1\nb = 2\n",
+    );
+    let out = scratch_dir("map-one-state");
+    let o = out.join("o");
+    let run = model_run(
+        &model,
+        &[
+            "--map",
+            "a=0:1:3",
+            "--map",
+            "b=1:2:3",
+            "--out",
+            o.to_str().unwrap(),
+        ],
+    );
+    assert_input_error(&run, "needs a model of at least 2 states");
+    assert!(!o.exists());
+}
+
+#[test]
+fn models_with_more_states_than_the_analysis_takes_are_refused_at_once() {
+    for n in [41, 200, 10_000] {
+        let states: Vec<String> = (0..n).map(|k| format!("\"x{k}\"")).collect();
+        let equations: String = (0..n).map(|k| format!("x{k} = \"-x{k}\"\n")).collect();
+        let equilibrium: String = (0..n).map(|k| format!("x{k} = \"0\"\n")).collect();
+        let model = scratch_file(
+            &format!("states-{n}.toml"),
+            &format!(
+                "[model]\nstates = [{}]\nparameters = [\"a\"]\n[equations]\n{equations}\
+                 [equilibrium]\n{equilibrium}",
+                states.join(", ")
+            ),
+        );
+        assert_input_error(
+            &model_run(&model, &[]),
+            &format!("declares {n} states, more than the 40"),
+        );
+    }
+}
+
+#[test]
+fn a_large_remainder_of_a_wrong_equilibrium_is_cut_to_80_characters() {
+    let sum: Vec<String> = (0..2000).map(|k| format!("{k}*a^{}", k % 7)).collect();
+    let model = scratch_file(
+        "not-equilibrium.toml",
+        &format!(
+            "[model]\nstates = [\"x\", \"y\"]\nparameters = [\"a\"]\n[equations]\n\
+             x = \"-x + {}\"\ny = \"-y\"\n[equilibrium]\nx = \"0\"\ny = \"0\"\n",
+            sum.join(" + ")
+        ),
+    );
+    let run = model_run(&model, &[]);
+    assert_input_error(&run, "the equilibrium is not one");
+    assert!(run.stderr.contains("..."), "{}", run.stderr);
+    assert!(run.stderr.len() < 400, "{} bytes", run.stderr.len());
+}
+
+#[test]
+fn lco_values_beyond_the_model_s_range_are_refused_at_once() {
+    let out = scratch_dir("lco-bounds");
+    let o = out.join("o");
+    let run = hopf(&[
+        "lco",
+        "--modes",
+        "2",
+        "--p2",
+        "0.1",
+        "--rt",
+        "0",
+        "--p1",
+        "7e307",
+        "--out",
+        o.to_str().unwrap(),
+    ]);
+    // Refused before any integration (the front end's exit code for this bound is wired by
+    // the lead: the library error is PointOutOfBounds { bound: P1AtMostMax }).
+    assert_ne!(run.code, 0);
+    assert!(
+        run.stderr.contains("p1 must be at most 1e7"),
+        "{}",
+        run.stderr
+    );
+    assert!(!o.exists());
+    for (flag, value, words) in [
+        ("--p2", "1e300", "p2 must be at most 1e7"),
+        ("--rt", "-1e300", "R_T must be at most 1e7 in magnitude"),
+    ] {
+        let mut args = vec![
+            "lco", "--modes", "2", "--p2", "0.1", "--rt", "0", "--p1", "100",
+        ];
+        let k = args.iter().position(|a| *a == flag).unwrap();
+        args[k + 1] = value;
+        assert_input_error(&hopf(&args), words);
+    }
+    let run = hopf(&[
+        "regions",
+        "--modes",
+        "2",
+        "--p2",
+        "1e300",
+        "--p1",
+        "0:10:2",
+        "--rt",
+        "0:1:2",
+        "--out",
+        o.to_str().unwrap(),
+    ]);
+    assert_input_error(&run, "p2 must be at most 1e7");
+    assert!(!o.exists());
+}
+
+/// `Integer` is called by SymPy's parser on every number: a parameter of that name could not
+/// be read back from the JSON; it is refused by the list taken from SymPy's namespace.
+#[test]
+fn a_parameter_named_as_a_sympy_parser_function_is_refused() {
+    let model = scratch_file(
+        "integer.toml",
+        "[model]\nstates = [\"x\", \"y\"]\nparameters = [\"Integer\"]\n[equations]\n\
+         x = \"-Integer*x + y\"\ny = \"-x - y\"\n[equilibrium]\nx = \"0\"\ny = \"0\"\n",
+    );
+    assert_input_error(&model_run(&model, &["--format", "json"]), "Integer");
+    let matrix = scratch_file("integer.txt", "Integer, 1\n-1, 0");
+    assert_input_error(
+        &hopf(&["hurwitz", matrix.to_str().unwrap(), "--format", "json"]),
+        "Integer",
+    );
+}
+
+/// Parameters near 1e300: the coefficients overflow f64, so the points are `overflow`, not a
+/// class read from signs of infinities (every point was `fold`).
+#[test]
+fn map_points_whose_quantities_overflow_are_marked_overflow() {
+    let out = scratch_dir("map-overflow");
+    let run = hopf(&[
+        "model",
+        "examples/models/brusselator.toml",
+        "--map",
+        "a=1e300:2e300:3",
+        "--map",
+        "b=1e300:2e300:3",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let csv = std::fs::read_to_string(out.join("map.csv")).unwrap();
+    let statuses: Vec<&str> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').nth(3).unwrap())
+        .collect();
+    assert_eq!(statuses, ["overflow"; 9], "{csv}");
+    // Ordinary values are classified as before.
+    let run = hopf(&[
+        "model",
+        "examples/models/brusselator.toml",
+        "--map",
+        "a=0.5:2:3",
+        "--map",
+        "b=1:3:3",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let csv = std::fs::read_to_string(out.join("map.csv")).unwrap();
+    assert!(!csv.contains("overflow"), "{csv}");
+    std::fs::remove_dir_all(&out).ok();
+}
+
+/// A model whose `x` equation is `-x + y*(rest)`, with the equilibrium at the origin.
+fn model_with_product(name: &str, rest: &str) -> PathBuf {
+    scratch_file(
+        name,
+        &format!(
+            "[model]\nstates = [\"x\", \"y\"]\nparameters = [\"a\", \"b\", \"c\", \"d\"]\n\
+             [equations]\nx = \"-x + y*({rest})\"\ny = \"-y\"\n\
+             [equilibrium]\nx = \"0\"\ny = \"0\"\n"
+        ),
+    )
+}
+
+/// Products of powers, and products of very many factors, fall under the work estimate of
+/// powers: refused with the estimate before the work (the dense buffer asked 7.8 GB; 20,000
+/// factors ran for minutes).
+#[test]
+fn products_of_powers_and_of_many_factors_are_refused_with_an_estimate() {
+    let powers = model_with_product(
+        "product-of-powers.toml",
+        "(a - x)*(a+b+c+d+x)^20*(a+b+c+d+x)^20",
+    );
+    assert_input_error(&model_run(&powers, &[]), "word operations");
+    let factors: Vec<&str> = (0..20_000)
+        .map(|k| if k % 2 == 0 { "(a - x)" } else { "(x + a)" })
+        .collect();
+    let many = model_with_product("many-factors.toml", &factors.join("*"));
+    assert_input_error(&model_run(&many, &[]), "word operations");
+    let matrix = scratch_file(
+        "product-of-powers.txt",
+        "(a - x)*(a+b+c+d+x)^20*(a+b+c+d+x)^20, 1\n-1, 0",
+    );
+    assert_input_error(
+        &hopf(&["hurwitz", matrix.to_str().unwrap()]),
+        "word operations",
+    );
+    // A modest product is still computed.
+    let small = model_with_product("small-product.toml", "(a - x)*(a+b+x)^3*(c+d)^2");
+    assert_eq!(model_run(&small, &[]).code, 0);
+}
+
+/// A denominator of `roots` root symbols: freeing it of them is estimated and refused before
+/// the work (16 roots asked for 2.9 TB; 8 ran for over a minute); one root is still freed.
+#[test]
+fn freeing_a_denominator_of_many_root_symbols_is_refused_with_an_estimate() {
+    let model = |roots: usize| {
+        let names: Vec<String> = (1..=roots).map(|k| format!("s{k}")).collect();
+        let table: String = names
+            .iter()
+            .enumerate()
+            .map(|(k, s)| format!("{s} = \"a + {}\"\n", k + 1))
+            .collect();
+        scratch_file(
+            &format!("roots-{roots}.toml"),
+            &format!(
+                "[model]\nstates = [\"x\", \"y\"]\nparameters = [\"a\"]\n[equations]\n\
+                 x = \"-x + y/(1 + {})\"\ny = \"-y\"\n[roots]\n{table}\
+                 [equilibrium]\nx = \"0\"\ny = \"0\"\n",
+                names.join(" + ")
+            ),
+        )
+    };
+    for roots in [16, 8] {
+        assert_input_error(&model_run(&model(roots), &[]), "word operations");
+    }
+    let run = model_run(&model(1), &[]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+}

@@ -51,6 +51,7 @@ mod hopf_query;
 mod integrate;
 mod linear;
 mod map;
+mod map_denominator;
 mod map_job;
 mod map_plan;
 mod model;
@@ -88,5 +89,6 @@ pub use numeric_equilibrium::{
     analyse_numeric_equilibrium, NumericAnalysis, NumericEquilibrium, Stability, AXIS_TOLERANCE,
 };
 pub use quantities::{numeric_quantities, CompiledQuantities, Quantities};
+pub use source::MAX_STATES;
 pub use taylor::{TaylorTerms, TensorEntry};
 pub use xpp_features::{Ignored, IgnoredLines, XppFeature};
