@@ -33,7 +33,13 @@ pub fn run(args: &FlutterArgs) -> Outcome {
     let p2 = parse_values("--p2", p2_text).map_err(Failure::Input)?;
     let r_t = parse_values("--rt", r_t_text).map_err(Failure::Input)?;
     let modes = args.modes as usize;
-    validate_for_modes(Some(modes), (p2_text, &p2), (r_t_text, &r_t))?;
+    // One point gets the buckled branch even where the flat criterion does not apply.
+    let one_point = p2.len() == 1 && r_t.len() == 1;
+    validate_for_modes(
+        (!one_point).then_some(modes),
+        (p2_text, &p2),
+        (r_t_text, &r_t),
+    )?;
     if p2.len().saturating_mul(r_t.len()) > MAX_POINTS {
         return Err(Failure::input(format!(
             "--p2 and --rt give {} x {} = {} points, more than the {MAX_POINTS} allowed: use fewer points per range",

@@ -3,7 +3,7 @@
 
 use hopf_eval::format_number;
 use hopf_panel::lco::lco_run;
-use hopf_panel::{Error, PointBound, Quantity};
+use hopf_panel::{Error, Quantity};
 use hopf_report::lco;
 
 use crate::cli::{LcoArgs, PointFormat};
@@ -31,14 +31,14 @@ pub fn run(args: &LcoArgs) -> Outcome {
         Error::PointOutOfBounds {
             quantity: Quantity::P1,
             value,
-            bound: PointBound::P1NotNegative,
+            bound,
             ..
         } => Failure::input(format!(
-            "--p1 {}: the value {} is not allowed: p1 must be finite and not negative",
+            "--p1 {}: the value {}{bound}",
             args.p1,
             format_number(value)
         )),
-        other => Failure::NoResult(other.to_string()),
+        other => Failure::from(other),
     })?;
     let undecided = run.undecided();
     if let (true, Some(Err(reason))) = (

@@ -93,7 +93,9 @@ fn bad_values_are_refused() {
         "--p2 = -1 is not allowed: the aerodynamic damping p2 must be positive",
     );
     assert_input_error(&f("0", "0"), "must be positive");
-    assert_input_error(&f("1", "40"), "below 17 pi^2/5");
+    // A grid beyond the 2-mode criterion's bound is refused; one point there gets the buckled
+    // branch (below).
+    assert_input_error(&f("1", "0:40:3"), "below 17 pi^2/5");
     assert_input_error(&f("1", "0:3"), "expected a number or start:stop:count");
     assert_input_error(&f("1", "0:3:0"), "count");
     assert_input_error(&f("1", "0:3:x"), "count");
@@ -250,4 +252,26 @@ fn flutter_reports_l1_for_any_n_and_the_buckled_branch() {
         "{}",
         text.stdout
     );
+}
+
+/// Two modes at R_T = 45: the flat criterion does not apply (R_T >= 17 pi^2/5), but the buckled
+/// branch needs none; it folds at 9 pi^4/8 whatever R_T (the exact 2-mode branch,
+/// crates/panel/tests/it/buckled.rs).
+#[test]
+fn two_modes_beyond_the_flat_criterion_give_the_buckled_branch() {
+    let run = hopf(&["flutter", "--p2", "0.1", "--rt", "45", "--format", "json"]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let doc: serde_json::Value = serde_json::from_str(&run.stdout).unwrap();
+    assert!(doc["p1_cr"].is_null());
+    assert!(
+        doc["no_flutter"]
+            .as_str()
+            .unwrap()
+            .contains("does not apply"),
+        "{}",
+        doc["no_flutter"]
+    );
+    let fold = doc["buckled"]["loss"]["p1"].as_f64().unwrap();
+    let exact = 9.0 * std::f64::consts::PI.powi(4) / 8.0;
+    assert!((fold - exact).abs() < 1e-10 * exact, "{fold}");
 }

@@ -377,9 +377,10 @@ fn inputs_no_method_can_resolve_are_refused_with_the_bound() {
         &hopf(&["flutter", "--p2", "1e-50", "--rt", "0", "--method", "eigen"]),
         "p2 must be at least 1e-6",
     );
-    // The largest f64 below 17 pi^2/5: a3 rounds to 0 there.
+    // The largest f64 below 17 pi^2/5: a3 rounds to 0 there (a grid through it is refused; a
+    // single point there gets the buckled branch).
     assert_input_error(
-        &hopf(&["flutter", "--p2", "1", "--rt", "33.556654963703814"]),
+        &hopf(&["flutter", "--p2", "1", "--rt", "0:33.556654963703814:2"]),
         "17 pi^2/5 (1 - 1e-9)",
     );
     assert_input_error(
@@ -1334,14 +1335,8 @@ fn lco_values_beyond_the_model_s_range_are_refused_at_once() {
         "--out",
         o.to_str().unwrap(),
     ]);
-    // Refused before any integration (the front end's exit code for this bound is wired by
-    // the lead: the library error is PointOutOfBounds { bound: P1AtMostMax }).
-    assert_ne!(run.code, 0);
-    assert!(
-        run.stderr.contains("p1 must be at most 1e7"),
-        "{}",
-        run.stderr
-    );
+    // Refused before any integration.
+    assert_input_error(&run, "p1 must be at most 1e7");
     assert!(!o.exists());
     for (flag, value, words) in [
         ("--p2", "1e300", "p2 must be at most 1e7"),

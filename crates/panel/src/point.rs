@@ -67,8 +67,10 @@ pub struct PointAnalysis {
 
 /// The flutter point of the `modes`-mode flat panel at `p2`, `R_T` by `method`, its `l1` and
 /// [`HopfKind`], and the buckled branch. Without a flat flutter point this is an error unless
-/// `R_T > pi^2`, where the buckled branch is still reported ([`PointOutcome::BuckledOnly`]).
-/// The inputs are checked by [`crate::check_point_values`] first.
+/// `R_T > pi^2`, where the buckled branch is still reported ([`PointOutcome::BuckledOnly`]):
+/// also where the flat criterion does not apply (two modes at `R_T >= 17 pi^2/5`), since the
+/// buckled branch needs no flat criterion. The inputs are checked by
+/// [`crate::check_point_values`] first (without the 2-mode criterion's bound).
 ///
 /// ```
 /// use hopf_panel::point::{analyse_point, PointOutcome};
@@ -77,9 +79,12 @@ pub struct PointAnalysis {
 /// let PointOutcome::Flutter(f) = a.outcome else { panic!("flutters") };
 /// assert!(f.l1 < 0.0 && f.kind.name() == "supercritical");
 /// assert!(a.buckled.is_none());
+/// // Two modes at R_T = 45: no flat criterion, but the buckled branch.
+/// let b = analyse_point(Method::Hurwitz, 2, 0.1, 45.0).unwrap();
+/// assert!(matches!(b.outcome, PointOutcome::BuckledOnly { .. }) && b.buckled.is_some());
 /// ```
 pub fn analyse_point(method: Method, modes: usize, p2: f64, r_t: f64) -> Result<PointAnalysis> {
-    crate::check_point_values(Some(modes), &[p2], &[r_t])?;
+    crate::check_point_values(None, &[p2], &[r_t])?;
     let mut solver = FlutterSolver::new(method, modes)?;
     let d = PanelDynamics::of_modes(modes)?;
     match solver.solve(p2, r_t) {
