@@ -2,15 +2,66 @@
 //! dense output), shared by the panel's simulations and users' models.
 
 use nalgebra::allocator::Allocator;
-use nalgebra::{DefaultAllocator, Dim, OVector};
+use nalgebra::{DVector, DefaultAllocator, Dim, OVector};
 use ode_solvers::{Dopri5, System};
 
-/// A sampled solution: the times and the states there.
-pub type Solution<D> = (Vec<f64>, Vec<OVector<f64, D>>);
+/// A trajectory sampled every `dt`: the times and the states there, for every client (the
+/// panel's simulations, users' models).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Trajectory {
+    /// The times.
+    pub times: Vec<f64>,
+    /// The states at those times.
+    pub states: Vec<DVector<f64>>,
+}
+
+impl Trajectory {
+    /// The samples at times in `[from, to]`.
+    fn between(&self, from: f64, to: f64) -> impl Iterator<Item = &DVector<f64>> {
+        self.times
+            .iter()
+            .zip(&self.states)
+            .filter(move |(t, _)| **t >= from && **t <= to)
+            .map(|(_, x)| x)
+    }
+
+    /// The largest `|x_k|` over the times in `[from, to]` (0 when none is).
+    pub fn peak(&self, k: usize, from: f64, to: f64) -> f64 {
+        self.between(from, to)
+            .map(|x| x[k].abs())
+            .fold(0.0, f64::max)
+    }
+
+    /// Half the peak-to-peak range of `x_k` over the times in `[from, to]` (NaN when none is).
+    ///
+    /// ```
+    /// use hopf_eval::Trajectory;
+    /// use nalgebra::DVector;
+    /// let t = Trajectory {
+    ///     times: vec![0.0, 1.0, 2.0],
+    ///     states: vec![DVector::from_vec(vec![1.0]), DVector::from_vec(vec![-3.0]), DVector::from_vec(vec![5.0])],
+    /// };
+    /// assert_eq!(t.half_range(0, 0.0, 1.0), 2.0);
+    /// assert_eq!(t.peak(0, 0.0, 2.0), 5.0);
+    /// assert!(t.half_range(0, 3.0, 4.0).is_nan());
+    /// ```
+    pub fn half_range(&self, k: usize, from: f64, to: f64) -> f64 {
+        let (lo, hi) = self
+            .between(from, to)
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| {
+                (lo.min(x[k]), hi.max(x[k]))
+            });
+        if lo.is_finite() {
+            (hi - lo) / 2.0
+        } else {
+            f64::NAN
+        }
+    }
+}
 
 /// Integrates `system` from `x0` over `[0, t_end]` with Dopri5 (relative tolerance `rtol`,
 /// absolute `rtol / 100`, at most `max_steps` steps), sampled every `dt` by dense output: the
-/// times and the states, or the solver's complaint as text. The states may have a fixed size
+/// [`Trajectory`], or the solver's complaint as text. The states may have a fixed size
 /// (`SVector`: the solver's stages then live on the stack) or a dynamic one (`DVector`).
 pub fn dopri5<D: Dim, S: System<f64, OVector<f64, D>>>(
     system: S,
@@ -18,7 +69,7 @@ pub fn dopri5<D: Dim, S: System<f64, OVector<f64, D>>>(
     (t_end, dt): (f64, f64),
     rtol: f64,
     max_steps: u32,
-) -> std::result::Result<Solution<D>, String>
+) -> std::result::Result<Trajectory, String>
 where
     DefaultAllocator: Allocator<D>,
 {
@@ -42,7 +93,13 @@ where
     );
     solver.integrate().map_err(|e| describe(&e))?;
     let (times, states) = solver.results().get();
-    Ok((times.clone(), states.clone()))
+    Ok(Trajectory {
+        times: times.clone(),
+        states: states
+            .iter()
+            .map(|s| DVector::from_column_slice(s.as_slice()))
+            .collect(),
+    })
 }
 
 /// Dopri5's failure in words, with times as `t`.

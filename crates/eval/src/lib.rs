@@ -26,7 +26,7 @@ mod lyapunov;
 pub mod roots;
 
 pub use criterion::{CompiledUnivariate, CriterionSolver};
-pub use dopri5::{dopri5, Solution};
+pub use dopri5::{dopri5, Trajectory};
 pub use eigen::{eigenvalues, numeric_matrix, spectral_abscissa};
 pub use error::{Error, Result};
 pub use grid::MapAxis;

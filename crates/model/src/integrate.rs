@@ -3,7 +3,7 @@
 
 use std::cell::RefCell;
 
-use hopf_eval::dopri5;
+use hopf_eval::{dopri5, Trajectory};
 use nalgebra::DVector;
 use ode_solvers::System;
 
@@ -24,34 +24,6 @@ impl System<f64, DVector<f64>> for ModelOde<'_> {
     }
 }
 
-/// Samples of a trajectory every `dt`.
-#[derive(Clone, Debug)]
-pub struct Samples {
-    /// Times.
-    pub times: Vec<f64>,
-    /// States.
-    pub states: Vec<Vec<f64>>,
-}
-
-impl Samples {
-    /// Half the peak-to-peak range of state `k` over times in `[from, to]`.
-    pub fn half_range(&self, k: usize, from: f64, to: f64) -> f64 {
-        let (lo, hi) = self
-            .times
-            .iter()
-            .zip(&self.states)
-            .filter(|(t, _)| **t >= from && **t <= to)
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), (_, x)| {
-                (lo.min(x[k]), hi.max(x[k]))
-            });
-        if lo.is_finite() {
-            (hi - lo) / 2.0
-        } else {
-            f64::NAN
-        }
-    }
-}
-
 /// Integrates `x' = f(x, p)` from the states `x0` over `[0, t_end]` at the full input vector
 /// `inputs` (its states part is overwritten), relative tolerance 1e-10, sampling every `dt`.
 pub fn integrate(
@@ -60,12 +32,12 @@ pub fn integrate(
     x0: &[f64],
     t_end: f64,
     dt: f64,
-) -> Result<Samples> {
+) -> Result<Trajectory> {
     let system = ModelOde {
         model: RefCell::new(model),
         inputs: RefCell::new(inputs.to_vec()),
     };
-    let (times, states) = dopri5(
+    let trajectory = dopri5(
         system,
         DVector::from_column_slice(x0),
         (t_end, dt),
@@ -73,16 +45,17 @@ pub fn integrate(
         50_000_000,
     )
     .map_err(|_| hopf_eval::Error::NoConvergence("Dopri5 (the integration stopped)"))?;
-    if states.iter().any(|x| !x.iter().all(|v| v.is_finite())) {
+    if trajectory
+        .states
+        .iter()
+        .any(|x| !x.iter().all(|v| v.is_finite()))
+    {
         return Err(hopf_eval::Error::NoConvergence(
             "Dopri5 (the solution left the floating-point range)",
         )
         .into());
     }
-    Ok(Samples {
-        times: times.clone(),
-        states: states.iter().map(|x| x.iter().copied().collect()).collect(),
-    })
+    Ok(trajectory)
 }
 
 /// The normal form's amplitude against a simulation just past a Hopf point.

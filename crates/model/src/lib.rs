@@ -73,7 +73,7 @@ pub use hopf_points::{
     CENTRE_TOLERANCE, EIGENVALUE_TOLERANCE, MAX_EXACT_DEGREE, TRANSVERSALITY_TOLERANCE,
 };
 pub use hopf_query::{find_hopf_points, HopfFindings, HopfQuery, HopfReport, SEARCH_LIMIT};
-pub use integrate::{integrate, onset_check, OnsetCheck, Samples};
+pub use integrate::{integrate, onset_check, OnsetCheck};
 pub use linear::{Assumption, CheckedAssumption, Linearisation, ModelAnalysis};
 pub use map::{
     eigen_map, stability_map, MapEvaluator, MapPoint, PointStatus, StabilityMap, ZERO_TOLERANCE,

@@ -30,26 +30,8 @@ where
     }
 }
 
-/// A computed trajectory, sampled every `dt`.
-#[derive(Clone, Debug)]
-pub struct Trajectory {
-    /// Times (dimensionless tau).
-    pub times: Vec<f64>,
-    /// States `(q, q')`.
-    pub states: Vec<DVector<f64>>,
-}
-
-impl Trajectory {
-    /// The largest `|x_k|` over the times in `[from, to]`.
-    pub fn peak(&self, k: usize, from: f64, to: f64) -> f64 {
-        self.times
-            .iter()
-            .zip(&self.states)
-            .filter(|(t, _)| **t >= from && **t <= to)
-            .map(|(_, x)| x[k].abs())
-            .fold(0.0, f64::max)
-    }
-}
+/// A computed trajectory, sampled every `dt`: times (dimensionless tau) and states `(q, q')`.
+pub use hopf_eval::Trajectory;
 
 /// Integrates from `x0` over `[0, t_end]` with relative tolerance 1e-10 (absolute 1e-12),
 /// sampling every `dt`.
@@ -108,12 +90,5 @@ where
         cubic,
     };
     let x0 = OVector::<f64, D>::from_iterator_generic(m, Const::<1>, x0.iter().copied());
-    let (times, states) = dopri5(system, x0, span, rtol, max_steps).map_err(Error::Integration)?;
-    Ok(Trajectory {
-        times,
-        states: states
-            .into_iter()
-            .map(|s| DVector::from_column_slice(s.as_slice()))
-            .collect(),
-    })
+    dopri5(system, x0, span, rtol, max_steps).map_err(Error::Integration)
 }

@@ -198,7 +198,7 @@ fn the_lorenz_cycle_is_unstable_below_r_h() {
                 .sum::<f64>()
                 .sqrt()
         };
-        distance(t.states.last().unwrap())
+        distance(t.states.last().unwrap().as_slice())
     };
     let start = 2.0 * radius * nf.right.iter().map(|z| z.re * z.re).sum::<f64>().sqrt();
     assert!(
