@@ -24,6 +24,13 @@ pub fn hopf(args: &[&str]) -> Run {
     }
 }
 
+/// The standard output of a successful run of `hopf args` (the run's stderr if it failed).
+pub fn stdout_of(args: &[&str]) -> String {
+    let run = hopf(args);
+    assert_eq!(run.code, 0, "hopf {args:?}: {}", run.stderr);
+    run.stdout
+}
+
 /// A fresh scratch file with `contents`, unique per test name.
 pub fn scratch_file(name: &str, contents: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("hopf-tests-{}", std::process::id()));

@@ -14,5 +14,6 @@ mod panel;
 mod paper;
 mod regions;
 mod robustness;
+mod snapshot_jobs;
 mod snapshot_model;
 mod snapshot_panel;

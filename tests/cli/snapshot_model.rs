@@ -3,14 +3,7 @@
 //! snapshots under `tests/cli/snapshots/` were written by the binary and reviewed; a change in
 //! any byte of these outputs fails here.
 
-use crate::common::hopf;
-
-/// The standard output of a successful run of `hopf args`.
-fn stdout(args: &[&str]) -> String {
-    let run = hopf(args);
-    assert_eq!(run.code, 0, "{}", run.stderr);
-    run.stdout
-}
+use crate::common::stdout_of as stdout;
 
 /// A model with a cleared denominator and its sign assumption.
 const PREDATOR_PREY: &str = "examples/models/rosenzweig-macarthur.toml";

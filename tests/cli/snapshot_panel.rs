@@ -5,14 +5,7 @@
 use std::path::Path;
 use std::process::Command;
 
-use crate::common::hopf;
-
-/// Stdout of a successful run of `hopf args`.
-fn stdout_of(args: &[&str]) -> String {
-    let run = hopf(args);
-    assert_eq!(run.code, 0, "hopf {args:?}: {}", run.stderr);
-    run.stdout
-}
+use crate::common::stdout_of;
 
 /// A fresh, empty output directory for one test.
 fn out_dir(name: &str) -> std::path::PathBuf {
