@@ -204,6 +204,9 @@ pub struct HurwitzArgs {
     /// computed from the entries before any expansion; the default keeps memory to a few GB).
     #[arg(long, default_value_t = 1_000_000, value_parser = clap::value_parser!(u64).range(1..))]
     pub max_terms: u64,
+    /// Print a per-stage timing table on stderr.
+    #[arg(long)]
+    pub time: bool,
 }
 
 /// How `derive` computes the minors.

@@ -1,6 +1,8 @@
 //! `hopf hurwitz FILE`: the Hurwitz analysis of a user-supplied polynomial matrix.
 
-use hopf_derive::{analyse_within, LAMBDA};
+use std::time::Instant;
+
+use hopf_derive::{derive_within, HurwitzAnalysis, LAMBDA};
 use hopf_poly::{Error as PolyError, PolyMatrix};
 
 use crate::cli::HurwitzArgs;
@@ -9,7 +11,8 @@ use crate::failure::{Failure, Outcome};
 use crate::inputs::{check_names, read_input_file};
 use crate::symbolic_report::render;
 
-/// Reads the matrix file and reports coefficients, minors and conditions.
+/// Reads the matrix file and reports coefficients, minors and conditions (with `--time`, the
+/// stage timings on stderr).
 pub fn run(args: &HurwitzArgs) -> Outcome {
     let name = args.file.display().to_string();
     let text = read_input_file(&args.file, "matrix file")?;
@@ -28,20 +31,38 @@ pub fn run(args: &HurwitzArgs) -> Outcome {
             matrix.cols()
         )));
     }
-    let analysis = analyse_within(&matrix, algorithm(args.algorithm), args.max_terms as f64)
-        .map_err(|e| match e {
-            hopf_derive::Error::TooLarge { .. } => {
-                Failure::input(format!("{name}: {e}; raise --max-terms to try it anyway"))
-            }
-            other => Failure::input(format!("{name}: {other}")),
-        })?;
+    let derivation = derive_within(
+        &matrix,
+        algorithm(args.algorithm),
+        None,
+        args.max_terms as f64,
+    )
+    .map_err(|e| match e {
+        hopf_derive::Error::TooLarge { .. } => {
+            Failure::input(format!("{name}: {e}; raise --max-terms to try it anyway"))
+        }
+        other => Failure::input(format!("{name}: {other}")),
+    })?;
+    let stages = derivation.stages.clone();
+    let analysis = HurwitzAnalysis::from(derivation);
     let title = format!("Hurwitz analysis of the {n}x{n} matrix in {name}");
-    Ok(render(
-        &analysis,
-        matrix.vars().names(),
-        &title,
-        args.format,
-    ))
+    let started = Instant::now();
+    let text = render(&analysis, matrix.vars().names(), &title, args.format);
+    if args.time {
+        let mut table = String::from(
+            "stage                                                                seconds\n",
+        );
+        for (stage, took) in &stages {
+            table += &format!("{stage:<66} {:>11.6}\n", took.as_secs_f64());
+        }
+        table += &format!(
+            "{:<66} {:>11.6}\n",
+            "printing the report",
+            started.elapsed().as_secs_f64()
+        );
+        crate::output::write_stderr(&table);
+    }
+    Ok(text)
 }
 
 /// The largest matrix `hopf hurwitz` takes (its characteristic polynomial by Berkowitz costs
