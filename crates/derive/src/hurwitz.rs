@@ -30,8 +30,37 @@ pub fn hurwitz_matrix(coefficients: &[Poly]) -> PolyMatrix {
     })
 }
 
-/// The Hurwitz minors `Delta_1 .. Delta_n`: the leading principal minors of the Hurwitz matrix,
-/// all from one fraction-free Bareiss pass (the simple route, and the oracle of the modular one).
+/// The Hurwitz minors `Delta_1 .. Delta_n`: the leading principal minors of the Hurwitz matrix.
+///
+/// `Delta_1 .. Delta_(n-1)` come from one fraction-free Bareiss pass over the leading
+/// `(n-1) x (n-1)` block (the simple route, and the oracle of the modular one), and
+/// `Delta_n = a_n Delta_(n-1)`: the last row of the Hurwitz matrix is `0 .. 0 a_n`.
+///
+/// ```
+/// use hopf_derive::hurwitz_minors;
+/// use hopf_poly::{Poly, VarMap};
+/// let vars = VarMap::new(&["b", "c"]);
+/// let a: Vec<Poly> = ["1", "1", "b", "c"]
+///     .iter()
+///     .map(|t| Poly::parse_in(t, &vars).unwrap())
+///     .collect();
+/// let minors = hurwitz_minors(&a).unwrap();
+/// assert_eq!(minors[1], Poly::parse_in("b - c", &vars).unwrap());
+/// assert_eq!(minors[2], Poly::parse_in("b*c - c^2", &vars).unwrap());
+/// ```
 pub fn hurwitz_minors(coefficients: &[Poly]) -> Result<Vec<Poly>> {
-    Ok(hurwitz_matrix(coefficients).leading_principal_minors()?)
+    let n = coefficients.len() - 1;
+    let mut minors = if n > 1 {
+        hurwitz_matrix(coefficients)
+            .leading(n - 1)
+            .leading_principal_minors()?
+    } else {
+        Vec::new()
+    };
+    let last = match minors.last() {
+        Some(previous) => &coefficients[n] * previous,
+        None => coefficients[n].clone(),
+    };
+    minors.push(last);
+    Ok(minors)
 }

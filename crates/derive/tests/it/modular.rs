@@ -71,5 +71,21 @@ mod random_matrices {
                 prop_assert_eq!(fast, hurwitz_minors(&a).unwrap());
             }
         }
+
+        /// `Delta_n = a_n Delta_(n-1)` and the Bareiss pass over the leading `n-1` block give
+        /// the leading principal minors of the whole Hurwitz matrix.
+        #[test]
+        fn bareiss_minors_equal_the_whole_hurwitz_matrix_minors(
+            size in 1usize..=4,
+            entries in prop::collection::vec(entry(), 16),
+        ) {
+            let text: Vec<String> = (0..size)
+                .map(|r| entries[r * size..(r + 1) * size].join(", "))
+                .collect();
+            let m = PolyMatrix::parse_text(&text.join("\n"), &[]).unwrap();
+            let a = characteristic_coefficients(&m).unwrap();
+            let whole = hopf_derive::hurwitz_matrix(&a).leading_principal_minors().unwrap();
+            prop_assert_eq!(hurwitz_minors(&a).unwrap(), whole);
+        }
     }
 }
