@@ -212,7 +212,8 @@ pub struct HurwitzArgs {
 /// How `derive` computes the minors.
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
 pub enum AlgorithmArg {
-    /// The faster route for the input (modular for 3x3 and larger matrices with variables).
+    /// The faster route for the input, by a cost model (Bareiss for small matrices with few
+    /// terms, modular for larger ones with variables).
     Auto,
     /// Multi-modular evaluation-interpolation (for the panel: pi removed by weighted homogeneity).
     Modular,

@@ -17,7 +17,9 @@ examples/models/*.toml (from `hopf model FILE --format json`, times its denomina
 For each peer and case: Delta_(n-1) and a_n are evaluated exactly at random rational points and
 compared with hopf's values, and so are their term counts; the peer is timed, best of 3 (each run
 in a forked process, stopped at --limit seconds). hopf is timed in process (the stages that
-`hopf hurwitz --time` / `hopf derive --time` print, without start-up and printing) and as a whole
+`hopf hurwitz --time` / `hopf derive --time` print for the characteristic polynomial, the minors
+and, for the panel, restoring pi: without start-up, the model's matrix, Liu's conditions and
+printing) and as a whole
 process (wall clock, JSON to a pipe), best of 3 each. The ratio is the best peer's time over hopf's
 in-process time: above 1, hopf is ahead."""
 
@@ -303,18 +305,23 @@ def matrix_text(case):
     return "\n".join(", ".join(entry(d) for d in row) for row in case.entries) + "\n"
 
 
+DERIVATION_STAGES = ("characteristic polynomial", "Hurwitz minors", "restore")
+
+
 def run_hopf_once(binary, case, directory):
     if case.panel_modes is not None:
-        command = [binary, "derive", "--modes", str(case.panel_modes)]
+        command = [binary, "derive", "--modes", str(case.panel_modes), "--algorithm", "auto"]
     else:
         path = Path(directory) / "matrix.txt"
         path.write_text(matrix_text(case))
-        command = [binary, "hurwitz", str(path)]
+        command = [binary, "hurwitz", str(path), "--max-terms", "1000000000"]
     start = time.perf_counter()
     run = subprocess.run(command + ["--format", "json", "--time"], check=True, capture_output=True, text=True)
     wall = time.perf_counter() - start
     stages = [line.rsplit(None, 1) for line in run.stderr.splitlines()[1:] if line.strip()]
-    in_process = sum(float(t) for name, t in stages if not name.startswith("printing"))
+    # What the peers compute: the characteristic polynomial and the minors (and, for the panel,
+    # restoring pi); not the model's matrix, Liu's conditions or printing.
+    in_process = sum(float(t) for name, t in stages if name.startswith(DERIVATION_STAGES))
     return in_process, wall, run.stdout
 
 

@@ -18,8 +18,9 @@ use hopf_poly::Poly;
 /// How the minors are derived.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum Algorithm {
-    /// The faster route for the input: modular for matrices of size 3 or more with variables,
-    /// Bareiss otherwise (and where the modular grid would be too large).
+    /// The faster route for the input by a cost model over the minors' term bounds: Bareiss
+    /// for small matrices and few terms, modular for the rest of size 3 or more with
+    /// variables (Bareiss also where the modular grid would be too large).
     #[default]
     Auto,
     /// Berkowitz and one fraction-free Bareiss pass over Q[variables].
@@ -79,11 +80,34 @@ impl Laps {
     }
 }
 
-/// Whether the modular route is the faster one for `a`: size 3 or more, some variable used.
-fn modular_pays(a: &PolyMatrix) -> bool {
+/// Whether the modular route is expected to be the faster one, by a cost model over the
+/// term bounds `bounds[m - 1]` of each minor `Delta_m` ([`minor_term_bounds`]):
+///
+/// - the modular route evaluates the Routh array (about `n^2` operations modulo a prime) at
+///   every point of the grid that `Delta_(n-1)`'s support spans, at least
+///   `bounds[n - 2]` points, for two primes or more;
+/// - Bareiss's step `k` updates `(n-1-k)^2` entries, each a product of polynomials of about
+///   `bounds[k - 1]` and `bounds[k]` terms and an exact division.
+///
+/// Bareiss is chosen while its work is below a tenth of the modular work plus the modular
+/// route's fixed cost (its probes, primes and check; about [`MODULAR_FIXED_WORK`] term
+/// products). The constants were fitted on random dense matrices n = 3..7 linear in 1..4
+/// parameters (the peer suite, `benches/compare/suite.py`).
+fn modular_pays(a: &PolyMatrix, bounds: &[f64]) -> bool {
     let used = (0..a.rows()).any(|r| (0..a.cols()).any(|c| !a.get(r, c).is_constant()));
-    a.rows() >= 3 && used
+    let n = bounds.len();
+    if n < 3 || !used {
+        return false;
+    }
+    let modular = (n * n) as f64 * bounds[n - 2];
+    let bareiss: f64 = (1..n - 1)
+        .map(|k| ((n - 1 - k) * (n - 1 - k)) as f64 * bounds[k - 1] * bounds[k])
+        .sum();
+    bareiss >= modular / 10.0 + MODULAR_FIXED_WORK
 }
+
+/// The modular route's fixed cost in the units of [`modular_pays`] (term products).
+const MODULAR_FIXED_WORK: f64 = 2500.0;
 
 /// Derives `det(lambda I - A)` and every Hurwitz minor of `a`.
 ///
@@ -128,14 +152,11 @@ pub fn derive_within(
         max_terms,
     )?;
     let coefficients = characteristic_coefficients(&light)?;
-    check_bounds(
-        &minor_term_bounds(&coefficients),
-        |m| format!("Delta_{}", m + 1),
-        max_terms,
-    )?;
+    let bounds = minor_term_bounds(&coefficients);
+    check_bounds(&bounds, |m| format!("Delta_{}", m + 1), max_terms)?;
     laps.lap(format!("characteristic polynomial (Berkowitz{set})"));
     let wants_modular = match algorithm {
-        Algorithm::Auto => modular_pays(a),
+        Algorithm::Auto => modular_pays(a, &bounds),
         Algorithm::Modular => true,
         Algorithm::Bareiss => false,
     };

@@ -22,10 +22,34 @@ fn derive_routes_agree_and_auto_picks_modular_for_larger_matrices() {
     )
     .unwrap();
     let bareiss = derive(&m, Algorithm::Bareiss, None).unwrap();
-    let auto = derive(&m, Algorithm::Auto, None).unwrap();
-    assert_eq!(auto.route, Algorithm::Modular);
+    let modular = derive(&m, Algorithm::Modular, None).unwrap();
+    assert_eq!(modular.route, Algorithm::Modular);
     assert_eq!(bareiss.route, Algorithm::Bareiss);
-    assert_eq!(auto.minors, bareiss.minors);
+    assert_eq!(modular.minors, bareiss.minors);
+    // The companion matrix's minors have a few terms each: the cost model keeps it on Bareiss.
+    assert_eq!(
+        derive(&m, Algorithm::Auto, None).unwrap().route,
+        Algorithm::Bareiss
+    );
+    // A dense 5x5 matrix linear in three parameters: Delta_4 may have thousands of terms.
+    let rows: Vec<String> = (0..5)
+        .map(|r| {
+            (0..5)
+                .map(|c| {
+                    let (u, v) = ((3 * r * r + 5 * c + r * c) % 13, (r + c * c) % 7);
+                    format!("{u} - 6 + {}*x - {}*y + z/{}", v + 1, u % 5 + 1, r + c + 1)
+                })
+                .collect::<Vec<_>>()
+                .join(", ")
+        })
+        .collect();
+    let dense = PolyMatrix::parse_text(&rows.join("\n"), &[]).unwrap();
+    let auto = derive(&dense, Algorithm::Auto, None).unwrap();
+    assert_eq!(auto.route, Algorithm::Modular);
+    assert_eq!(
+        auto.minors,
+        derive(&dense, Algorithm::Bareiss, None).unwrap().minors
+    );
     // lambda I - A is homogeneous with s, lambda of weight 1 and a, b, c, k of weight 0.
     let h = Homogeneity::new("s", &[("s", 1), ("a", 0), ("b", 0), ("c", 0), ("k", 0)], 1);
     let light = derive(&m, Algorithm::Modular, Some(&h)).unwrap();
