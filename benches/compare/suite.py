@@ -308,7 +308,11 @@ def matrix_text(case):
 DERIVATION_STAGES = ("characteristic polynomial", "Hurwitz minors", "restore")
 
 
-def run_hopf_once(binary, case, directory):
+class HopfFailed(Exception):
+    """hopf exited with an error (the first line of its message)."""
+
+
+def run_hopf_once(binary, case, directory, limit):
     if case.panel_modes is not None:
         command = [binary, "derive", "--modes", str(case.panel_modes), "--algorithm", "auto"]
     else:
@@ -316,8 +320,11 @@ def run_hopf_once(binary, case, directory):
         path.write_text(matrix_text(case))
         command = [binary, "hurwitz", str(path), "--max-terms", "1000000000"]
     start = time.perf_counter()
-    run = subprocess.run(command + ["--format", "json", "--time"], check=True, capture_output=True, text=True)
+    run = subprocess.run(command + ["--format", "json", "--time"], capture_output=True, text=True,
+                         timeout=limit)
     wall = time.perf_counter() - start
+    if run.returncode != 0:
+        raise HopfFailed(run.stderr.strip().splitlines()[0] if run.stderr.strip() else f"exit {run.returncode}")
     stages = [line.rsplit(None, 1) for line in run.stderr.splitlines()[1:] if line.strip()]
     # What the peers compute: the characteristic polynomial and the minors (and, for the panel,
     # restoring pi); not the model's matrix, Liu's conditions or printing.
@@ -325,8 +332,8 @@ def run_hopf_once(binary, case, directory):
     return in_process, wall, run.stdout
 
 
-def run_hopf(binary, case, directory):
-    runs = [run_hopf_once(binary, case, directory) for _ in range(3)]
+def run_hopf(binary, case, directory, limit):
+    runs = [run_hopf_once(binary, case, directory, limit) for _ in range(3)]
     return min(r[0] for r in runs), min(r[1] for r in runs), json.loads(runs[0][2])
 
 
@@ -343,6 +350,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--hopf", default=str(ROOT / "target" / "release" / "hopf"))
     parser.add_argument("--limit", type=float, default=20.0, help="seconds per peer run")
+    parser.add_argument("--hopf-limit", type=float, default=300.0, help="seconds per hopf run")
     parser.add_argument("--max-modes", type=int, default=8)
     parser.add_argument("--only", default="", help="run only the cases whose name contains this")
     parser.add_argument("--markdown", help="also write the table as Markdown to this file")
@@ -359,7 +367,15 @@ def main():
     with tempfile.TemporaryDirectory() as directory:
         for case in cases:
             points = random_points(case, rng)
-            t_in, t_wall, doc = run_hopf(args.hopf, case, directory)
+            try:
+                t_in, t_wall, doc = run_hopf(args.hopf, case, directory, args.hopf_limit)
+            except (HopfFailed, subprocess.TimeoutExpired) as e:
+                reason = f"stopped at {args.hopf_limit:g} s" if isinstance(e, subprocess.TimeoutExpired) else str(e)
+                print(f"  hopf on {case.name}: {reason}", file=sys.stderr)
+                behind.append((case.name, float("nan")))
+                rows.append([case.name, "", *[""] * len(PEERS), "failed", "failed", "-"])
+                print("  ".join(rows[-1]), flush=True)
+                continue
             named = lambda p: {v: p[v] for v in case.variables}  # noqa: E731
             a_n, delta = doc["charpoly"][-1], doc["hurwitz"][-2]
             ours = [(evaluate_text(a_n, named(p))[0], evaluate_text(delta, named(p))[0]) for p in points]
