@@ -408,7 +408,8 @@ def main():
             print("  ".join(row), flush=True)
     if behind:
         print("hopf behind the best peer (in process): "
-              + "; ".join(f"{name} {ratio:.2f}x" for name, ratio in behind))
+              + "; ".join(f"{name} " + ("no result" if ratio != ratio else f"{ratio:.2f}x")
+                         for name, ratio in behind))
     if args.markdown:
         lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
         lines += ["| " + " | ".join(row) + " |" for row in rows]
