@@ -1,6 +1,7 @@
 //! Criterion bench `derive_hurwitz`: the exact characteristic polynomial plus every Hurwitz minor
-//! of the N-mode panel Jacobian, by the fast multi-modular route (N = 2..8) and by the simple
-//! Bareiss route it is checked against (N = 2..5).
+//! of the N-mode panel Jacobian, by the fast multi-modular route (N = 2..8), by the simple
+//! Bareiss route it is checked against (N = 2..5) and by the route the cost model chooses
+//! (`auto`, N = 2..4).
 
 use std::hint::black_box;
 use std::time::Duration;
@@ -14,6 +15,7 @@ fn derive_hurwitz(c: &mut Criterion) {
     for (name, algorithm, largest) in [
         ("modular", Algorithm::Modular, 8),
         ("bareiss", Algorithm::Bareiss, 5),
+        ("auto", Algorithm::Auto, 4),
     ] {
         for modes in 2..=largest {
             if modes >= 4 {
