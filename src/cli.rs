@@ -204,12 +204,16 @@ pub struct HurwitzArgs {
     /// computed from the entries before any expansion; the default keeps memory to a few GB).
     #[arg(long, default_value_t = 1_000_000, value_parser = clap::value_parser!(u64).range(1..))]
     pub max_terms: u64,
+    /// Print a per-stage timing table on stderr.
+    #[arg(long)]
+    pub time: bool,
 }
 
 /// How `derive` computes the minors.
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
 pub enum AlgorithmArg {
-    /// The faster route for the input (modular for 3x3 and larger matrices with variables).
+    /// The faster route for the input, by a cost model (Bareiss for small matrices with few
+    /// terms, modular for larger ones with variables).
     Auto,
     /// Multi-modular evaluation-interpolation (for the panel: pi removed by weighted homogeneity).
     Modular,

@@ -30,7 +30,7 @@ pub fn run(args: &DeriveArgs) -> Outcome {
         symbolic_format(args.format),
     );
     if args.time {
-        crate::output::write_stderr(&stage_table(&derived.stages, started.elapsed()));
+        crate::output::write_stderr(&stage_table(&derived.stages, started.elapsed(), 4));
     }
     Ok(text)
 }

@@ -1,15 +1,18 @@
 //! `hopf hurwitz FILE`: the Hurwitz analysis of a user-supplied polynomial matrix.
 
-use hopf_derive::{analyse_within, LAMBDA};
+use std::time::Instant;
+
+use hopf_derive::{derive_within, HurwitzAnalysis, LAMBDA};
 use hopf_poly::{Error as PolyError, PolyMatrix};
-use hopf_report::hurwitz::matrix_report;
+use hopf_report::hurwitz::{matrix_report, stage_table};
 
 use crate::cli::HurwitzArgs;
 use crate::convert::{algorithm, symbolic_format};
 use crate::failure::{Failure, Outcome};
 use crate::inputs::{check_names, read_input_file};
 
-/// Reads the matrix file and reports coefficients, minors and conditions.
+/// Reads the matrix file and reports coefficients, minors and conditions (with `--time`, the
+/// stage timings on stderr).
 pub fn run(args: &HurwitzArgs) -> Outcome {
     let name = args.file.display().to_string();
     let text = read_input_file(&args.file, "matrix file")?;
@@ -28,19 +31,26 @@ pub fn run(args: &HurwitzArgs) -> Outcome {
             matrix.cols()
         )));
     }
-    let analysis = analyse_within(&matrix, algorithm(args.algorithm), args.max_terms as f64)
-        .map_err(|e| match e {
-            hopf_derive::Error::TooLarge { .. } => {
-                Failure::input(format!("{name}: {e}; raise --max-terms to try it anyway"))
-            }
-            other => Failure::input(format!("{name}: {other}")),
-        })?;
-    Ok(matrix_report(
+    let derivation = derive_within(
+        &matrix,
+        algorithm(args.algorithm),
+        None,
+        args.max_terms as f64,
+    )
+    .map_err(|e| Failure::from_budgeted_error(&name, &e))?;
+    let stages = derivation.stages.clone();
+    let analysis = HurwitzAnalysis::from(derivation);
+    let started = Instant::now();
+    let text = matrix_report(
         &analysis,
         matrix.vars().names(),
         &name,
         symbolic_format(args.format),
-    ))
+    );
+    if args.time {
+        crate::output::write_stderr(&stage_table(&stages, started.elapsed(), 6));
+    }
+    Ok(text)
 }
 
 /// The largest matrix `hopf hurwitz` takes (its characteristic polynomial by Berkowitz costs

@@ -168,21 +168,22 @@ fn latex(analysis: &HurwitzAnalysis, title: &str) -> String {
     out
 }
 
-/// The time each stage of a derivation took, then `printing` (the report's own), as a table.
+/// The time each stage of a derivation took, then `printing` (the report's own), as a table
+/// with `decimals` digits of seconds (4 for the panel's derivations; 6 shows the stages of a
+/// small matrix, which take microseconds).
 pub fn stage_table(
     stages: &[(String, std::time::Duration)],
     printing: std::time::Duration,
+    decimals: usize,
 ) -> String {
-    let mut table = String::from(
-        "stage                                                              seconds\n",
-    );
-    for (stage, took) in stages {
-        table += &format!("{stage:<66} {:>9.4}\n", took.as_secs_f64());
+    let (width, header) = (decimals + 5, decimals + 63);
+    let mut table = format!("{:<header$}seconds\n", "stage");
+    let rows = stages
+        .iter()
+        .map(|(stage, took)| (stage.as_str(), took))
+        .chain([("printing the report", &printing)]);
+    for (stage, took) in rows {
+        table += &format!("{stage:<66} {:>width$.decimals$}\n", took.as_secs_f64());
     }
     table
-        + &format!(
-            "{:<66} {:>9.4}\n",
-            "printing the report",
-            printing.as_secs_f64()
-        )
 }
