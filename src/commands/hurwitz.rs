@@ -2,7 +2,7 @@
 
 use std::time::Instant;
 
-use hopf_derive::{derive_within, HurwitzAnalysis, LAMBDA};
+use hopf_derive::{derive_within, HurwitzAnalysis, LAMBDA, MAX_MATRIX_SIZE};
 use hopf_poly::{Error as PolyError, PolyMatrix};
 use hopf_report::hurwitz::{matrix_report, stage_table};
 
@@ -25,9 +25,9 @@ pub fn run(args: &HurwitzArgs) -> Outcome {
     })?;
     check_names(&name, matrix.vars().names())?;
     let n = matrix.rows();
-    if n > MAX_SIZE {
+    if n > MAX_MATRIX_SIZE {
         return Err(Failure::input(format!(
-            "{name}: a {n}x{} matrix is larger than the {MAX_SIZE}x{MAX_SIZE} hopf hurwitz takes",
+            "{name}: a {n}x{} matrix is larger than the {MAX_MATRIX_SIZE}x{MAX_MATRIX_SIZE} hopf hurwitz takes",
             matrix.cols()
         )));
     }
@@ -52,7 +52,3 @@ pub fn run(args: &HurwitzArgs) -> Outcome {
     }
     Ok(text)
 }
-
-/// The largest matrix `hopf hurwitz` takes (its characteristic polynomial by Berkowitz costs
-/// O(n^4) exact products).
-const MAX_SIZE: usize = 40;

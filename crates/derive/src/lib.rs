@@ -44,6 +44,10 @@ pub use reduce::{real_and_imaginary, reduce, vanishes, SquareRule};
 pub use solve::solve_for_square;
 pub use sympy_names::{sympy_unreadable_name, UnreadableName};
 
+/// The largest matrix whose analysis is attempted (its characteristic polynomial by Berkowitz
+/// costs O(n^4) exact products, and its minors grow with n): 40 x 40.
+pub const MAX_MATRIX_SIZE: usize = 40;
+
 /// Everything `hopf hurwitz` reports about a matrix.
 #[derive(Clone, Debug)]
 pub struct HurwitzAnalysis {

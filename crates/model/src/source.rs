@@ -49,8 +49,8 @@ impl RawModel {
 }
 
 /// The most states a model declares: the size of the largest matrix whose Hurwitz analysis
-/// is attempted.
-pub const MAX_STATES: usize = 40;
+/// is attempted ([`hopf_derive::MAX_MATRIX_SIZE`]).
+pub const MAX_STATES: usize = hopf_derive::MAX_MATRIX_SIZE;
 
 /// Names the characteristic polynomial and the constants reserve.
 const RESERVED: [(&str, &str); 2] = [
