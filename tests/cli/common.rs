@@ -61,3 +61,28 @@ pub fn assert_input_error(run: &Run, needle: &str) {
     );
     assert!(!run.stderr.contains("panicked"), "{}", run.stderr);
 }
+
+/// Runs a sharded job (`hopf job... --out DIR`) in `count` shards into `shards`, merges them
+/// (`hopf merge... --merge --out DIR`) and asserts the merged `file` is byte for byte `whole`.
+pub fn assert_shards_merge_to(
+    job: &[&str],
+    merge: &[&str],
+    shards: &std::path::Path,
+    count: usize,
+    (file, whole): (&str, &str),
+) {
+    let dir = shards.to_str().unwrap();
+    for i in 1..=count {
+        let shard = format!("{i}/{count}");
+        let mut args = job.to_vec();
+        args.extend(["--out", dir, "--shard", &shard]);
+        let run = hopf(&args);
+        assert_eq!(run.code, 0, "shard {shard}: {}", run.stderr);
+    }
+    let mut args = merge.to_vec();
+    args.extend(["--merge", "--out", dir]);
+    let run = hopf(&args);
+    assert_eq!(run.code, 0, "merge: {}", run.stderr);
+    let merged = std::fs::read_to_string(shards.join(file)).unwrap();
+    assert_eq!(merged, whole, "the merged {file} is the whole job's");
+}

@@ -1,7 +1,7 @@
 //! End-to-end tests of `hopf regions`: the files, shards merging into the whole chart, and bad
 //! input.
 
-use crate::common::{assert_input_error, hopf};
+use crate::common::{assert_input_error, assert_shards_merge_to, hopf};
 
 #[test]
 fn regions_shards_merge_into_the_whole_chart() {
@@ -34,18 +34,7 @@ fn regions_shards_merge_into_the_whole_chart() {
     assert!(std::fs::read_to_string(whole.join("regions.svg"))
         .unwrap()
         .contains("Hopf curve"));
-    for i in 1..=2 {
-        let shard = format!("{i}/2");
-        let mut a = args.to_vec();
-        a.extend(["--out", shards.to_str().unwrap(), "--shard", &shard]);
-        assert_eq!(hopf(&a).code, 0);
-    }
-    let run = hopf(&["regions", "--merge", "--out", shards.to_str().unwrap()]);
-    assert_eq!(run.code, 0, "{}", run.stderr);
-    assert_eq!(
-        std::fs::read_to_string(shards.join("regions.csv")).unwrap(),
-        csv
-    );
+    assert_shards_merge_to(&args, &["regions"], &shards, 2, ("regions.csv", &csv));
     std::fs::remove_file(shards.join("regions.shard-1-of-2.csv")).unwrap();
     assert_input_error(
         &hopf(&["regions", "--merge", "--out", shards.to_str().unwrap()]),

@@ -6,7 +6,7 @@ use std::io::Read;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 
-use crate::common::{assert_input_error, hopf, scratch_file};
+use crate::common::{assert_input_error, assert_shards_merge_to, hopf, scratch_file};
 
 fn binary() -> Command {
     let mut c = Command::new(env!("CARGO_BIN_EXE_hopf"));
@@ -641,18 +641,7 @@ fn a_chart_whose_printed_coordinates_repeat_merges() {
         printed.windows(3).any(|w| w[0] == w[2]),
         "coordinates repeat: {printed:?}"
     );
-    for i in 1..=2 {
-        let shard = format!("{i}/2");
-        let mut a = args.to_vec();
-        a.extend(["--out", shards.to_str().unwrap(), "--shard", &shard]);
-        assert_eq!(hopf(&a).code, 0);
-    }
-    let run = hopf(&["regions", "--merge", "--out", shards.to_str().unwrap()]);
-    assert_eq!(run.code, 0, "{}", run.stderr);
-    assert_eq!(
-        std::fs::read_to_string(shards.join("regions.csv")).unwrap(),
-        csv
-    );
+    assert_shards_merge_to(&args, &["regions"], &shards, 2, ("regions.csv", &csv));
     std::fs::remove_dir_all(&base).ok();
 }
 
@@ -1164,18 +1153,9 @@ fn a_map_whose_printed_coordinates_repeat_merges() {
         printed.windows(5).any(|w| w[0] == w[4]),
         "coordinates repeat: {printed:?}"
     );
-    for i in 1..=2 {
-        let shard = format!("{i}/2");
-        let mut args = axes.to_vec();
-        args.extend(["--out", shards.to_str().unwrap(), "--shard", &shard]);
-        assert_eq!(model_run(model, &args).code, 0);
-    }
-    let run = model_run(model, &["--merge", "--out", shards.to_str().unwrap()]);
-    assert_eq!(run.code, 0, "{}", run.stderr);
-    assert_eq!(
-        std::fs::read_to_string(shards.join("map.csv")).unwrap(),
-        csv
-    );
+    let file = model.to_str().unwrap();
+    let job: Vec<&str> = ["model", file].into_iter().chain(axes).collect();
+    assert_shards_merge_to(&job, &["model", file], &shards, 2, ("map.csv", &csv));
     std::fs::remove_dir_all(&base).ok();
 }
 
