@@ -649,34 +649,23 @@ fn a_chart_whose_printed_coordinates_repeat_merges() {
 fn every_value_of_a_chart_range_is_checked() {
     let out = scratch_dir("chart-range");
     let o = out.join("o");
-    let run = hopf(&[
-        "regions",
-        "--modes",
-        "2",
-        "--p2",
-        "0.1",
-        "--p1",
-        "10:-10:3",
-        "--rt",
-        "0:1:2",
-        "--out",
-        o.to_str().unwrap(),
-    ]);
-    assert_input_error(&run, "must not be negative");
-    let run = hopf(&[
-        "regions",
-        "--modes",
-        "2",
-        "--p2",
-        "0.1",
-        "--p1",
-        "0:1e308:2",
-        "--rt",
-        "0:1:2",
-        "--out",
-        o.to_str().unwrap(),
-    ]);
-    assert_input_error(&run, "p1 must be at most 1e7");
+    let chart = |p1: &str| {
+        hopf(&[
+            "regions",
+            "--modes",
+            "2",
+            "--p2",
+            "0.1",
+            "--p1",
+            p1,
+            "--rt",
+            "0:1:2",
+            "--out",
+            o.to_str().unwrap(),
+        ])
+    };
+    assert_input_error(&chart("10:-10:3"), "must not be negative");
+    assert_input_error(&chart("0:1e308:2"), "p1 must be at most 1e7");
     assert!(!o.exists());
 }
 

@@ -10,16 +10,7 @@ use hopf_eval::HopfKind;
 use hopf_model::{Error, HopfSearch, HopfSearchResult, Model, ModelHopfSolver, Rejection};
 
 fn model(name: &str) -> Model {
-    let path = format!(
-        "{}/../../tests/data/models/{name}",
-        env!("CARGO_MANIFEST_DIR")
-    );
-    let text = std::fs::read_to_string(&path).expect("test model");
-    if name.ends_with(".ode") {
-        Model::from_xpp(&text).expect("valid model")
-    } else {
-        Model::from_toml(&text).expect("valid model")
-    }
+    crate::read_model("tests/data/models", name)
 }
 
 fn search(

@@ -6,3 +6,15 @@ mod checks;
 mod exact;
 mod jobs;
 mod numeric;
+
+/// The model file `dir/name` below the workspace root (`examples/models`,
+/// `tests/data/models`), read as XPPAUT for `.ode` and as TOML otherwise.
+pub fn read_model(dir: &str, name: &str) -> hopf_model::Model {
+    let path = format!("{}/../../{dir}/{name}", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(&path).expect("a model file of the repository");
+    if name.ends_with(".ode") {
+        hopf_model::Model::from_xpp(&text).expect("valid model")
+    } else {
+        hopf_model::Model::from_toml(&text).expect("valid model")
+    }
+}

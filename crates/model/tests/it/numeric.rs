@@ -10,16 +10,7 @@ use hopf_model::{
 };
 
 fn example(name: &str) -> Model {
-    let path = format!(
-        "{}/../../examples/models/{name}",
-        env!("CARGO_MANIFEST_DIR")
-    );
-    let text = std::fs::read_to_string(&path).expect("example model");
-    if name.ends_with(".ode") {
-        Model::from_xpp(&text).expect("valid model")
-    } else {
-        Model::from_toml(&text).expect("valid model")
-    }
+    crate::read_model("examples/models", name)
 }
 
 fn values(m: &Model, set: &[(&str, f64)]) -> Vec<f64> {
