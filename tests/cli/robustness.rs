@@ -410,6 +410,16 @@ fn symbolic_work_past_the_term_budget_is_refused_before_it_starts() {
         &hopf(&["hurwitz", five.to_str().unwrap()]),
         "Delta_4 may have up to",
     );
+    // With the budget raised past it, under a 4 GB address-space limit: refused by its memory
+    // estimate before any expansion, one line and exit 2, not aborted by a failed allocation.
+    let out = shell(&format!(
+        "ulimit -v 4000000; \"$HOPF\" hurwitz {} --max-terms 1000000000000",
+        five.display()
+    ));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{stderr}");
+    assert!(stderr.contains("GB of memory available"), "{stderr}");
+    assert_eq!(stderr.lines().count(), 1, "{stderr}");
     // The generic 4x4 is within the default budget and is derived.
     let four = scratch_file("generic4.txt", &generic_matrix(4));
     assert_eq!(hopf(&["hurwitz", four.to_str().unwrap()]).code, 0);

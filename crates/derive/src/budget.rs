@@ -89,6 +89,67 @@ pub fn check_bounds(bounds: &[f64], label: impl Fn(usize) -> String, max_terms: 
     }
 }
 
+/// The least bytes a term of a polynomial in `vars` variables takes: its `u16` exponents and a
+/// rational coefficient (two big integers, each a header and at least one heap word).
+pub fn bytes_per_term(vars: usize) -> f64 {
+    2.0 * vars as f64 + 64.0
+}
+
+/// The memory this process may still take, in bytes, where the system says (Linux: the smaller
+/// of `MemAvailable` and the address-space limit); `None` elsewhere.
+pub fn available_memory() -> Option<f64> {
+    let field = |text: &str, key: &str| -> Option<f64> {
+        let line = text.lines().find(|l| l.starts_with(key))?;
+        line[key.len()..].split_whitespace().next()?.parse().ok()
+    };
+    let meminfo = std::fs::read_to_string("/proc/meminfo").ok();
+    let available = meminfo
+        .as_deref()
+        .and_then(|t| field(t, "MemAvailable:"))
+        .map(|kib| kib * 1024.0);
+    let limit = std::fs::read_to_string("/proc/self/limits")
+        .ok()
+        .as_deref()
+        .and_then(|t| field(t, "Max address space"));
+    match (available, limit) {
+        (Some(a), Some(l)) => Some(a.min(l)),
+        (a, l) => a.or(l),
+    }
+}
+
+/// `Err(OutOfMemory)` naming the first of `bounds` (labelled by `label`) whose terms, at
+/// [`bytes_per_term`] each, would not fit in the memory `available` (bytes): a derivation the
+/// machine cannot hold is refused before it starts, not aborted by a failed allocation.
+///
+/// ```
+/// use hopf_derive::{bytes_per_term, check_memory, Error};
+/// let bounds = [10.0, 4e7];
+/// let label = |m: usize| format!("Delta_{}", m + 1);
+/// let e = check_memory(&bounds, label, 25, Some(4e9)).unwrap_err();
+/// assert!(matches!(e, Error::OutOfMemory { ref what, .. } if what == "Delta_2"));
+/// assert!(check_memory(&bounds, label, 25, Some(4e7 * bytes_per_term(25))).is_ok());
+/// assert!(check_memory(&bounds, label, 25, None).is_ok()); // nothing known: not refused
+/// ```
+pub fn check_memory(
+    bounds: &[f64],
+    label: impl Fn(usize) -> String,
+    vars: usize,
+    available: Option<f64>,
+) -> Result<()> {
+    let Some(available) = available else {
+        return Ok(());
+    };
+    let bytes = |b: f64| b * bytes_per_term(vars);
+    match bounds.iter().position(|&b| bytes(b) > available) {
+        Some(k) => Err(Error::OutOfMemory {
+            what: label(k),
+            bytes: bytes(bounds[k]),
+            available,
+        }),
+        None => Ok(()),
+    }
+}
+
 fn binomial(n: usize, k: usize) -> f64 {
     (0..k).fold(1.0, |acc, i| acc * (n - i) as f64 / (i + 1) as f64)
 }

@@ -6,7 +6,9 @@ use std::time::{Duration, Instant};
 
 use hopf_poly::PolyMatrix;
 
-use crate::budget::{check_bounds, coefficient_term_bounds, minor_term_bounds};
+use crate::budget::{
+    available_memory, check_bounds, check_memory, coefficient_term_bounds, minor_term_bounds,
+};
 use crate::charpoly::characteristic_coefficients;
 use crate::error::{Error, Result};
 use crate::homogeneity::Homogeneity;
@@ -154,6 +156,12 @@ pub fn derive_within(
     let coefficients = characteristic_coefficients(&light)?;
     let bounds = minor_term_bounds(&coefficients);
     check_bounds(&bounds, |m| format!("Delta_{}", m + 1), max_terms)?;
+    check_memory(
+        &bounds,
+        |m| format!("Delta_{}", m + 1),
+        light.vars().len(),
+        available_memory(),
+    )?;
     laps.lap(format!("characteristic polynomial (Berkowitz{set})"));
     let wants_modular = match algorithm {
         Algorithm::Auto => modular_pays(a, &bounds),

@@ -55,6 +55,17 @@ pub enum Error {
         /// The budget.
         budget: f64,
     },
+    /// A derivation's result would not fit in the memory the process may take (a lower
+    /// estimate: the term bound times the least size of a term), checked before any expansion.
+    #[error("{what} may need about {:.1} GB (its term bound times the least size of a term), more than the {:.1} GB of memory available", bytes / 1e9, available / 1e9)]
+    OutOfMemory {
+        /// The quantity with the largest need (`Delta_4`).
+        what: String,
+        /// Its estimated bytes.
+        bytes: f64,
+        /// The bytes available.
+        available: f64,
+    },
     /// A variable has no weight in a weighted-homogeneity rule.
     #[error("the variable `{0}` has no weight in the homogeneity rule")]
     UnweightedVariable(String),
@@ -82,6 +93,7 @@ impl Error {
             | Error::NotSettled { .. }
             | Error::NotQuadraticIn { .. }
             | Error::TooLarge { .. }
+            | Error::OutOfMemory { .. }
             | Error::UnweightedVariable(_)
             | Error::NotHomogeneous { .. } => ErrorKind::Input,
         }

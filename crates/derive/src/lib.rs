@@ -30,7 +30,10 @@ mod reduce;
 mod solve;
 mod sympy_names;
 
-pub use budget::{check_bounds, coefficient_term_bounds, minor_term_bounds};
+pub use budget::{
+    available_memory, bytes_per_term, check_bounds, check_memory, coefficient_term_bounds,
+    minor_term_bounds,
+};
 pub use charpoly::{characteristic_coefficients, LAMBDA};
 pub use derivation::{derive, derive_within, Algorithm, Derivation};
 pub use error::{Error, Result};
