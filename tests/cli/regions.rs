@@ -15,10 +15,10 @@ fn regions_shards_merge_into_the_whole_chart() {
     let run = hopf(&a);
     assert_eq!(run.code, 0, "{}", run.stderr);
     let csv = std::fs::read_to_string(whole.join("regions.csv")).unwrap();
-    assert!(csv.starts_with("p1,R_T,region,decided_by,q_norm,mean_q1,q1_half_range\n"));
+    assert!(csv.starts_with("p1,R_T,region,decided_by,q_norm,mean_q1,q1_half_range,other_region\n"));
     assert_eq!(csv.lines().count(), 1 + 9);
     // At p1 = 0: flat and stable for R_T = 0 and 7.5 (< pi^2), buckled for R_T = 15.
-    assert!(csv.contains("0,0,flat-stable,criterion,0,,\n"));
+    assert!(csv.contains("0,0,flat-stable,criterion,0,,,\n"));
     // Buckled at R_T = 15 by continuation: |q| is mode 1's closed form at p1 = 0,
     // q1^2 = (R_T - pi^2) / (3 pi^2).
     let row = csv

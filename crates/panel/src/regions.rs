@@ -27,7 +27,7 @@ use crate::derivation::derive_panel;
 use crate::dynamics::PanelDynamics;
 use crate::error::{Error, Result};
 use crate::flutter::{FlutterSolver, Method, MAX_P1};
-use crate::lco::{settle, MotionKind, DEFAULT_CHUNK_STEPS};
+use crate::lco::{settle, LcoPoint, MotionKind, DEFAULT_CHUNK_STEPS};
 
 /// The kind of a cell.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -117,6 +117,10 @@ pub struct RegionCell {
     pub measured: CellMeasures,
     /// What decided it.
     pub decided_by: DecidedBy,
+    /// Where the cell was simulated from beside a buckled state: the region the panel settles in
+    /// from the flat state instead, if that differs (two attractors coexist: the cell is
+    /// multistable). `None` otherwise.
+    pub other_region: Option<Region>,
 }
 
 /// The quantities measured in a cell, each named for what it is; `None` where the deciding
@@ -224,6 +228,7 @@ impl RegionRow<'_> {
                     ..CellMeasures::default()
                 },
                 decided_by: DecidedBy::Criterion,
+                other_region: None,
             });
         }
         let buckled = self.buckled_at(p1);
@@ -236,6 +241,7 @@ impl RegionRow<'_> {
                         ..CellMeasures::default()
                     },
                     decided_by: DecidedBy::Continuation,
+                    other_region: None,
                 });
             }
         }
@@ -247,25 +253,23 @@ impl RegionRow<'_> {
             }
         }
         x0[0] += 1e-3;
-        let Ok(motion) = settle(
-            self.dynamics,
-            p1,
-            self.p2,
-            self.r_t,
-            x0,
-            DEFAULT_CHUNK_STEPS,
-        ) else {
+        let Some((region, motion)) = self.settle_from(p1, x0) else {
             return Ok(RegionCell {
                 region: Region::Undecided,
                 measured: CellMeasures::default(),
                 decided_by: DecidedBy::Simulation,
+                other_region: None,
             });
         };
-        let region = match motion.kind {
-            MotionKind::Static => Region::BuckledStatic,
-            MotionKind::Periodic => Region::LimitCycle,
-            MotionKind::NonPeriodic => Region::NonPeriodic,
-        };
+        // Where the panel also has a buckled state, the flat state is a second start: the two
+        // may settle on different attractors.
+        let other_region = buckled.as_ref().and_then(|_| {
+            let mut flat = DVector::zeros(2 * n);
+            flat[0] = 1e-3;
+            self.settle_from(p1, flat)
+                .map(|(r, _)| r)
+                .filter(|r| *r != region)
+        });
         Ok(RegionCell {
             region,
             measured: CellMeasures {
@@ -274,7 +278,28 @@ impl RegionRow<'_> {
                 q1_half_range: Some(motion.amplitude),
             },
             decided_by: DecidedBy::Simulation,
+            other_region,
         })
+    }
+
+    /// The region the panel settles in at `p1` from `x0`, and its motion; `None` where the
+    /// integration fails.
+    fn settle_from(&self, p1: f64, x0: DVector<f64>) -> Option<(Region, LcoPoint)> {
+        let motion = settle(
+            self.dynamics,
+            p1,
+            self.p2,
+            self.r_t,
+            x0,
+            DEFAULT_CHUNK_STEPS,
+        )
+        .ok()?;
+        let region = match motion.kind {
+            MotionKind::Static => Region::BuckledStatic,
+            MotionKind::Periodic => Region::LimitCycle,
+            MotionKind::NonPeriodic => Region::NonPeriodic,
+        };
+        Some((region, motion))
     }
 }
 
@@ -354,6 +379,15 @@ pub struct Chart {
 }
 
 impl Chart {
+    /// How many cells are multistable (another attractor from the flat state).
+    pub fn multistable(&self) -> usize {
+        self.rows
+            .iter()
+            .flat_map(|(_, cells)| cells)
+            .filter(|c| c.other_region.is_some())
+            .count()
+    }
+
     /// How many cells are of region `r`.
     pub fn count(&self, r: Region) -> usize {
         self.rows
@@ -440,7 +474,7 @@ fn optional(x: Option<f64>) -> String {
 pub const SHARD_PREFIX: &str = "regions";
 
 /// The columns of `regions.csv`.
-pub const COLUMNS: [&str; 7] = [
+pub const COLUMNS: [&str; 8] = [
     "p1",
     "R_T",
     "region",
@@ -448,6 +482,7 @@ pub const COLUMNS: [&str; 7] = [
     "q_norm",
     "mean_q1",
     "q1_half_range",
+    "other_region",
 ];
 
 /// What produced a chart's shard (`regions.shard-I-of-N.json`): shards merge only when every
@@ -522,6 +557,8 @@ pub fn table(chart: &Chart, header: bool) -> String {
                 optional(m.q_norm),
                 optional(m.mean_q1),
                 optional(m.q1_half_range),
+                c.other_region
+                    .map_or(String::new(), |r| r.name().to_string()),
             ]
         })
     });
@@ -580,6 +617,10 @@ pub fn merge(dir: &Path) -> Result<(Chart, usize)> {
                 q_norm: number(4)?,
                 mean_q1: number(5)?,
                 q1_half_range: number(6)?,
+            },
+            other_region: match f[7].as_str() {
+                "" => None,
+                name => Some(Region::from_name(name).ok_or("not a region")?),
             },
         })
     })?;

@@ -31,10 +31,16 @@ fn region_colour(r: Region) -> RGBColor {
 
 /// The chart's cells by region and the `files` written in `dir`.
 pub fn summary(chart: &Chart, dir: &Path, files: &[&str]) -> String {
-    let parts: Vec<String> = Region::ALL
+    let mut parts: Vec<String> = Region::ALL
         .iter()
         .map(|r| format!("{}: {}", r.name(), chart.count(*r)))
         .collect();
+    let multistable = chart.multistable();
+    if multistable > 0 {
+        parts.push(format!(
+            "multistable (another attractor from the flat state): {multistable}"
+        ));
+    }
     let written: Vec<String> = files
         .iter()
         .map(|f| dir.join(f).display().to_string())

@@ -38,3 +38,45 @@ fn the_chart_agrees_with_the_criterion_and_the_exact_curves() {
         }
     }
 }
+
+/// A multistable cell's second region goes through the shard files and the merge unchanged (a
+/// simulated cell without a second start, past the buckled branch's fold, has none).
+#[test]
+fn a_second_attractor_survives_the_merge() {
+    use hopf_jobs::{shard_files, Shard};
+    use hopf_panel::regions::{chart, merge, table, ChartRecord, ChartSpec};
+    let axis = |lo: f64, hi: f64, count: usize| hopf_eval::MapAxis {
+        parameter: 0,
+        lo,
+        hi,
+        count,
+    };
+    let spec = ChartSpec::new(2, 0.1, axis(150.0, 250.0, 2), axis(30.0, 31.0, 2)).unwrap();
+    let mut whole = chart(&spec, Shard::WHOLE, &|| {}).unwrap();
+    let simulated = whole.rows[0].1[0];
+    assert_eq!(simulated.decided_by, DecidedBy::Simulation);
+    assert_eq!(simulated.other_region, None, "{simulated:?}");
+    // Mark one cell as if the flat start had found a limit cycle, then shard and merge.
+    whole.rows[1].1[0].other_region = Some(Region::LimitCycle);
+    let dir = tempfile::tempdir().unwrap();
+    for index in 1..=2 {
+        let shard = Shard { index, count: 2 };
+        let part = hopf_panel::regions::Chart {
+            spec: spec.clone(),
+            rows: whole
+                .rows
+                .iter()
+                .filter(|(j, _)| shard.takes(*j))
+                .cloned()
+                .collect(),
+        };
+        let record = ChartRecord::of(&spec, shard);
+        for (name, text) in shard_files("regions", shard, table(&part, index == 1), &record) {
+            std::fs::write(dir.path().join(name), text).unwrap();
+        }
+    }
+    let (merged, shards) = merge(dir.path()).unwrap();
+    assert_eq!(shards, 2);
+    assert_eq!(merged.rows, whole.rows);
+    assert_eq!(merged.multistable(), 1);
+}
