@@ -31,13 +31,10 @@ impl LoadedConfig {
         })
     }
 
-    /// A digest of the file's text (64-bit FNV-1a, hexadecimal): shards record it, and a merge
+    /// A digest of the file's text ([`hopf_jobs::text_digest`]): shards record it, and a merge
     /// refuses shards of different configurations.
     pub fn digest(&self) -> String {
-        let hash = self.text.bytes().fold(0xcbf2_9ce4_8422_2325u64, |h, b| {
-            (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
-        });
-        format!("fnv1a64:{hash:016x}")
+        hopf_jobs::text_digest(&self.text)
     }
 
     /// The failure for an error about this file (see [`failure`]).

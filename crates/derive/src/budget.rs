@@ -95,6 +95,10 @@ pub fn bytes_per_term(vars: usize) -> f64 {
     2.0 * vars as f64 + 64.0
 }
 
+/// The least estimated need (bytes) for which [`check_memory`] asks how much memory there is:
+/// smaller derivations are never refused for memory, and cost no look-up.
+pub const MEMORY_TO_ASK: f64 = 1e8;
+
 /// The memory this process may still take, in bytes, where the system says (Linux: the smaller
 /// of `MemAvailable` and the address-space limit); `None` elsewhere.
 pub fn available_memory() -> Option<f64> {
@@ -118,28 +122,33 @@ pub fn available_memory() -> Option<f64> {
 }
 
 /// `Err(OutOfMemory)` naming the first of `bounds` (labelled by `label`) whose terms, at
-/// [`bytes_per_term`] each, would not fit in the memory `available` (bytes): a derivation the
-/// machine cannot hold is refused before it starts, not aborted by a failed allocation.
+/// [`bytes_per_term`] each, would not fit in the memory `available()` says (bytes): a
+/// derivation the machine cannot hold is refused before it starts, not aborted by a failed
+/// allocation. `available` is asked only when some bound needs more than [`MEMORY_TO_ASK`].
 ///
 /// ```
 /// use hopf_derive::{bytes_per_term, check_memory, Error};
 /// let bounds = [10.0, 4e7];
 /// let label = |m: usize| format!("Delta_{}", m + 1);
-/// let e = check_memory(&bounds, label, 25, Some(4e9)).unwrap_err();
+/// let e = check_memory(&bounds, label, 25, || Some(4e9)).unwrap_err();
 /// assert!(matches!(e, Error::OutOfMemory { ref what, .. } if what == "Delta_2"));
-/// assert!(check_memory(&bounds, label, 25, Some(4e7 * bytes_per_term(25))).is_ok());
-/// assert!(check_memory(&bounds, label, 25, None).is_ok()); // nothing known: not refused
+/// assert!(check_memory(&bounds, label, 25, || Some(4e7 * bytes_per_term(25))).is_ok());
+/// assert!(check_memory(&bounds, label, 25, || None).is_ok()); // nothing known: not refused
+/// assert!(check_memory(&[10.0], label, 25, || unreachable!()).is_ok()); // small: not asked
 /// ```
 pub fn check_memory(
     bounds: &[f64],
     label: impl Fn(usize) -> String,
     vars: usize,
-    available: Option<f64>,
+    available: impl FnOnce() -> Option<f64>,
 ) -> Result<()> {
-    let Some(available) = available else {
+    let bytes = |b: f64| b * bytes_per_term(vars);
+    if bounds.iter().all(|&b| bytes(b) <= MEMORY_TO_ASK) {
+        return Ok(());
+    }
+    let Some(available) = available() else {
         return Ok(());
     };
-    let bytes = |b: f64| b * bytes_per_term(vars);
     match bounds.iter().position(|&b| bytes(b) > available) {
         Some(k) => Err(Error::OutOfMemory {
             what: label(k),

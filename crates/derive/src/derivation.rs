@@ -160,7 +160,7 @@ pub fn derive_within(
         &bounds,
         |m| format!("Delta_{}", m + 1),
         light.vars().len(),
-        available_memory(),
+        available_memory,
     )?;
     laps.lap(format!("characteristic polynomial (Berkowitz{set})"));
     let wants_modular = match algorithm {

@@ -32,7 +32,7 @@ mod sympy_names;
 
 pub use budget::{
     available_memory, bytes_per_term, check_bounds, check_memory, coefficient_term_bounds,
-    minor_term_bounds,
+    minor_term_bounds, MEMORY_TO_ASK,
 };
 pub use charpoly::{characteristic_coefficients, LAMBDA};
 pub use derivation::{derive, derive_within, Algorithm, Derivation};

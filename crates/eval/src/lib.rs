@@ -49,3 +49,13 @@ pub fn format_number(x: f64) -> String {
         format!("{x:e}")
     }
 }
+
+/// [`format_number`] of a value that may be absent, empty when it is (a CSV field).
+///
+/// ```
+/// assert_eq!(hopf_eval::format_optional(Some(0.25)), "0.25");
+/// assert_eq!(hopf_eval::format_optional(None), "");
+/// ```
+pub fn format_optional(x: Option<f64>) -> String {
+    x.map_or(String::new(), format_number)
+}

@@ -12,6 +12,6 @@ mod shard;
 mod workers;
 
 pub use error::{Error, Result};
-pub use merge::{merge, shard_files, Merged, Provenance, Table};
+pub use merge::{merge, shard_files, text_digest, Merged, Provenance, Table};
 pub use shard::Shard;
 pub use workers::{max_workers, start_workers, Workers};

@@ -25,6 +25,20 @@ pub trait Provenance: Serialize + DeserializeOwned {
     }
 }
 
+/// A digest of a job's input text (64-bit FNV-1a, hexadecimal), for its shards' records: a
+/// merge then refuses shards made from another text.
+///
+/// ```
+/// assert_eq!(hopf_jobs::text_digest(""), "fnv1a64:cbf29ce484222325");
+/// assert_ne!(hopf_jobs::text_digest("a"), hopf_jobs::text_digest("b"));
+/// ```
+pub fn text_digest(text: &str) -> String {
+    let hash = text.bytes().fold(0xcbf2_9ce4_8422_2325u64, |h, b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
+    });
+    format!("fnv1a64:{hash:016x}")
+}
+
 /// The files of one finished shard, `(name, contents)`: its table `PREFIX.shard-I-of-N.csv`
 /// and its record `PREFIX.shard-I-of-N.json`.
 pub fn shard_files<P: Provenance>(

@@ -78,9 +78,7 @@ pub use linear::{Assumption, CheckedAssumption, Linearisation, ModelAnalysis};
 pub use map::{
     eigen_map, stability_map, MapEvaluator, MapPoint, PointStatus, StabilityMap, ZERO_TOLERANCE,
 };
-pub use map_job::{
-    map_table, merge_map, text_digest, AxisRecord, MapRecord, MergedMap, MAP_PREFIX,
-};
+pub use map_job::{map_table, merge_map, AxisRecord, MapRecord, MergedMap, MAP_PREFIX};
 pub use map_plan::{
     parse_axis, MapPlan, MapRequest, MAX_AXIS_POINTS, MAX_MAP_POINTS, MIN_AXIS_POINTS,
 };

@@ -200,19 +200,10 @@ impl Model {
     /// The Jacobian at the exact equilibrium, cleared of denominators.
     pub fn linearise(&self) -> Result<Linearisation, Error> {
         let params = self.parameter_vars();
-        let mut jacobian = Vec::with_capacity(self.states.len());
-        for (i, f) in self.equations.iter().enumerate() {
-            let mut row = Vec::with_capacity(self.states.len());
-            for state in &self.states {
-                let place = format!("d({})/d{state}", self.states[i]);
-                let d = f
-                    .derivative_by(state)
-                    .map_err(|e| algebra_error(&place, e))?;
-                let entry = at_equilibrium(self, &d, &place)?;
-                row.push(shrink(&entry, &params).map_err(|e| algebra_error(&place, e))?);
-            }
-            jacobian.push(row);
-        }
+        let jacobian = self.jacobian_entries(|d, place| {
+            let entry = at_equilibrium(self, d, place)?;
+            shrink(&entry, &params).map_err(|e| algebra_error(place, e))
+        })?;
         cleared(jacobian, &params)
     }
 
@@ -220,19 +211,32 @@ impl Model {
     /// in), cleared of denominators: for a model whose equilibrium is numeric, the side
     /// condition is `f(x, p) = 0`.
     pub fn linearise_in_states(&self) -> Result<Linearisation, Error> {
-        let mut jacobian = Vec::with_capacity(self.states.len());
-        for (i, f) in self.equations.iter().enumerate() {
-            let mut row = Vec::with_capacity(self.states.len());
-            for state in &self.states {
-                let place = format!("d({})/d{state}", self.states[i]);
-                let d = f
-                    .derivative_by(state)
-                    .map_err(|e| algebra_error(&place, e))?;
-                row.push(self.cancel(&d)?);
-            }
-            jacobian.push(row);
-        }
+        let jacobian = self.jacobian_entries(|d, _| self.cancel(d))?;
         cleared(jacobian, self.vars())
+    }
+
+    /// Each `d f_i / d x_j`, through `entry` (given the derivative and its place, e.g.
+    /// `d(x)/dy`, for messages), row by row.
+    fn jacobian_entries(
+        &self,
+        entry: impl Fn(&RationalFunction, &str) -> Result<RationalFunction, Error>,
+    ) -> Result<Vec<Vec<RationalFunction>>, Error> {
+        self.equations
+            .iter()
+            .zip(&self.states)
+            .map(|(f, x_i)| {
+                self.states
+                    .iter()
+                    .map(|state| {
+                        let place = format!("d({x_i})/d{state}");
+                        let d = f
+                            .derivative_by(state)
+                            .map_err(|e| algebra_error(&place, e))?;
+                        entry(&d, &place)
+                    })
+                    .collect()
+            })
+            .collect()
     }
 
     /// [`Model::analyse`] of the Jacobian `J(x, p)` in the states and parameters

@@ -5,7 +5,7 @@
 use std::path::Path;
 
 use hopf_eval::{format_number, MapAxis};
-use hopf_jobs::{Provenance, Shard, Table};
+use hopf_jobs::{text_digest, Provenance, Shard, Table};
 
 use crate::error::{Error, Result};
 use crate::map::{MapPoint, PointStatus, StabilityMap};
@@ -100,7 +100,7 @@ pub struct MapRecord {
     pub hopf: String,
     /// The model file, as named by the caller.
     pub model: String,
-    /// A digest of the model file's text (see [`text_digest`]).
+    /// A digest of the model file's text (see [`hopf_jobs::text_digest`]).
     pub model_digest: String,
     /// The x axis.
     pub x: AxisRecord,
@@ -147,19 +147,6 @@ impl Provenance for MapRecord {
     fn rows_per_item(&self) -> usize {
         self.x.count
     }
-}
-
-/// A digest of a file's text (64-bit FNV-1a, hexadecimal): shards record it, and a merge
-/// refuses shards of another text.
-///
-/// ```
-/// assert_eq!(hopf_model::text_digest(""), "fnv1a64:cbf29ce484222325");
-/// ```
-pub fn text_digest(text: &str) -> String {
-    let hash = text.bytes().fold(0xcbf2_9ce4_8422_2325u64, |h, b| {
-        (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
-    });
-    format!("fnv1a64:{hash:016x}")
 }
 
 /// A merged map: the whole map, its parameters' names and how many shards it came from.

@@ -16,8 +16,8 @@ use std::path::Path;
 
 use hopf_derive::Algorithm;
 use hopf_eval::compile::{compile, Evaluator, Output, PI};
-use hopf_eval::format_number;
 use hopf_eval::MapAxis;
+use hopf_eval::{format_number, format_optional};
 use hopf_jobs::{Provenance, Shard};
 use nalgebra::DVector;
 use rayon::prelude::*;
@@ -465,11 +465,6 @@ pub fn flat_curves(spec: &ChartSpec) -> Result<FlatCurves> {
     Ok(curves)
 }
 
-/// A number as [`format_number`] writes it, or an empty field.
-fn optional(x: Option<f64>) -> String {
-    x.map_or(String::new(), format_number)
-}
-
 /// The shard files' prefix: `regions.shard-I-of-N.csv`.
 pub const SHARD_PREFIX: &str = "regions";
 
@@ -554,9 +549,9 @@ pub fn table(chart: &Chart, header: bool) -> String {
                 format_number(y.value(*j)),
                 c.region.name().to_string(),
                 c.decided_by.name().to_string(),
-                optional(m.q_norm),
-                optional(m.mean_q1),
-                optional(m.q1_half_range),
+                format_optional(m.q_norm),
+                format_optional(m.mean_q1),
+                format_optional(m.q1_half_range),
                 c.other_region
                     .map_or(String::new(), |r| r.name().to_string()),
             ]

@@ -7,9 +7,9 @@ use hopf_jobs::csv::write_rows;
 use hopf_panel::convergence::{ConvergenceStudy, StabilityMap};
 use hopf_panel::point::BUCKLING_R_T;
 
-use crate::csv_number;
 use crate::plot::{line_plot_svg, Marker, Plot, Series};
 use crate::Result;
+use hopf_eval::format_optional;
 
 /// The study's files, `converge.csv`, `converge.svg` and `stability_map.svg`, at `p2`, `r_t`.
 pub fn files(study: &ConvergenceStudy, p2: f64, r_t: f64) -> Result<[(&'static str, String); 3]> {
@@ -90,12 +90,12 @@ fn csv(study: &ConvergenceStudy) -> String {
         let r = &s.row;
         [
             r.modes.to_string(),
-            csv_number(r.hurwitz.map(|p| p.p1_cr)),
-            csv_number(r.hurwitz.map(|p| p.omega)),
-            csv_number(r.hurwitz.and_then(|p| p.p1_div)),
-            csv_number(r.eigen.map(|p| p.p1_cr)),
-            csv_number(r.eigen.map(|p| p.omega)),
-            csv_number(r.l1),
+            format_optional(r.hurwitz.map(|p| p.p1_cr)),
+            format_optional(r.hurwitz.map(|p| p.omega)),
+            format_optional(r.hurwitz.and_then(|p| p.p1_div)),
+            format_optional(r.eigen.map(|p| p.p1_cr)),
+            format_optional(r.eigen.map(|p| p.omega)),
+            format_optional(r.l1),
         ]
     });
     write_rows(

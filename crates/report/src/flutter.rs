@@ -3,7 +3,7 @@
 
 use std::path::Path;
 
-use hopf_eval::format_number;
+use hopf_eval::{format_number, format_optional};
 use hopf_jobs::csv::write_rows;
 use hopf_panel::buckled::{BuckledBranch, BuckledLoss};
 use hopf_panel::config::{Analysis, ResolvedPanel};
@@ -12,7 +12,6 @@ use hopf_panel::point::{FlatFlutter, PointAnalysis, PointOutcome};
 use hopf_panel::si_flutter::PanelFlutter;
 use hopf_panel::Method;
 
-use crate::csv_number;
 use crate::schema::panel::{BuckledJson, FlutterPointJson, PanelFlutterJson};
 use crate::to_json_text;
 
@@ -26,7 +25,7 @@ pub fn grid_csv(grid: &[GridPoint]) -> String {
                 b,
                 format_number(p.p1_cr),
                 format_number(p.omega),
-                csv_number(p.p1_div),
+                format_optional(p.p1_div),
                 if p.p1_div.is_some() {
                     "window"
                 } else {

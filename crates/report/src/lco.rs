@@ -1,11 +1,10 @@
 //! The reports of the panel's limit cycles over a range of p1: a table in words, the JSON
 //! document, `lco.csv` and `lco.svg`.
 
-use hopf_eval::format_number;
+use hopf_eval::{format_number, format_optional};
 use hopf_jobs::csv::write_rows;
 use hopf_panel::lco::{LcoRow, LcoRun};
 
-use crate::csv_number;
 use crate::plot::{line_plot_svg, Marker, Plot, Series};
 use crate::schema::panel::{LcoJson, LcoPointJson};
 use crate::{to_json_text, Result};
@@ -50,9 +49,9 @@ pub fn csv(rows: &[LcoRow]) -> String {
             format_number(p.p1),
             p.kind.name().to_string(),
             format_number(p.amplitude),
-            csv_number(r.predicted),
+            format_optional(r.predicted),
             format_number(p.peak_deflection),
-            csv_number(p.period),
+            format_optional(p.period),
             format_number(p.mean_q1),
             String::new(),
         ],

@@ -48,13 +48,3 @@ pub enum SymbolicFormat {
     /// JSON.
     Json,
 }
-
-/// A CSV field: the number (see [`hopf_eval::format_number`]), or empty.
-///
-/// ```
-/// assert_eq!(hopf_report::csv_number(Some(0.25)), "0.25");
-/// assert_eq!(hopf_report::csv_number(None), "");
-/// ```
-pub fn csv_number(x: Option<f64>) -> String {
-    x.map_or(String::new(), hopf_eval::format_number)
-}

@@ -23,17 +23,7 @@ fn search(
     let analysis = m.analyse(1e6).ok();
     let mut s = ModelHopfSolver::new(m, analysis.as_ref())?;
     let k = m.parameter_index(parameter, "test").unwrap();
-    let values = m
-        .parameters
-        .iter()
-        .map(|p| {
-            set.iter()
-                .find(|(n, _)| n == p)
-                .map(|(_, v)| *v)
-                .or_else(|| m.values.iter().find(|(n, _)| n == p).map(|(_, v)| *v))
-                .expect("a value")
-        })
-        .collect();
+    let values = crate::parameter_values(m, set);
     s.search(&HopfSearch {
         parameter: k,
         values,

@@ -18,3 +18,17 @@ pub fn read_model(dir: &str, name: &str) -> hopf_model::Model {
         hopf_model::Model::from_toml(&text).expect("valid model")
     }
 }
+
+/// The model's parameter values: those of `set`, else the file's `[values]`.
+pub fn parameter_values(m: &hopf_model::Model, set: &[(&str, f64)]) -> Vec<f64> {
+    m.parameters
+        .iter()
+        .map(|p| {
+            set.iter()
+                .find(|(n, _)| n == p)
+                .map(|(_, v)| *v)
+                .or_else(|| m.values.iter().find(|(n, _)| n == p).map(|(_, v)| *v))
+                .expect("a value")
+        })
+        .collect()
+}

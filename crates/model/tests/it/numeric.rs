@@ -13,18 +13,7 @@ fn example(name: &str) -> Model {
     crate::read_model("examples/models", name)
 }
 
-fn values(m: &Model, set: &[(&str, f64)]) -> Vec<f64> {
-    m.parameters
-        .iter()
-        .map(|p| {
-            set.iter()
-                .find(|(n, _)| n == p)
-                .map(|(_, v)| *v)
-                .or_else(|| m.values.iter().find(|(n, _)| n == p).map(|(_, v)| *v))
-                .expect("a value")
-        })
-        .collect()
-}
+use crate::parameter_values as values;
 
 fn points(
     name: &str,
