@@ -4,16 +4,8 @@
 /// The most points one range may have, and the most points of a grid of ranges.
 pub const MAX_POINTS: usize = 1_000_000;
 
-/// `text` as typed, cut to at most 80 characters, for echoing in a message.
-pub fn shown(text: &str) -> String {
-    const LIMIT: usize = 80;
-    if text.chars().count() <= LIMIT {
-        text.to_string()
-    } else {
-        let head: String = text.chars().take(LIMIT - 3).collect();
-        format!("{head}...")
-    }
-}
+/// `text` cut to 80 characters for messages ([`hopf_poly::shown`]).
+pub use hopf_poly::shown;
 
 /// The values of `text` for the option `option`: one number, or `count` evenly spaced values
 /// from `start` to `stop` inclusive. The message says what is allowed.

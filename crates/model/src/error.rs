@@ -153,7 +153,7 @@ pub enum Error {
         limit: usize,
     },
     /// The given equilibrium does not make a right-hand side vanish.
-    #[error("the equilibrium is not one: the equation for `{state}` is {} there, not 0", shown(&remainder.to_string()))]
+    #[error("the equilibrium is not one: the equation for `{state}` is {} there, not 0", hopf_poly::shown(&remainder.to_string()))]
     NotAnEquilibrium {
         /// The state whose equation does not vanish.
         state: String,
@@ -319,17 +319,6 @@ pub enum AxisProblem {
     /// `HI - LO` overflows: the points between the ends would not be finite.
     #[error("HI - LO must be a finite number (the points between them are computed from it)")]
     SpanNotFinite,
-}
-
-/// `text` cut to at most 80 characters, as every echoed value is.
-fn shown(text: &str) -> String {
-    const LIMIT: usize = 80;
-    if text.chars().count() <= LIMIT {
-        text.to_string()
-    } else {
-        let head: String = text.chars().take(LIMIT - 3).collect();
-        format!("{head}...")
-    }
 }
 
 impl Error {

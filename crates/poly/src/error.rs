@@ -103,5 +103,22 @@ impl Error {
     }
 }
 
+/// `text` as typed, cut to at most 80 characters (`...` marking the cut), for echoing a value
+/// in an error message of any crate or front end.
+///
+/// ```
+/// assert_eq!(hopf_poly::shown("1e300"), "1e300");
+/// assert_eq!(hopf_poly::shown(&"x".repeat(100)).chars().count(), 80);
+/// ```
+pub fn shown(text: &str) -> String {
+    const LIMIT: usize = 80;
+    if text.chars().count() <= LIMIT {
+        text.to_string()
+    } else {
+        let head: String = text.chars().take(LIMIT - 3).collect();
+        format!("{head}...")
+    }
+}
+
 /// Result alias of `hopf-poly`.
 pub type Result<T> = std::result::Result<T, Error>;

@@ -35,7 +35,7 @@ mod rational_function;
 mod transform;
 mod vars;
 
-pub use error::{Error, ErrorKind, Result};
+pub use error::{shown, Error, ErrorKind, Result};
 pub use matrix::PolyMatrix;
 pub use mul::MulMethod;
 pub use num_bigint::BigInt;
