@@ -68,6 +68,15 @@ pub enum Error {
     /// A variable name was looked up that the polynomial does not have.
     #[error("unknown variable `{0}`")]
     UnknownVariable(String),
+    /// A variable occurs that the operation does not allow (a univariate polynomial was
+    /// needed, or one in two given variables).
+    #[error("`{found}` occurs in the polynomial, but only {allowed} may")]
+    ExtraVariable {
+        /// The variable that occurs.
+        found: String,
+        /// The variables allowed, written out (`` `x` `` or `` `x` and `y` ``).
+        allowed: String,
+    },
     /// Two interpolation nodes have the same power modulo the prime, so the values do not
     /// determine the coefficients.
     #[error("two interpolation nodes have the same {stride}-th power modulo the prime")]

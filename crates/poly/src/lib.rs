@@ -5,6 +5,12 @@
 //! Text goes in through [`Poly::parse`] and out through [`Poly::print`] in plain, SymPy or
 //! LaTeX [`Syntax`]. Nothing here knows about panels or flutter.
 //!
+//! The exact tools of real algebra: [`resultant`], [`Poly::gcd`], square-free parts
+//! ([`Poly::square_free_part`]), the split [`Poly::split_monomial_content`]; univariate
+//! polynomials [`UniPoly`] with real root isolation ([`UniPoly::real_roots`] into
+//! [`RealRoot`]s), and the exact sign of a bivariate polynomial at an isolated real algebraic
+//! point ([`sign_at_point`]).
+//!
 //! Fallible functions return this crate's [`Error`] (each says its [`ErrorKind`]); panics are
 //! kept for broken preconditions that the documentation names (an index out of range).
 //!
@@ -16,6 +22,7 @@
 
 #![deny(missing_docs)]
 
+mod algebraic_point;
 mod arith;
 mod bareiss;
 mod berkowitz;
@@ -32,9 +39,13 @@ mod parse;
 mod poly;
 mod print;
 mod rational_function;
+mod real_roots;
+mod resultant;
 mod transform;
+mod univariate;
 mod vars;
 
+pub use algebraic_point::sign_at_point;
 pub use error::{shown, Error, ErrorKind, Result};
 pub use matrix::PolyMatrix;
 pub use mul::MulMethod;
@@ -43,5 +54,8 @@ pub use num_rational::BigRational;
 pub use poly::{ratio, rational, Poly, MAX_EXPONENT};
 pub use print::{latex_name, Syntax};
 pub use rational_function::RationalFunction;
+pub use real_roots::RealRoot;
+pub use resultant::resultant;
 pub use transform::rational_to_f64;
+pub use univariate::UniPoly;
 pub use vars::VarMap;
