@@ -1,25 +1,23 @@
 //! The real roots of a polynomial in one parameter whose coefficients are exact polynomials in
 //! the others (`Delta_(n-1)` of an exact model), at given `f64` values of those others: the
 //! coefficients are computed exactly (every `f64` is a rational), each distinct root is isolated
-//! by Sturm's theorem and narrowed by bisection on the exact sign to adjacent `f64`s, so that
-//! every digit of a printed root is certain. Roots of even multiplicity, which no sign change
-//! shows, are found too (on the square-free part) and flagged.
+//! by `hopf_poly`'s real root isolation and rounded correctly to an `f64`, so that every digit of
+//! a printed root is certain. Roots of even multiplicity, which no sign change shows, are found
+//! too and flagged.
 
-use hopf_poly::{BigRational, Poly};
+use hopf_poly::{BigRational, Poly, UniPoly};
 use num_traits::Zero;
-use std::cmp::Ordering;
 
 /// A univariate polynomial with exact rational coefficients.
 #[derive(Clone, Debug)]
 pub(crate) struct ExactPolynomial {
-    coefficients: Vec<BigRational>,
+    polynomial: UniPoly,
 }
 
 /// One real root: its value and whether the sign changes across it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct ExactRoot {
-    /// The root, to within one unit in the last place of the exact one (or the nearest `f64`
-    /// where the polynomial vanishes there exactly).
+    /// The root, correctly rounded to `f64`.
     pub value: f64,
     /// `false` for a root of even multiplicity (no crossing of the sign).
     pub sign_change: bool,
@@ -33,40 +31,30 @@ impl ExactPolynomial {
             .iter()
             .map(|part| exact_value(part, values))
             .collect::<Option<Vec<BigRational>>>()?;
-        Some(ExactPolynomial { coefficients })
+        Some(ExactPolynomial {
+            polynomial: UniPoly::new(coefficients),
+        })
     }
 
     /// Whether every coefficient is zero (the polynomial vanishes identically).
     pub(crate) fn is_zero(&self) -> bool {
-        self.coefficients.iter().all(Zero::is_zero)
+        self.polynomial.is_zero()
     }
 
-    /// Every distinct real root in `(lo, hi)`, increasing: isolated by Sturm's theorem on the
-    /// square-free part `p / gcd(p, p')` (exact rational arithmetic), each then narrowed by
-    /// bisection on its exact sign to adjacent `f64`s; the multiplicity is odd where `p`
-    /// changes sign.
+    /// Every distinct real root in `(lo, hi]`, increasing ([`UniPoly::real_roots_in`]); the
+    /// multiplicity is odd where the polynomial changes sign. Nothing for bounds that are not
+    /// finite or not in order.
     pub(crate) fn roots(&self, lo: f64, hi: f64) -> Vec<ExactRoot> {
-        let p = trim(self.coefficients.clone());
-        if p.len() < 2 {
+        let (Some(a), Some(b)) = (BigRational::from_float(lo), BigRational::from_float(hi)) else {
             return Vec::new();
-        }
-        let square_free = divide(&p, &gcd(&p, &derivative(&p)));
-        let chain = sturm_chain(&square_free);
-        let bound = cauchy_bound(&square_free);
-        let (lo, hi) = (lo.max(-bound), hi.min(bound));
-        let mut roots = Vec::new();
-        if lo < hi {
-            isolate(&chain, lo, hi, &mut roots);
-        }
-        roots
+        };
+        self.polynomial
+            .real_roots_in(&a, &b)
             .into_iter()
-            .map(|value| {
-                let below = sign_at(&p, value - (value.abs() * 1e-12).max(f64::MIN_POSITIVE));
-                let above = sign_at(&p, value + (value.abs() * 1e-12).max(f64::MIN_POSITIVE));
-                ExactRoot {
-                    value,
-                    sign_change: below != above,
-                }
+            .filter(|r| r.exact() != Some(&a))
+            .map(|r| ExactRoot {
+                value: r.to_f64(),
+                sign_change: r.multiplicity() % 2 == 1,
             })
             .collect()
     }
@@ -92,137 +80,6 @@ pub(crate) fn exact_value(p: &Poly, values: &[(&str, f64)]) -> Option<BigRationa
     p.eval_exact(&point?).ok()
 }
 
-type Coefficients = Vec<BigRational>;
-
-/// Without trailing (highest) zero coefficients.
-fn trim(mut p: Coefficients) -> Coefficients {
-    while p.last().is_some_and(Zero::is_zero) {
-        p.pop();
-    }
-    p
-}
-
-fn derivative(p: &[BigRational]) -> Coefficients {
-    p.iter()
-        .enumerate()
-        .skip(1)
-        .map(|(k, c)| c * BigRational::from_integer(k.into()))
-        .collect()
-}
-
-/// Quotient and remainder of `a / b` (`b` non-zero).
-fn divide_with_remainder(a: &[BigRational], b: &[BigRational]) -> (Coefficients, Coefficients) {
-    let mut r = trim(a.to_vec());
-    let d = b.len() - 1;
-    let lead = &b[d];
-    let mut q = vec![BigRational::zero(); r.len().saturating_sub(d).max(1)];
-    while r.len() > d && !r.is_empty() {
-        let shift = r.len() - 1 - d;
-        let factor = &r[r.len() - 1] / lead;
-        for (k, c) in b.iter().enumerate() {
-            r[shift + k] -= &factor * c;
-        }
-        q[shift] = factor;
-        r.pop();
-        r = trim(r);
-    }
-    (q, r)
-}
-
-fn divide(a: &[BigRational], b: &[BigRational]) -> Coefficients {
-    trim(divide_with_remainder(a, b).0)
-}
-
-fn gcd(a: &[BigRational], b: &[BigRational]) -> Coefficients {
-    let (mut a, mut b) = (trim(a.to_vec()), trim(b.to_vec()));
-    while !b.is_empty() {
-        let r = divide_with_remainder(&a, &b).1;
-        a = b;
-        b = r;
-    }
-    a
-}
-
-/// `p, p', -rem(p, p'), ...` until a constant.
-fn sturm_chain(p: &[BigRational]) -> Vec<Coefficients> {
-    let mut chain = vec![p.to_vec(), trim(derivative(p))];
-    while chain[chain.len() - 1].len() > 1 {
-        let k = chain.len();
-        let r = divide_with_remainder(&chain[k - 2], &chain[k - 1]).1;
-        if r.is_empty() {
-            break;
-        }
-        chain.push(r.into_iter().map(|c| -c).collect());
-    }
-    chain
-}
-
-/// `1 + max |c_k / c_d|`: every root's modulus is below it (as `f64`, rounded up).
-fn cauchy_bound(p: &[BigRational]) -> f64 {
-    let lead = &p[p.len() - 1];
-    let ratio = p[..p.len() - 1]
-        .iter()
-        .map(|c| hopf_poly::rational_to_f64(&(c / lead)).abs())
-        .fold(0.0f64, f64::max);
-    (1.0 + ratio) * (1.0 + 1e-12)
-}
-
-/// The exact sign of `p` at `x`.
-fn sign_at(p: &[BigRational], x: f64) -> Ordering {
-    let Some(x) = BigRational::from_float(x) else {
-        return Ordering::Equal;
-    };
-    let value = p
-        .iter()
-        .rev()
-        .fold(BigRational::zero(), |acc, c| acc * &x + c);
-    value.cmp(&BigRational::zero())
-}
-
-/// The number of sign variations of the chain at `x` (zeros skipped).
-fn variations(chain: &[Coefficients], x: f64) -> usize {
-    let signs: Vec<Ordering> = chain
-        .iter()
-        .map(|p| sign_at(p, x))
-        .filter(|s| *s != Ordering::Equal)
-        .collect();
-    signs.windows(2).filter(|w| w[0] != w[1]).count()
-}
-
-/// The roots in `(a, b]` of the square-free `chain[0]`, pushed in increasing order.
-fn isolate(chain: &[Coefficients], a: f64, b: f64, roots: &mut Vec<f64>) {
-    let count = variations(chain, a).saturating_sub(variations(chain, b));
-    let mid = a + 0.5 * (b - a);
-    if count == 0 {
-        return;
-    }
-    if count == 1 || mid <= a || mid >= b {
-        roots.push(narrow(&chain[0], a, b));
-        return;
-    }
-    isolate(chain, a, mid, roots);
-    isolate(chain, mid, b, roots);
-}
-
-/// The one simple root of `p` in `(a, b]`, by bisection on its exact sign to adjacent `f64`s.
-fn narrow(p: &[BigRational], mut a: f64, mut b: f64) -> f64 {
-    let sb = sign_at(p, b);
-    if sb == Ordering::Equal {
-        return b;
-    }
-    loop {
-        let mid = a + 0.5 * (b - a);
-        if mid <= a || mid >= b {
-            return b;
-        }
-        match sign_at(p, mid) {
-            Ordering::Equal => return mid,
-            s if s == sb => b = mid,
-            _ => a = mid,
-        }
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -230,17 +87,13 @@ mod tests {
 
     fn univariate(roots: &[(i64, i64)]) -> ExactPolynomial {
         // prod (mu - p/q)
-        let mut c = vec![BigRational::from_integer(1.into())];
-        for &(p, q) in roots {
-            let r = BigRational::new(p.into(), q.into());
-            let mut next = vec![BigRational::zero(); c.len() + 1];
-            for (k, ck) in c.iter().enumerate() {
-                next[k + 1] += ck;
-                next[k] -= ck * &r;
-            }
-            c = next;
+        let roots: Vec<BigRational> = roots
+            .iter()
+            .map(|&(p, q)| BigRational::new(p.into(), q.into()))
+            .collect();
+        ExactPolynomial {
+            polynomial: UniPoly::from_roots(&roots),
         }
-        ExactPolynomial { coefficients: c }
     }
 
     #[test]

@@ -59,17 +59,18 @@ impl RealRoot {
         self.multiplicity
     }
 
-    /// Halves the interval once (on the exact sign at the midpoint); it may become a point.
+    /// Halves the interval once (on the exact sign at the midpoint, or at 0 for an interval
+    /// around 0); it may become a point.
     pub fn bisect(&mut self) {
         if self.lo == self.hi {
             return;
         }
-        let mid = (&self.lo + &self.hi) / BigRational::from_integer(2.into());
-        let at_mid = self.polynomial.eval(&mid);
-        if at_mid.is_zero() {
+        let mid = split_point(&self.lo, &self.hi);
+        let at_mid = sign_of_value(&self.polynomial, &mid);
+        if at_mid.is_eq() {
             self.lo = mid.clone();
             self.hi = mid;
-        } else if sign(&at_mid) == sign(&self.polynomial.eval(&self.lo)) {
+        } else if at_mid == sign_of_value(&self.polynomial, &self.lo) {
             self.lo = mid;
         } else {
             self.hi = mid;
@@ -95,18 +96,16 @@ impl RealRoot {
         }
     }
 
-    /// The root as the nearest `f64` (within about one unit in the last place).
+    /// The root as the nearest `f64`: the interval (of a copy) is bisected until both ends
+    /// round to the same `f64`, which is then the correctly rounded root. A root that sits on
+    /// a rounding boundary to within `2^-80` of its size gets its interval's midpoint instead.
     pub fn to_f64(&self) -> f64 {
         let mut r = self.clone();
         loop {
             let (lo, hi) = (rational_to_f64(&r.lo), rational_to_f64(&r.hi));
-            let width = &r.hi - &r.lo;
-            let scale = r.lo.abs().max(r.hi.abs());
-            if lo == hi
-                || width.is_zero()
-                || rational_to_f64(&width) <= rational_to_f64(&scale) * f64::EPSILON / 4.0
-                || rational_to_f64(&width) < f64::MIN_POSITIVE
-            {
+            let width = rational_to_f64(&(&r.hi - &r.lo));
+            let scale = lo.abs().max(hi.abs());
+            if lo == hi || width <= scale * 2f64.powi(-80) || width < f64::MIN_POSITIVE {
                 return rational_to_f64(&((&r.lo + &r.hi) / BigRational::from_integer(2.into())));
             }
             r.bisect();
@@ -189,6 +188,17 @@ impl RealRoot {
     }
 }
 
+/// Where to split `(a, b)`: at 0 if it lies inside (so roots at and near 0 come out exactly),
+/// otherwise at the midpoint.
+fn split_point(a: &BigRational, b: &BigRational) -> BigRational {
+    let zero = BigRational::zero();
+    if a < &zero && &zero < b {
+        zero
+    } else {
+        (a + b) / BigRational::from_integer(2.into())
+    }
+}
+
 fn sign(x: &BigRational) -> Ordering {
     x.cmp(&BigRational::zero())
 }
@@ -232,7 +242,12 @@ impl UniPoly {
             return Vec::new();
         }
         let mut roots = Vec::new();
-        for (k, factor) in self.square_free_decomposition().into_iter().enumerate() {
+        let factors = if self.is_square_free_modular() {
+            vec![self.clone()]
+        } else {
+            self.square_free_decomposition()
+        };
+        for (k, factor) in factors.into_iter().enumerate() {
             if !factor.is_constant() {
                 roots.extend(isolate(&factor, lo, hi, k + 1));
             }
@@ -242,19 +257,24 @@ impl UniPoly {
     }
 }
 
-/// A power of two above the modulus of every root (Cauchy's bound `1 + max |c_k / c_d|`).
+/// A power of two above the modulus of every root: twice Fujiwara's bound
+/// `2 max_k |c_(d-k) / c_d|^(1/k)`, each ratio bounded by a power of two from bit lengths.
 fn root_bound(p: &UniPoly) -> BigRational {
-    let lead = p.leading();
-    let max = p.coefficients()[..p.degree()]
-        .iter()
-        .map(|c| (c / &lead).abs())
-        .fold(BigRational::zero(), |m, c| if c > m { c } else { m });
-    let cauchy = max + BigRational::one();
-    let mut bound = BigRational::one();
-    while bound <= cauchy {
-        bound *= BigRational::from_integer(2.into());
-    }
-    bound
+    let c = p.primitive_integers();
+    let d = c.len() - 1;
+    let lead_bits = c[d].bits() as i64;
+    let exponent = (1..=d)
+        .filter(|&k| !c[d - k].is_zero())
+        .map(|k| {
+            // |c_(d-k) / c_d| < 2^(bits - lead_bits + 1); the 1/k-th power rounded up.
+            let e = c[d - k].bits() as i64 - lead_bits + 1;
+            e.div_euclid(k as i64) + i64::from(e.rem_euclid(k as i64) != 0)
+        })
+        .max()
+        .unwrap_or(0)
+        .max(0)
+        + 2;
+    BigRational::from_integer(BigInt::one() << (exponent as usize))
 }
 
 /// Sorts roots of coprime factors, refining until their intervals are disjoint.
@@ -293,60 +313,181 @@ fn separate_in_place(a: &mut RealRoot, b: &mut RealRoot) -> Ordering {
 
 /// The roots of the square-free `p` in `[lo, hi]`, with the given multiplicity.
 ///
-/// A linear factor's root is exact. Intervals are bisected at midpoints; a midpoint (or end) where `p` vanishes is an exact
-/// root and is divided out of the working polynomial, so the ends of every interval still to
-/// be searched are not roots of it. The roots in intervals keep the final working polynomial,
-/// which has exactly one root in each and is non-zero at their ends.
+/// A linear factor's root is exact. Otherwise the ends are tested, the interval is split at 0
+/// if it holds it, and each part is searched by the Vincent-Collins-Akritas bisection: a node
+/// holds a multiple of `p` moved to `(0, 1)`, halved and shifted from its parent's. A midpoint
+/// where `p` vanishes is an exact root and is divided out of both children, so no node's ends
+/// are roots of its polynomial. The roots in intervals keep `p` divided by the exact roots
+/// found, which has exactly one root in each and is non-zero at their ends.
 fn isolate(p: &UniPoly, lo: &BigRational, hi: &BigRational, multiplicity: usize) -> Vec<RealRoot> {
     let mut work = p.primitive();
-    let mut exact = Vec::new();
     if work.degree() == 1 {
         let c = work.coefficients();
         let root = -&c[0] / &c[1];
-        if lo <= &root && &root <= hi {
-            work = UniPoly::constant(BigRational::one());
-            exact.push(root);
-        }
+        let inside = lo <= &root && &root <= hi;
+        return inside
+            .then(|| RealRoot {
+                lo: root.clone(),
+                hi: root,
+                polynomial: work.clone(),
+                multiplicity,
+            })
+            .into_iter()
+            .collect();
     }
+    let mut exact: Vec<BigRational> = Vec::new();
+    let note_root = |x: &BigRational, work: &mut UniPoly, exact: &mut Vec<BigRational>| {
+        if !exact.contains(x) && sign_of_value(work, x).is_eq() {
+            *work = deflate(work, x);
+            exact.push(x.clone());
+        }
+    };
+    note_root(lo, &mut work, &mut exact);
+    note_root(hi, &mut work, &mut exact);
+    let zero = BigRational::zero();
+    let parts = if lo < &zero && &zero < hi {
+        note_root(&zero, &mut work, &mut exact);
+        vec![(lo.clone(), zero.clone()), (zero, hi.clone())]
+    } else {
+        vec![(lo.clone(), hi.clone())]
+    };
     let mut found = Vec::new();
-    for end in [lo, hi] {
-        if work.eval(end).is_zero() && !exact.contains(end) {
-            work = deflate(&work, end);
-            exact.push(end.clone());
+    for (a, b) in parts {
+        if a < b && !work.is_constant() {
+            search(
+                moved_to_unit_interval(&work, &a, &b),
+                a,
+                b,
+                &mut exact,
+                &mut found,
+            );
         }
     }
-    let mut stack = vec![(lo.clone(), hi.clone())];
-    while let Some((a, b)) = stack.pop() {
-        if a >= b || work.is_constant() {
-            continue;
+    let interval_polynomial = exact.iter().fold(work, |w, x| {
+        if sign_of_value(&w, x).is_eq() {
+            deflate(&w, x)
+        } else {
+            w
         }
-        match descartes_variations(&work, &a, &b) {
-            0 => {}
-            1 => found.push((a, b)),
-            _ => {
-                let mid = (&a + &b) / BigRational::from_integer(2.into());
-                if work.eval(&mid).is_zero() {
-                    work = deflate(&work, &mid);
-                    exact.push(mid.clone());
-                }
-                stack.push((mid.clone(), b));
-                stack.push((a, mid));
-            }
-        }
-    }
+    });
     let exact_roots = exact.into_iter().map(|x| RealRoot {
+        polynomial: UniPoly::from_roots(std::slice::from_ref(&x)).primitive(),
         lo: x.clone(),
-        hi: x.clone(),
-        polynomial: UniPoly::from_roots(&[x]),
+        hi: x,
         multiplicity,
     });
     let interval_roots = found.into_iter().map(|(lo, hi)| RealRoot {
         lo,
         hi,
-        polynomial: work.clone(),
+        polynomial: interval_polynomial.clone(),
         multiplicity,
     });
     exact_roots.chain(interval_roots).collect()
+}
+
+/// The bisection of `(a, b)`, whose polynomial moved to `(0, 1)` is `q` (not zero at 0 or 1):
+/// exact roots (midpoints) and isolating intervals are pushed.
+fn search(
+    q: Vec<BigInt>,
+    a: BigRational,
+    b: BigRational,
+    exact: &mut Vec<BigRational>,
+    found: &mut Vec<(BigRational, BigRational)>,
+) {
+    let mut stack = vec![(q, a, b)];
+    let two = BigRational::from_integer(2.into());
+    while let Some((q, a, b)) = stack.pop() {
+        if q.len() < 2 {
+            continue;
+        }
+        let mut reversed = q.clone();
+        reversed.reverse();
+        match variations(&taylor_shift_one(reversed)) {
+            0 => {}
+            1 => found.push((a, b)),
+            _ => {
+                let mid = (&a + &b) / &two;
+                let mut left = halved(q);
+                let mut right = taylor_shift_one(left.clone());
+                if right[0].is_zero() {
+                    right.remove(0);
+                    left = divided_by_x_minus_one(&left);
+                    exact.push(mid.clone());
+                }
+                stack.push((without_common_power_of_two(right), mid.clone(), b));
+                stack.push((without_common_power_of_two(left), a, mid));
+            }
+        }
+    }
+}
+
+/// `2^d q(x / 2)`: the left half of `(0, 1)` moved to `(0, 1)`.
+fn halved(mut q: Vec<BigInt>) -> Vec<BigInt> {
+    let d = q.len() - 1;
+    for (k, c) in q.iter_mut().enumerate() {
+        *c <<= d - k;
+    }
+    q
+}
+
+/// `q / (x - 1)` for `q(1) = 0` (synthetic division, exact over the integers).
+fn divided_by_x_minus_one(q: &[BigInt]) -> Vec<BigInt> {
+    let d = q.len() - 1;
+    let mut out = vec![BigInt::zero(); d];
+    let mut carry = BigInt::zero();
+    for k in (1..=d).rev() {
+        carry += &q[k];
+        out[k - 1] = carry.clone();
+    }
+    out
+}
+
+/// `q` divided by the largest power of two dividing every coefficient.
+fn without_common_power_of_two(q: Vec<BigInt>) -> Vec<BigInt> {
+    let shift = q
+        .iter()
+        .filter_map(BigInt::trailing_zeros)
+        .min()
+        .unwrap_or(0);
+    if shift == 0 {
+        q
+    } else {
+        q.into_iter().map(|c| c >> shift).collect()
+    }
+}
+
+/// The sign of `p(x)`, by Horner on integers when `p` has integer coefficients (no gcds).
+pub(crate) fn sign_of_value(p: &UniPoly, x: &BigRational) -> Ordering {
+    let c = p.coefficients();
+    if c.is_empty() {
+        return Ordering::Equal;
+    }
+    if !c.iter().all(|c| c.denom().is_one()) {
+        return sign(&p.eval(x));
+    }
+    // d^deg p(n / d) = sum c_k n^k d^(deg - k), with d > 0.
+    let (n, d) = (x.numer(), x.denom());
+    let mut acc = c[c.len() - 1].numer().clone();
+    let mut power = BigInt::one();
+    for ck in c[..c.len() - 1].iter().rev() {
+        power *= d;
+        acc = acc * n + ck.numer() * &power;
+    }
+    acc.sign_ordering()
+}
+
+trait SignOrdering {
+    fn sign_ordering(&self) -> Ordering;
+}
+
+impl SignOrdering for BigInt {
+    fn sign_ordering(&self) -> Ordering {
+        match self.sign() {
+            num_bigint::Sign::Minus => Ordering::Less,
+            num_bigint::Sign::NoSign => Ordering::Equal,
+            num_bigint::Sign::Plus => Ordering::Greater,
+        }
+    }
 }
 
 /// `p / (x - r)` for a root `r`, primitive.
@@ -424,12 +565,10 @@ fn variations(c: &[BigInt]) -> usize {
     let mut last = Ordering::Equal;
     let mut count = 0;
     for x in c {
-        let s = x.sign();
-        let s = match s {
-            num_bigint::Sign::Minus => Ordering::Less,
-            num_bigint::Sign::NoSign => continue,
-            num_bigint::Sign::Plus => Ordering::Greater,
-        };
+        let s = x.sign_ordering();
+        if s == Ordering::Equal {
+            continue;
+        }
         if last != Ordering::Equal && s != last {
             count += 1;
         }

@@ -338,6 +338,30 @@ impl UniPoly {
         self.div_exact(&g).expect("the gcd divides").monic()
     }
 
+    /// True when `self` and its derivative are coprime modulo a large prime that does not
+    /// divide the leading coefficient: then `self` is square-free (the converse may fail for an
+    /// unlucky prime, so `false` proves nothing). A cheap test before a gcd over Q.
+    pub(crate) fn is_square_free_modular(&self) -> bool {
+        let ints = self.primitive_integers();
+        if ints.len() < 2 {
+            return false;
+        }
+        let prime = crate::modular::primes()
+            .next()
+            .expect("primes below 2^62 exist");
+        let p: Vec<u64> = ints.iter().map(|c| prime.reduce(c)).collect();
+        if p[p.len() - 1] == 0 {
+            return false;
+        }
+        let dp: Vec<u64> = p
+            .iter()
+            .enumerate()
+            .skip(1)
+            .map(|(k, &c)| prime.mul(c, k as u64 % prime.value()))
+            .collect();
+        modular_gcd_degree(prime, p, dp) == Some(0)
+    }
+
     /// Yun's square-free decomposition: monic, pairwise coprime, square-free `f_1, f_2, ...`
     /// with `self = c * prod f_k^k` (`factors[k - 1] = f_k`, trailing ones dropped; empty for a
     /// constant).
@@ -387,4 +411,32 @@ fn pseudo_remainder(a: &UniPoly, b: &UniPoly) -> UniPoly {
         .div_rem(b)
         .expect("b is not zero in a remainder sequence")
         .1
+}
+
+/// Without trailing zeros (modulo a prime).
+fn trimmed_mod(mut p: Vec<u64>) -> Vec<u64> {
+    while p.last() == Some(&0) {
+        p.pop();
+    }
+    p
+}
+
+/// The degree of `gcd(a, b)` over the integers modulo `prime` (`None` if both are zero).
+fn modular_gcd_degree(prime: crate::modular::Prime, a: Vec<u64>, b: Vec<u64>) -> Option<usize> {
+    let (mut a, mut b) = (trimmed_mod(a), trimmed_mod(b));
+    while !b.is_empty() {
+        let inverse = prime
+            .inverse(b[b.len() - 1])
+            .expect("trimmed: non-zero leading");
+        while a.len() >= b.len() {
+            let factor = prime.mul(a[a.len() - 1], inverse);
+            let shift = a.len() - b.len();
+            for (k, &bk) in b.iter().enumerate() {
+                a[shift + k] = prime.sub(a[shift + k], prime.mul(factor, bk));
+            }
+            a = trimmed_mod(a);
+        }
+        std::mem::swap(&mut a, &mut b);
+    }
+    a.len().checked_sub(1)
 }
