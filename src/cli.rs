@@ -25,7 +25,7 @@ pub enum Command {
     Paper(PaperArgs),
     /// Characteristic polynomial, Hurwitz minors and Hopf conditions of a matrix read from a file.
     #[command(
-        after_help = "Example:\n  hopf hurwitz examples/panel-2mode.txt --format json\n\nFILE holds a square matrix, one row per line, entries separated by commas;\n`#` starts a comment. `lambda` is reserved for the characteristic polynomial."
+        after_help = "Examples:\n  hopf hurwitz examples/panel-2mode.txt --format json\n  hopf hurwitz --poly \"lambda^3 + a*lambda^2 + b*lambda + c\" --format smtlib --positive all\n\nFILE holds a square matrix, one row per line, entries separated by commas;\n`#` starts a comment. `lambda` is reserved for the characteristic polynomial."
     )]
     Hurwitz(HurwitzArgs),
     /// The flutter point: p1_cr and omega at given p2, R_T (or a CSV map over ranges), or the
@@ -134,6 +134,9 @@ pub struct ModelArgs {
     /// A parameter value for --hopf and --map (overrides [values]); repeatable.
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub set: Vec<String>,
+    /// With --format smtlib: assert these parameters positive (comma-separated, or `all`).
+    #[arg(long, value_delimiter = ',', value_name = "NAMES", conflicts_with_all = ["hopf", "map", "merge"])]
+    pub positive: Vec<String>,
     /// Lower end of the --hopf search (default -1e9).
     #[arg(long, allow_hyphen_values = true, requires = "hopf")]
     pub from: Option<f64>,
@@ -170,6 +173,9 @@ pub enum SymbolicFormat {
     Latex,
     /// `{"variables", "charpoly", "hurwitz", "hopf"}`, polynomials in SymPy syntax.
     Json,
+    /// Liu's conditions and the stability conditions as an SMT-LIB 2 formula over the reals
+    /// (QF_NRA), for z3 or cvc5.
+    Smtlib,
 }
 
 /// Output formats of the paper report.
@@ -193,7 +199,18 @@ pub struct PaperArgs {
 #[derive(Args, Debug)]
 pub struct HurwitzArgs {
     /// Matrix file: one row per line, comma-separated polynomial entries.
-    pub file: PathBuf,
+    #[arg(required_unless_present = "poly")]
+    pub file: Option<PathBuf>,
+    /// A characteristic polynomial instead of a matrix, e.g. "lambda^3 + a*lambda^2 + b*lambda + c"
+    /// (its leading coefficient must be a number; it is divided by it).
+    #[arg(long, conflicts_with = "file", allow_hyphen_values = true)]
+    pub poly: Option<String>,
+    /// The variable of --poly's polynomial [default: lambda].
+    #[arg(long)]
+    pub var: Option<String>,
+    /// With --format smtlib: assert these variables positive (comma-separated, or `all`).
+    #[arg(long, value_delimiter = ',', value_name = "NAMES")]
+    pub positive: Vec<String>,
     /// Output format.
     #[arg(long, value_enum, default_value = "text")]
     pub format: SymbolicFormat,

@@ -64,5 +64,6 @@ pub fn symbolic_format(f: SymbolicFormat) -> hopf_report::SymbolicFormat {
         SymbolicFormat::Text => hopf_report::SymbolicFormat::Text,
         SymbolicFormat::Latex => hopf_report::SymbolicFormat::Latex,
         SymbolicFormat::Json => hopf_report::SymbolicFormat::Json,
+        SymbolicFormat::Smtlib => hopf_report::SymbolicFormat::Smtlib,
     }
 }

@@ -114,3 +114,38 @@ pub fn check_names(file: &str, names: &[String]) -> Result<(), Failure> {
         None => Ok(()),
     }
 }
+
+/// The variables `--positive` names (`all` for every one of `variables`), checked against
+/// them; `--positive` needs `--format smtlib`.
+pub fn positive_names(
+    names: &[String],
+    variables: &[String],
+    format: crate::cli::SymbolicFormat,
+) -> Result<Vec<String>, Failure> {
+    if names.is_empty() {
+        return Ok(Vec::new());
+    }
+    if format != crate::cli::SymbolicFormat::Smtlib {
+        return Err(Failure::input(
+            "--positive adds assumptions to an SMT-LIB formula; use it with --format smtlib",
+        ));
+    }
+    if names.len() == 1 && names[0] == "all" {
+        return Ok(variables.to_vec());
+    }
+    for name in names {
+        if !variables.contains(name) {
+            return Err(Failure::input(format!(
+                "--positive {}: `{}` is not a variable here; the variables are {} (or write all)",
+                hopf_poly::shown(&names.join(",")),
+                hopf_poly::shown(name),
+                if variables.is_empty() {
+                    "none".to_string()
+                } else {
+                    variables.join(", ")
+                }
+            )));
+        }
+    }
+    Ok(names.to_vec())
+}

@@ -13,15 +13,15 @@ use hopf_model::{
     HopfQuery, MapPlan, MapRecord, MapRequest, Model, MAP_PREFIX,
 };
 use hopf_report::model::{
-    analysis_report, dropped_roots, hopf_points_json, hopf_points_text, map_files, map_summary,
-    merge_summary, numeric_report, rejected_lines, search_context,
+    analysis_report, analysis_smtlib, dropped_roots, hopf_points_json, hopf_points_text, map_files,
+    map_summary, merge_summary, numeric_report, rejected_lines, search_context,
 };
 
 use crate::cli::{ModelArgs, SymbolicFormat};
 use crate::convert::symbolic_format;
 use crate::failure::{Failure, Outcome};
 use crate::files::write_all;
-use crate::inputs::{read_model_file, ModelFile};
+use crate::inputs::{positive_names, read_model_file, ModelFile};
 use crate::progress::progress_bar;
 use crate::range::shown;
 use crate::shard::{job_failure, parse_shard};
@@ -30,6 +30,13 @@ use crate::shard::{job_failure, parse_shard};
 pub fn run(args: &ModelArgs) -> Outcome {
     let file = read_model_file(&args.file)?;
     let (name, model) = (&file.name, &file.model);
+    if args.format == SymbolicFormat::Smtlib
+        && (args.hopf.is_some() || !args.map.is_empty() || args.merge)
+    {
+        return Err(Failure::input(
+            "--format smtlib writes the exact analysis's conditions; use it without --hopf, --map or --merge",
+        ));
+    }
     if let Some(parameter) = &args.hopf {
         return hopf(args, name, model, parameter);
     }
@@ -47,6 +54,11 @@ pub fn run(args: &ModelArgs) -> Outcome {
     if !args.set.is_empty() {
         return Err(Failure::input(
             "--set gives values to the numeric commands; use it with --hopf or --map",
+        ));
+    }
+    if model.exact_equilibrium().is_err() && !args.positive.is_empty() {
+        return Err(Failure::input(
+            "--positive needs the model's conditions in its parameters, which need the equilibrium in closed form: write the model as TOML with an [equilibrium] table",
         ));
     }
     if model.exact_equilibrium().is_err() {
@@ -67,6 +79,11 @@ pub fn run(args: &ModelArgs) -> Outcome {
     let analysis = model
         .analyse(args.max_terms as f64)
         .map_err(|e| failure(name, e))?;
+    if !args.positive.is_empty() {
+        let variables = analysis.linearisation.cleared.vars().names();
+        let positive = positive_names(&args.positive, variables, args.format)?;
+        return Ok(analysis_smtlib(name, model, &analysis, &positive));
+    }
     Ok(analysis_report(
         name,
         model,

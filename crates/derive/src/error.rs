@@ -29,6 +29,14 @@ pub enum Error {
     /// The reconstructed minors disagreed with a fresh elimination at a random point.
     #[error("the multi-modular minors failed their check at a random point")]
     CheckFailed,
+    /// A polynomial given as a characteristic polynomial cannot be one.
+    #[error("the polynomial is not a characteristic polynomial in `{variable}`: {reason}")]
+    NotCharacteristic {
+        /// The characteristic polynomial's variable.
+        variable: String,
+        /// Why not.
+        reason: String,
+    },
     /// `f = 0` was to be solved for `var^2`, but `f` is not of the form `c0 + c2 var^2`.
     #[error(
         "expected a polynomial of degree 1 in {variable}^2, found degree {degree} in {variable}"
@@ -92,6 +100,7 @@ impl Error {
             | Error::GridTooLarge { .. }
             | Error::NotSettled { .. }
             | Error::NotQuadraticIn { .. }
+            | Error::NotCharacteristic { .. }
             | Error::TooLarge { .. }
             | Error::OutOfMemory { .. }
             | Error::UnweightedVariable(_)

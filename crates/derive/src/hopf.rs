@@ -3,7 +3,10 @@
 //! `Delta_(n-2) > 0` and `Delta_(n-1) = 0`; there `omega^2 = a_n Delta_(n-3) / Delta_(n-2)`,
 //! with `Delta_0 = Delta_(-1) = 1`. For n = 1 there is no such pair.
 
-use hopf_poly::{Poly, RationalFunction};
+use std::cmp::Ordering;
+
+use hopf_poly::{BigRational, Poly, RationalFunction};
+use num_traits::{One, Signed};
 
 /// A coefficient `a_k` or a Hurwitz minor `Delta_k` of a characteristic polynomial.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -107,4 +110,82 @@ pub fn hopf_conditions(coefficients: &[Poly], minors: &[Poly]) -> Option<HopfCon
             .collect(),
         omega_squared: RationalFunction::new(product, denominator).ok(),
     })
+}
+
+impl HopfConditions {
+    /// Every condition without its constant and monomial factors: `Delta_(n-1)`, then the
+    /// positive ones with their labels (see [`StrippedCondition`]). Computed on demand (a pass
+    /// over each polynomial's coefficients), not with the conditions.
+    ///
+    /// ```
+    /// use hopf_derive::{characteristic_coefficients, hopf_conditions, hurwitz_minors};
+    /// use hopf_poly::PolyMatrix;
+    /// // lambda^2 + 2 c^3 lambda + 3 k: Delta_1 = 2 c^3 = 0 iff c = 0.
+    /// let a = PolyMatrix::parse_text("0, 1\n-3*k, -2*c^3", &["lambda"]).unwrap();
+    /// let coefficients = characteristic_coefficients(&a).unwrap();
+    /// let hopf = hopf_conditions(&coefficients, &hurwitz_minors(&coefficients).unwrap()).unwrap();
+    /// let (zero, positive) = hopf.stripped();
+    /// assert_eq!(zero.monomial.to_plain(), "c^3");
+    /// assert!(zero.rest.is_constant());
+    /// assert_eq!(positive[0].1.constant, hopf_poly::rational(3));
+    /// ```
+    pub fn stripped(&self) -> (StrippedCondition, Vec<(String, StrippedCondition)>) {
+        (
+            StrippedCondition::of(&self.zero),
+            self.positive
+                .iter()
+                .map(|(label, p)| (label.clone(), StrippedCondition::of(p)))
+                .collect(),
+        )
+    }
+}
+
+/// A condition's polynomial `p = constant * monomial * rest`, the constant and monomial split
+/// off ([`Poly::split_monomial_content`]): `rest` has coprime integer coefficients, a positive
+/// leading coefficient, and no variable divides it.
+///
+/// Where the monomial is not zero (no variable in it is zero), `p = 0` iff `rest = 0`, and
+/// `p > 0` iff `odd * rest` has the constant's sign, `odd` being the product of the variables
+/// with an odd exponent in the monomial (even powers are positive there).
+#[derive(Clone, Debug)]
+pub struct StrippedCondition {
+    /// The rational constant (non-zero for a non-zero polynomial).
+    pub constant: BigRational,
+    /// The largest monomial dividing every term (one when there is none).
+    pub monomial: Poly,
+    /// The variables of `monomial` with an odd exponent, multiplied (one when none).
+    pub odd: Poly,
+    /// What is left: `p / (constant * monomial)`.
+    pub rest: Poly,
+}
+
+impl StrippedCondition {
+    /// The split of `p`.
+    pub fn of(p: &Poly) -> StrippedCondition {
+        let (constant, exponents, rest) = p.split_monomial_content();
+        let one = BigRational::one();
+        let odd: Vec<u16> = exponents.iter().map(|e| e % 2).collect();
+        StrippedCondition {
+            constant,
+            monomial: Poly::from_terms(p.vars(), vec![(one.clone(), exponents)]),
+            odd: Poly::from_terms(p.vars(), vec![(one, odd)]),
+            rest,
+        }
+    }
+
+    /// True when nothing was split off (constant one, no monomial).
+    pub fn is_trivial(&self) -> bool {
+        self.constant.is_one() && self.monomial.is_constant()
+    }
+
+    /// The sign `odd * rest` must have for `p > 0` (that of the constant; `Equal` for zero).
+    pub fn positive_sign(&self) -> Ordering {
+        if self.constant.is_positive() {
+            Ordering::Greater
+        } else if self.constant.is_negative() {
+            Ordering::Less
+        } else {
+            Ordering::Equal
+        }
+    }
 }

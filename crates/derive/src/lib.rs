@@ -26,6 +26,7 @@ mod homogeneity;
 mod hopf;
 mod hurwitz;
 mod modular;
+mod polynomial;
 mod reduce;
 mod solve;
 mod sympy_names;
@@ -40,9 +41,11 @@ pub use error::{Error, Result};
 pub use homogeneity::Homogeneity;
 pub use hopf::{
     hopf_conditions, liu_quantities, omega_squared_quantities, HopfConditions, Quantity,
+    StrippedCondition,
 };
 pub use hurwitz::{hurwitz_entry, hurwitz_matrix, hurwitz_minors};
 pub use modular::{hurwitz_minors_modular, MAX_GRID_POINTS};
+pub use polynomial::analyse_polynomial;
 pub use reduce::{real_and_imaginary, reduce, vanishes, SquareRule};
 pub use solve::solve_for_square;
 pub use sympy_names::{sympy_unreadable_name, UnreadableName};

@@ -1,12 +1,23 @@
 //! Text, LaTeX and JSON reports of a Hurwitz analysis (shared by `hurwitz` and `derive`):
 //! coefficients, minors, and Liu's Hopf conditions with omega^2.
 
-use hopf_derive::{omega_squared_quantities, HopfConditions, HurwitzAnalysis};
+use hopf_derive::{omega_squared_quantities, HopfConditions, HurwitzAnalysis, StrippedCondition};
 use hopf_panel::PANEL_PARAMETERS;
 
 use crate::schema::hurwitz::HurwitzJson;
 use crate::schema::to_json_text;
 use crate::SymbolicFormat;
+
+/// How much of the conditions without their constant and monomial factors a report prints.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Stripped {
+    /// The factors, their signs, and the rests (`F`, `P_a4`, ...) in full.
+    WithRests,
+    /// The factors and their signs; the rests are the minors above divided by them (the
+    /// panel's `hopf derive`, whose minors are large: printing them twice would double its
+    /// printing time).
+    FactorsOnly,
+}
 
 /// The report of `analysis` in `format`; `title` heads the text and LaTeX forms.
 pub fn render(
@@ -15,10 +26,23 @@ pub fn render(
     title: &str,
     format: SymbolicFormat,
 ) -> String {
+    render_stripped(analysis, variables, title, format, Stripped::WithRests)
+}
+
+fn render_stripped(
+    analysis: &HurwitzAnalysis,
+    variables: &[String],
+    title: &str,
+    format: SymbolicFormat,
+    stripped: Stripped,
+) -> String {
     match format {
-        SymbolicFormat::Json => json(analysis, variables),
-        SymbolicFormat::Text => text(analysis, variables, title),
+        SymbolicFormat::Json => {
+            to_json_text(&HurwitzJson::of_stripped(analysis, variables, stripped))
+        }
+        SymbolicFormat::Text => text(analysis, variables, title, stripped),
         SymbolicFormat::Latex => latex(analysis, title),
+        SymbolicFormat::Smtlib => crate::smtlib::formula(analysis, variables, title, &[], &[]),
     }
 }
 
@@ -29,7 +53,7 @@ pub fn panel_report(analysis: &HurwitzAnalysis, modes: usize, format: SymbolicFo
         2 * modes
     );
     let variables: Vec<String> = PANEL_PARAMETERS.iter().map(|s| s.to_string()).collect();
-    render(analysis, &variables, &title, format)
+    render_stripped(analysis, &variables, &title, format, Stripped::FactorsOnly)
 }
 
 /// The report of the `analysis` of the matrix over `variables` read from the file `name`, in
@@ -51,10 +75,6 @@ pub fn json_value(analysis: &HurwitzAnalysis, variables: &[String]) -> serde_jso
     serde_json::to_value(HurwitzJson::of(analysis, variables)).expect("strings serialise")
 }
 
-fn json(analysis: &HurwitzAnalysis, variables: &[String]) -> String {
-    to_json_text(&HurwitzJson::of(analysis, variables))
-}
-
 /// `omega^2 = a4 * Delta_1 / Delta_2` in words for degree `n`.
 fn omega_formula(n: usize) -> String {
     let (numerator, denominator) = omega_squared_quantities(n).expect("n >= 2");
@@ -65,7 +85,12 @@ fn omega_formula(n: usize) -> String {
     }
 }
 
-fn text(analysis: &HurwitzAnalysis, variables: &[String], title: &str) -> String {
+fn text(
+    analysis: &HurwitzAnalysis,
+    variables: &[String],
+    title: &str,
+    stripped: Stripped,
+) -> String {
     let n = analysis.coefficients.len() - 1;
     let mut out = format!("{title}\nVariables: {}\n\n", variables.join(", "));
     let shape = match n {
@@ -89,12 +114,12 @@ fn text(analysis: &HurwitzAnalysis, variables: &[String], title: &str) -> String
         None => "Hopf conditions: a 1x1 matrix has the single real eigenvalue lambda = -a1, so there is \
                  no pair of purely imaginary roots and no Hopf bifurcation.\n"
             .to_string(),
-        Some(h) => hopf_text(h, n),
+        Some(h) => hopf_text(h, n, stripped),
     };
     out
 }
 
-fn hopf_text(h: &HopfConditions, n: usize) -> String {
+fn hopf_text(h: &HopfConditions, n: usize, stripped: Stripped) -> String {
     let mut out = String::from(
         "Hopf conditions (Liu): a pair of purely imaginary roots +-i*omega, all other roots with \
          negative real parts, iff\n",
@@ -118,7 +143,100 @@ fn hopf_text(h: &HopfConditions, n: usize) -> String {
             n - 2
         ),
     };
+    out += &stripped_text(h, n, stripped);
     out
+}
+
+/// The conditions without their constant and monomial factors, with the signs of what was
+/// removed; empty when no condition has such a factor.
+fn stripped_text(h: &HopfConditions, n: usize, detail: Stripped) -> String {
+    let (zero, positive) = h.stripped();
+    let zero_label = format!("Delta_{}", n - 1);
+    let named = std::iter::once((zero_label, "F".to_string(), &zero, true)).chain(
+        positive
+            .iter()
+            .map(|(label, s)| (label.clone(), format!("P_{label}"), s, false)),
+    );
+    let mut lines = String::new();
+    let mut rests = String::new();
+    for (label, name, s, vanishes) in named {
+        if s.is_trivial() || s.rest.is_zero() {
+            continue;
+        }
+        let constant_rest = s.rest.is_constant();
+        let odd = if s.odd.is_constant() {
+            String::new()
+        } else {
+            s.odd.to_string()
+        };
+        let relation = if s.positive_sign().is_gt() { ">" } else { "<" };
+        let reduced = match (vanishes, constant_rest) {
+            (true, false) => format!("{label} = 0 iff {name} = 0"),
+            (true, true) => format!("{label} = 0 only where a variable of the monomial is 0"),
+            (false, false) if odd.is_empty() => format!("{label} > 0 iff {name} {relation} 0"),
+            (false, false) => format!("{label} > 0 iff {odd}*{name} {relation} 0"),
+            (false, true) if !odd.is_empty() => format!("{label} > 0 iff {odd} {relation} 0"),
+            (false, true) if relation == ">" => format!("{label} > 0 holds"),
+            (false, true) => format!("{label} > 0 never holds"),
+        };
+        let product = if constant_rest {
+            removed_factors(s)
+        } else {
+            format!("{} * {name}", removed_factors(s))
+        };
+        lines += &format!(
+            "  {label} = {product}, so {reduced} ({})\n",
+            removed_signs(s)
+        );
+        if !constant_rest && detail == Stripped::WithRests {
+            rests += &format!("  {name} = {}\n", s.rest);
+        }
+    }
+    if lines.is_empty() {
+        return lines;
+    }
+    if detail == Stripped::FactorsOnly {
+        rests = "  (F and each P are the polynomials above divided by the factors; `hopf hurwitz` on the matrix prints them)\n".to_string();
+    }
+    format!(
+        "\nWithout their constant and monomial factors (where no variable of a monomial is 0):\n{lines}{rests}"
+    )
+}
+
+/// `constant*monomial` as printed (`4*p2^2`, `-2`, `k^3`).
+fn removed_factors(s: &StrippedCondition) -> String {
+    let constant = hopf_poly::Poly::constant_in(s.rest.vars(), s.constant.clone());
+    match (is_one(&s.constant), s.monomial.is_constant()) {
+        (true, _) => s.monomial.to_string(),
+        (false, true) => constant.to_string(),
+        (false, false) => format!("{constant}*{}", s.monomial),
+    }
+}
+
+/// The signs of the removed factors: `4 > 0; p2^2 > 0`, `k^3 has the sign of k`.
+fn removed_signs(s: &StrippedCondition) -> String {
+    let mut signs = Vec::new();
+    if !is_one(&s.constant) {
+        let relation = if s.positive_sign().is_gt() { ">" } else { "<" };
+        signs.push(format!(
+            "{} {relation} 0",
+            s.rest.constant(s.constant.clone())
+        ));
+    }
+    if !s.monomial.is_constant() {
+        signs.push(if s.odd.is_constant() {
+            format!("{} > 0", s.monomial)
+        } else if s.odd == s.monomial {
+            format!("{} kept in the condition", s.monomial)
+        } else {
+            format!("{} has the sign of {}", s.monomial, s.odd)
+        });
+    }
+    signs.join("; ")
+}
+
+fn is_one(c: &hopf_poly::BigRational) -> bool {
+    c == &hopf_poly::rational(1)
 }
 
 fn latex(analysis: &HurwitzAnalysis, title: &str) -> String {

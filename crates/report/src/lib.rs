@@ -1,7 +1,7 @@
 //! `hopf-report`: every output of hopf rendered from a library result, for every front end:
 //! the typed JSON schemas ([`schema`]); the reports of a Hurwitz analysis ([`hurwitz`]), a
 //! model ([`model`]), the panel ([`flutter`], [`lco`], [`converge`], [`sweep`], [`regions`])
-//! and the paper ([`paper`]) as text, Markdown, LaTeX, JSON and CSV; and the SVG plots
+//! and the paper ([`paper`]) as text, Markdown, LaTeX, JSON, SMT-LIB ([`smtlib`]) and CSV; and the SVG plots
 //! ([`plot`], [`grid`]) in one [`palette`]. It sits between the libraries and the front ends
 //! and knows no command line: text that names an option is the front end's, passed in where a
 //! report needs it. Its [`Error`] is a plot that cannot be drawn.
@@ -33,6 +33,7 @@ pub mod paper;
 pub mod plot;
 pub mod regions;
 pub mod schema;
+pub mod smtlib;
 pub mod sweep;
 
 pub use error::{Error, Result};
@@ -47,4 +48,6 @@ pub enum SymbolicFormat {
     Latex,
     /// JSON.
     Json,
+    /// An SMT-LIB 2 formula over the reals ([`smtlib::formula`]).
+    Smtlib,
 }

@@ -88,13 +88,37 @@ pub fn numeric_report(
         Err(e) => format!("No exact analysis: {e}\n"),
     };
     match format {
-        SymbolicFormat::Json => exact,
+        SymbolicFormat::Json | SymbolicFormat::Smtlib => exact,
         SymbolicFormat::Text => head + &exact,
         SymbolicFormat::Latex => {
             let commented: String = head.lines().map(|l| format!("% {l}\n")).collect();
             commented + &exact
         }
     }
+}
+
+/// The exact analysis of `model` (read from the file `name`) as an SMT-LIB formula
+/// ([`crate::smtlib::formula`]) over its parameters, with each of `positive` asserted above 0;
+/// the model's assumptions are stated in comments.
+pub fn analysis_smtlib(
+    name: &str,
+    model: &Model,
+    analysis: &ModelAnalysis,
+    positive: &[String],
+) -> String {
+    let variables = analysis.linearisation.cleared.vars().names().to_vec();
+    let title = format!(
+        "Hopf and stability conditions of the model \"{}\" ({name}) at its equilibrium",
+        model.name
+    );
+    let mut comments = vec![cleared_note(analysis)];
+    comments.extend(
+        analysis
+            .assumptions(model)
+            .iter()
+            .map(|a| format!("Assumed: {a}.")),
+    );
+    crate::smtlib::formula(&analysis.hurwitz, &variables, &title, positive, &comments)
 }
 
 /// The exact analysis of `model` (read from the file `name`) at its equilibrium in `format`.
@@ -115,6 +139,7 @@ pub fn analysis_report(
         .map(ToString::to_string)
         .collect();
     match format {
+        SymbolicFormat::Smtlib => analysis_smtlib(name, model, analysis, &[]),
         SymbolicFormat::Json => to_json_text(&ModelAnalysisJson {
             hurwitz: json_value(&analysis.hurwitz, &variables),
             model: model.name.clone(),

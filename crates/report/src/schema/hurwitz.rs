@@ -1,9 +1,11 @@
 //! The JSON document of a Hurwitz analysis (`hopf hurwitz`, `hopf derive`; `hopf model`
 //! embeds it): every polynomial in SymPy syntax.
 
-use hopf_derive::HurwitzAnalysis;
+use hopf_derive::{HopfConditions, HurwitzAnalysis, StrippedCondition};
 use hopf_poly::Poly;
 use serde::Serialize;
+
+use crate::hurwitz::Stripped;
 
 /// A Hurwitz analysis: the variables, the characteristic polynomial's coefficients, the
 /// Hurwitz minors and Liu's conditions. Another document embeds it with `#[serde(flatten)]`.
@@ -30,23 +32,87 @@ pub struct HopfJson {
     pub positive: Vec<String>,
     /// `omega^2` as `[numerator, denominator]`.
     pub omega_squared: Option<[String; 2]>,
+    /// The conditions without their constant and monomial factors.
+    pub stripped: StrippedHopfJson,
+}
+
+/// Liu's conditions without their constant and monomial factors: `zero` for `Delta_(n-1)`,
+/// `positive` in the order of [`HopfJson::positive`].
+#[derive(Serialize)]
+pub struct StrippedHopfJson {
+    /// `Delta_(n-1) = constant * monomial * rest`: it vanishes iff `rest` does.
+    pub zero: StrippedJson,
+    /// Each positive condition split the same way.
+    pub positive: Vec<StrippedJson>,
+}
+
+/// `p = constant * monomial * rest`; where no variable of `monomial` is zero, `p > 0` iff
+/// `odd * rest` has the sign `positive_sign`, and `p = 0` iff `rest = 0`.
+#[derive(Serialize)]
+pub struct StrippedJson {
+    /// The rational constant, as `"4"` or `"-1/2"`.
+    pub constant: String,
+    /// The monomial (`"1"` for none).
+    pub monomial: String,
+    /// The variables of the monomial with an odd exponent, multiplied (`"1"` for none).
+    pub odd: String,
+    /// The rest: coprime integer coefficients, positive leading coefficient (`null` in
+    /// `hopf derive`'s document: the polynomial divided by `constant * monomial`).
+    pub rest: Option<String>,
+    /// `1` or `-1`: the sign of the constant.
+    pub positive_sign: i8,
+}
+
+impl StrippedJson {
+    fn of(s: &StrippedCondition, detail: Stripped) -> StrippedJson {
+        StrippedJson {
+            constant: s.constant.to_string(),
+            monomial: s.monomial.to_sympy(),
+            odd: s.odd.to_sympy(),
+            rest: (detail == Stripped::WithRests).then(|| s.rest.to_sympy()),
+            positive_sign: if s.positive_sign().is_lt() { -1 } else { 1 },
+        }
+    }
+}
+
+impl HopfJson {
+    fn of(h: &HopfConditions, detail: Stripped) -> HopfJson {
+        let (zero, positive) = h.stripped();
+        HopfJson {
+            zero: h.zero.to_sympy(),
+            positive: h.positive.iter().map(|(_, p)| p.to_sympy()).collect(),
+            omega_squared: h
+                .omega_squared
+                .as_ref()
+                .map(|w| [w.numerator().to_sympy(), w.denominator().to_sympy()]),
+            stripped: StrippedHopfJson {
+                zero: StrippedJson::of(&zero, detail),
+                positive: positive
+                    .iter()
+                    .map(|(_, s)| StrippedJson::of(s, detail))
+                    .collect(),
+            },
+        }
+    }
 }
 
 impl HurwitzJson {
     /// The document of `analysis` over `variables`.
     pub fn of(analysis: &HurwitzAnalysis, variables: &[String]) -> HurwitzJson {
+        HurwitzJson::of_stripped(analysis, variables, Stripped::WithRests)
+    }
+
+    /// The document, with the stripped conditions' rests or without them (`null`).
+    pub fn of_stripped(
+        analysis: &HurwitzAnalysis,
+        variables: &[String],
+        stripped: Stripped,
+    ) -> HurwitzJson {
         HurwitzJson {
             variables: variables.to_vec(),
             charpoly: analysis.coefficients.iter().map(Poly::to_sympy).collect(),
             hurwitz: analysis.minors.iter().map(Poly::to_sympy).collect(),
-            hopf: analysis.hopf.as_ref().map(|h| HopfJson {
-                zero: h.zero.to_sympy(),
-                positive: h.positive.iter().map(|(_, p)| p.to_sympy()).collect(),
-                omega_squared: h
-                    .omega_squared
-                    .as_ref()
-                    .map(|w| [w.numerator().to_sympy(), w.denominator().to_sympy()]),
-            }),
+            hopf: analysis.hopf.as_ref().map(|h| HopfJson::of(h, stripped)),
         }
     }
 }
