@@ -14,6 +14,7 @@ mod panel;
 mod paper;
 mod regions;
 mod robustness;
+mod smtlib;
 mod snapshot_jobs;
 mod snapshot_model;
 mod snapshot_panel;

@@ -186,7 +186,7 @@ fn stripped_text(h: &HopfConditions, n: usize, detail: Stripped) -> String {
         };
         lines += &format!(
             "  {label} = {product}, so {reduced} ({})\n",
-            removed_signs(s)
+            removed_signs(s, vanishes)
         );
         if !constant_rest && detail == Stripped::WithRests {
             rests += &format!("  {name} = {}\n", s.rest);
@@ -203,18 +203,14 @@ fn stripped_text(h: &HopfConditions, n: usize, detail: Stripped) -> String {
     )
 }
 
-/// `constant*monomial` as printed (`4*p2^2`, `-2`, `k^3`).
+/// `constant*monomial` as printed (`4*p2^2`, `-2`, `-k^3`).
 fn removed_factors(s: &StrippedCondition) -> String {
-    let constant = hopf_poly::Poly::constant_in(s.rest.vars(), s.constant.clone());
-    match (is_one(&s.constant), s.monomial.is_constant()) {
-        (true, _) => s.monomial.to_string(),
-        (false, true) => constant.to_string(),
-        (false, false) => format!("{constant}*{}", s.monomial),
-    }
+    s.monomial.scale(&s.constant).to_string()
 }
 
-/// The signs of the removed factors: `4 > 0; p2^2 > 0`, `k^3 has the sign of k`.
-fn removed_signs(s: &StrippedCondition) -> String {
+/// The signs of the removed factors: `4 > 0; p2^2 > 0`, `k^3 has the sign of k`; for a
+/// condition that must vanish, an odd monomial is only not zero.
+fn removed_signs(s: &StrippedCondition, vanishes: bool) -> String {
     let mut signs = Vec::new();
     if !is_one(&s.constant) {
         let relation = if s.positive_sign().is_gt() { ">" } else { "<" };
@@ -226,6 +222,8 @@ fn removed_signs(s: &StrippedCondition) -> String {
     if !s.monomial.is_constant() {
         signs.push(if s.odd.is_constant() {
             format!("{} > 0", s.monomial)
+        } else if vanishes {
+            format!("{} != 0", s.monomial)
         } else if s.odd == s.monomial {
             format!("{} kept in the condition", s.monomial)
         } else {
