@@ -6,7 +6,7 @@
 //! minors); root finding ([`roots`], [`real_roots`]); the eigenvalue and bialternate baselines
 //! on any family `A0 + mu B` ([`LinearFamily`], [`eigen_scan`], [`eigen_brent`],
 //! [`bialternate`], on the product of [`bialternate_product`]); the first Lyapunov coefficient
-//! ([`HopfNormalForm`], [`HopfKind`]); the one Dopri5 driver ([`dopri5`]); the axis of a
+//! ([`HopfNormalForm`], [`HopfKind`]) and the second at a Bautin point ([`bautin_coefficients`]); the one Dopri5 driver ([`dopri5`]); the axis of a
 //! two-parameter grid ([`MapAxis`]); and a small Levenberg-Marquardt fit ([`fit`]). It knows no
 //! panel and no model file: named constants such as `pi` are passed in by the caller, and the
 //! panel (`hopf-panel`) and users' models (`hopf-model`) are its clients.
@@ -23,6 +23,7 @@ pub mod fit;
 mod grid;
 mod linear_family;
 mod lyapunov;
+mod lyapunov2;
 pub mod roots;
 
 pub use criterion::{CompiledUnivariate, CriterionSolver};
@@ -32,6 +33,7 @@ pub use error::{Error, Result};
 pub use grid::MapAxis;
 pub use linear_family::{bialternate, eigen_brent, eigen_scan, HopfPoint, LinearFamily, TOLERANCE};
 pub use lyapunov::{HopfKind, HopfNormalForm, Trilinear};
+pub use lyapunov2::{bautin_coefficients, BautinCoefficients, Quintilinear};
 pub use roots::{real_roots, SearchRange};
 
 /// `x` in the shortest form that reads back to the same `f64`, with an exponent outside

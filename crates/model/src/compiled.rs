@@ -436,11 +436,7 @@ impl Trilinear for ModelForms {
     }
 
     fn bilinear(&self, x: &[Complex<f64>], y: &[Complex<f64>]) -> Option<Vec<Complex<f64>>> {
-        let mut out = vec![Complex::new(0.0, 0.0); self.n];
-        for (ix, v) in &self.second {
-            out[ix[0]] += *v * symmetric_product(&ix[1..], &[x, y]);
-        }
-        Some(out)
+        Some(apply(self.n, &self.second, &[x, y]))
     }
 
     fn trilinear(
@@ -449,10 +445,85 @@ impl Trilinear for ModelForms {
         y: &[Complex<f64>],
         z: &[Complex<f64>],
     ) -> Vec<Complex<f64>> {
-        let mut out = vec![Complex::new(0.0, 0.0); self.n];
-        for (ix, v) in &self.third {
-            out[ix[0]] += *v * symmetric_product(&ix[1..], &[x, y, z]);
+        apply(self.n, &self.third, &[x, y, z])
+    }
+}
+
+/// The compiled fourth and fifth derivative tensors of a model: what the second Lyapunov
+/// coefficient adds to [`ModelForms`].
+#[derive(Clone, Debug)]
+pub(crate) struct CompiledHigherForms {
+    fourth: CompiledTensor,
+    fifth: CompiledTensor,
+}
+
+impl CompiledModel {
+    /// The fourth and fifth derivative tensors of `model` (this model's), compiled.
+    pub(crate) fn higher_forms(&self, model: &Model) -> Result<CompiledHigherForms> {
+        let (fourth, fifth) = model.higher_terms(&model.taylor_terms()?)?;
+        let inputs: Vec<&str> = self.names.iter().map(String::as_str).collect();
+        Ok(CompiledHigherForms {
+            fourth: CompiledTensor::new(&fourth, &inputs)?,
+            fifth: CompiledTensor::new(&fifth, &inputs)?,
+        })
+    }
+}
+
+impl CompiledHigherForms {
+    /// `B`, `C`, `D` and `E` at the full input vector `x`, with `forms` (`B`, `C` there).
+    pub(crate) fn at(&mut self, x: &[f64], forms: ModelForms) -> QuinticForms {
+        self.fourth.evaluate(x);
+        self.fifth.evaluate(x);
+        QuinticForms {
+            fourth: entries(&self.fourth),
+            fifth: entries(&self.fifth),
+            forms,
         }
-        out
+    }
+}
+
+/// `B`, `C`, `D` and `E` of a model at one point.
+#[derive(Clone, Debug)]
+pub(crate) struct QuinticForms {
+    forms: ModelForms,
+    fourth: Vec<(Vec<usize>, f64)>,
+    fifth: Vec<(Vec<usize>, f64)>,
+}
+
+/// `sum_entries value * symmetric_product(indices, vectors)`, one component per equation.
+fn apply(n: usize, t: &[(Vec<usize>, f64)], vectors: &[&[Complex<f64>]]) -> Vec<Complex<f64>> {
+    let mut out = vec![Complex::new(0.0, 0.0); n];
+    for (ix, v) in t {
+        out[ix[0]] += *v * symmetric_product(&ix[1..], vectors);
+    }
+    out
+}
+
+impl Trilinear for QuinticForms {
+    fn magnitudes(&self) -> Option<(f64, f64)> {
+        self.forms.magnitudes()
+    }
+
+    fn bilinear(&self, x: &[Complex<f64>], y: &[Complex<f64>]) -> Option<Vec<Complex<f64>>> {
+        self.forms.bilinear(x, y)
+    }
+
+    fn trilinear(
+        &self,
+        x: &[Complex<f64>],
+        y: &[Complex<f64>],
+        z: &[Complex<f64>],
+    ) -> Vec<Complex<f64>> {
+        self.forms.trilinear(x, y, z)
+    }
+}
+
+impl hopf_eval::Quintilinear for QuinticForms {
+    fn quadrilinear(&self, vectors: [&[Complex<f64>]; 4]) -> Vec<Complex<f64>> {
+        apply(self.forms.n, &self.fourth, &vectors)
+    }
+
+    fn quintilinear(&self, vectors: [&[Complex<f64>]; 5]) -> Vec<Complex<f64>> {
+        apply(self.forms.n, &self.fifth, &vectors)
     }
 }

@@ -255,6 +255,38 @@ pub enum Error {
         /// The parameter.
         parameter: String,
     },
+    /// An axis `NAME=LO:HI` of a curve's box is malformed.
+    #[error("{problem}")]
+    BadBox {
+        /// The axis as given.
+        text: String,
+        /// What is wrong with it.
+        problem: AxisProblem,
+    },
+    /// Curves were asked of a model with fewer states than a Hopf bifurcation needs.
+    #[error("the Hopf curve needs a model of at least 2 states (a Hopf bifurcation needs a pair of eigenvalues); this model has {states}")]
+    CurveNeedsTwoStates {
+        /// The model's states.
+        states: usize,
+    },
+    /// `Delta_(n-1)` vanishes identically in the two parameters: no curve to trace.
+    #[error("{quantity} vanishes identically in {x} and {y} at the other parameters' values: every equilibrium with a complex pair is a centre (a family of centres), there is no Hopf curve")]
+    CurveVanishes {
+        /// `Delta_k`.
+        quantity: String,
+        /// The first parameter.
+        x: String,
+        /// The second.
+        y: String,
+    },
+    /// A curve's polynomial keeps a root symbol: it is no polynomial in the two parameters.
+    #[error("{quantity} depends on the root symbol {root}, so it is no polynomial in the two parameters; the curves need a model whose Hurwitz minors are free of [roots] symbols")]
+    CurveNotPolynomial {
+        /// The quantity.
+        quantity: String,
+        /// The root symbol.
+        root: String,
+    },
     /// A map's grid has more points than a map takes.
     #[error("{x} x {y} is {} points, more than the {limit} a map takes", x * y)]
     TooManyPoints {
@@ -313,6 +345,9 @@ pub enum AxisProblem {
         crate::MAX_AXIS_POINTS
     )]
     Count,
+    /// It is not of the form `NAME=LO:HI`.
+    #[error("expected NAME=LO:HI")]
+    RangeForm,
     /// The ends are not in increasing order.
     #[error("LO must be below HI")]
     Order,

@@ -194,7 +194,7 @@ pub struct ModelHopfSolver {
 }
 
 /// Liu's `omega^2` at a candidate, where Liu's positivity conditions hold there.
-fn liu_omega(q: &Quantities, n: usize) -> Option<f64> {
+pub(crate) fn liu_omega(q: &Quantities, n: usize) -> Option<f64> {
     let (_, positive) = liu_quantities(n)?;
     let (top, bottom) = omega_squared_quantities(n)?;
     if !q.denominator.is_finite() || q.denominator == 0.0 {
@@ -219,7 +219,7 @@ fn liu_omega(q: &Quantities, n: usize) -> Option<f64> {
 /// The crossing pair's frequency from the eigenvalues `eigen` of a Jacobian of norm `scale`:
 /// the one nearest Liu's `i omega` where Liu's conditions hold, otherwise the eigenvalue with
 /// positive imaginary part nearest the axis; with that eigenvalue.
-fn crossing_pair(
+pub(crate) fn crossing_pair(
     eigen: &[Complex<f64>],
     scale: f64,
     liu: Option<f64>,

@@ -42,7 +42,11 @@
 
 #![deny(missing_docs)]
 
+mod codim2;
+mod codim2_exact;
 mod compiled;
+mod curve;
+mod curve_trace;
 mod error;
 mod exact_roots;
 mod formulas;
@@ -65,7 +69,12 @@ mod xpp;
 mod xpp_features;
 mod xpp_inline;
 
+pub use codim2::{ExactLocation, SpecialKind, SpecialPoint, BAUTIN_TOLERANCE};
 pub use compiled::{CompiledModel, ModelForms, ParameterDerivative};
+pub use curve::{
+    hopf_curves, parse_range, CurveDiagram, CurvePoint, CurveRange, CurveRequest, HopfSegment,
+    CURVE_GRID,
+};
 pub use error::{AxisProblem, Error, NoEquilibrium, Result};
 pub use formulas::{model_formulas, Formulas, LiuConditions, ModelFormulas, FORMULAS_MAX_TERMS};
 pub use hopf_points::{

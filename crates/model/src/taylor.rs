@@ -77,4 +77,37 @@ impl Model {
         }
         Ok(terms)
     }
+
+    /// The fourth and fifth derivative tensors of the right-hand sides (what the second
+    /// Lyapunov coefficient needs), from the third ones in `terms`.
+    pub(crate) fn higher_terms(
+        &self,
+        terms: &TaylorTerms,
+    ) -> Result<(Vec<TensorEntry>, Vec<TensorEntry>), Error> {
+        let fourth = self.next_order(&terms.third)?;
+        let fifth = self.next_order(&fourth)?;
+        Ok((fourth, fifth))
+    }
+
+    /// The non-zero derivatives of `entries` by one more state, indices kept non-decreasing.
+    fn next_order(&self, entries: &[TensorEntry]) -> Result<Vec<TensorEntry>, Error> {
+        let mut out = Vec::new();
+        for entry in entries {
+            let last = entry.index[entry.index.len() - 1];
+            for (m, state) in self.states.iter().enumerate().skip(last) {
+                let place = format!("a derivative by {state}");
+                let d = entry
+                    .value
+                    .derivative_by(state)
+                    .map_err(|e| algebra_error(&place, e))?;
+                let d = self.cancel(&d)?;
+                if !d.is_zero() {
+                    let mut index = entry.index.clone();
+                    index.push(m);
+                    out.push(TensorEntry { index, value: d });
+                }
+            }
+        }
+        Ok(out)
+    }
 }

@@ -3,6 +3,7 @@
 //! behind `hopf model` (error kinds, parameter values, a map's shards and merge).
 
 mod checks;
+mod curves;
 mod exact;
 mod jobs;
 mod numeric;

@@ -1,0 +1,171 @@
+//! Two-parameter Hopf curves and their codimension-2 points against closed forms: the
+//! Brusselator, the Bogdanov-Takens and Bautin normal forms, a zero-Hopf block system and a
+//! double-Hopf system (tests/data/models; each file derives its closed form).
+
+use hopf_eval::HopfKind;
+use hopf_model::{hopf_curves, CurveDiagram, CurveRequest, SpecialKind};
+
+use crate::read_model;
+
+fn diagram(dir: &str, file: &str, x: &str, y: &str) -> CurveDiagram {
+    let model = read_model(dir, file);
+    let request = CurveRequest {
+        x,
+        y,
+        assignments: &[],
+        max_terms: f64::INFINITY,
+        axis_place: "the box",
+        assignment_place: "the values",
+    };
+    hopf_curves(&model, &request).expect("a diagram")
+}
+
+fn of_kind(d: &CurveDiagram, kind: SpecialKind) -> Vec<&hopf_model::SpecialPoint> {
+    d.points.iter().filter(|p| p.kind == kind).collect()
+}
+
+#[test]
+fn the_brusselator_hopf_curve_is_b_equals_one_plus_a_squared() {
+    // Strogatz 8.3: b = 1 + a^2 with omega = a, supercritical; no fold (a2 = a^2 > 0).
+    let d = diagram("examples/models", "brusselator.toml", "a=0.5:2", "b=1:6");
+    assert_eq!(d.hopf.len(), 1);
+    let s = &d.hopf[0];
+    assert_eq!(s.unstable_roots, 0);
+    assert!(s.points.len() > 20);
+    for p in &s.points {
+        assert!((p.y - 1.0 - p.x * p.x).abs() < 1e-9, "{p:?}");
+        assert!((p.omega - p.x).abs() < 1e-6, "{p:?}");
+        assert_eq!(p.kind, HopfKind::Supercritical);
+    }
+    // It runs from the edge a = 0.5 (b = 1.25) to the edge b = 5 ... at a = 2, b = 5.
+    let ends = [s.points[0], s.points[s.points.len() - 1]];
+    let mut xs: Vec<f64> = ends.iter().map(|p| p.x).collect();
+    xs.sort_by(f64::total_cmp);
+    assert!(
+        (xs[0] - 0.5).abs() < 1e-12 && (xs[1] - 2.0).abs() < 1e-12,
+        "{xs:?}"
+    );
+    assert!(d.fold.is_empty());
+    assert!(d.points.is_empty(), "{:?}", d.points);
+}
+
+#[test]
+fn the_bogdanov_takens_normal_form_has_its_hopf_and_fold_lines() {
+    let d = diagram(
+        "tests/data/models",
+        "bt-normal-form.toml",
+        "b1=-1:1",
+        "b2=-0.5:0.5",
+    );
+    // Hopf: b2 = 0 for b1 < 0 only (b1 > 0 is a neutral saddle), omega = sqrt(-b1).
+    assert_eq!(d.hopf.len(), 1, "{:?}", d.hopf);
+    let s = &d.hopf[0];
+    for p in &s.points {
+        assert!(p.y.abs() < 1e-12 && p.x < 1e-9, "{p:?}");
+        assert!((p.omega - (-p.x).sqrt()).abs() < 1e-6, "{p:?}");
+    }
+    let end = s.points.iter().map(|p| p.x).fold(f64::MIN, f64::max);
+    assert!(end.abs() < 1e-9, "the segment ends at the BT point: {end}");
+    // Fold: b1 = 0.
+    assert_eq!(d.fold.len(), 1);
+    assert!(d.fold[0].iter().all(|p| p[0].abs() < 1e-12));
+}
+
+#[test]
+fn the_bautin_normal_form_turns_subcritical_at_its_gh_point() {
+    // b1 = 0 with omega = 1 and l1 = 2 b2: supercritical below b2 = 0, subcritical above.
+    let d = diagram(
+        "tests/data/models",
+        "bautin-normal-form.toml",
+        "b1=-1:1",
+        "b2=-1:1.3",
+    );
+    assert_eq!(d.hopf.len(), 1);
+    for p in &d.hopf[0].points {
+        assert!(p.x.abs() < 1e-12, "{p:?}");
+        assert!((p.omega - 1.0).abs() < 1e-9);
+        assert!((p.l1 - 2.0 * p.y).abs() < 1e-9, "{p:?}");
+    }
+    let gh = of_kind(&d, SpecialKind::Bautin);
+    assert_eq!(gh.len(), 1, "{:?}", d.points);
+    assert!(
+        gh[0].x.abs() < 1e-12 && gh[0].y.abs() < 1e-10,
+        "{:?}",
+        gh[0]
+    );
+    assert!((gh[0].l2.unwrap() + 4.0).abs() < 1e-8, "{:?}", gh[0]);
+}
+
+#[test]
+fn l2_is_unchanged_by_a_change_of_coordinates_with_quadratic_terms() {
+    let d = diagram(
+        "tests/data/models",
+        "bautin-sheared.toml",
+        "b1=-1:1",
+        "b2=-1:1.3",
+    );
+    let gh = of_kind(&d, SpecialKind::Bautin);
+    assert_eq!(gh.len(), 1, "{:?}", d.points);
+    assert!(
+        gh[0].x.abs() < 1e-10 && gh[0].y.abs() < 1e-10,
+        "{:?}",
+        gh[0]
+    );
+    assert!((gh[0].l2.unwrap() + 4.0).abs() < 1e-7, "{:?}", gh[0]);
+}
+
+#[test]
+fn the_zero_hopf_block_system_has_hopf_segments_on_both_sides_of_the_fold() {
+    let d = diagram(
+        "tests/data/models",
+        "zero-hopf-block.toml",
+        "a=-1:1",
+        "b=-0.7:0.6",
+    );
+    // b = 0: stable beside the pair for a < 0, one unstable root for a > 0.
+    let mut roots: Vec<usize> = d.hopf.iter().map(|s| s.unstable_roots).collect();
+    roots.sort();
+    assert_eq!(roots, [0, 1], "{:?}", d.hopf);
+    for s in &d.hopf {
+        for p in &s.points {
+            // Next to the ZH point (0, 0) Liu's omega^2 = a3/Delta_1 is 0/0 to rounding.
+            let tolerance = if p.x.abs() < 1e-6 { 1e-5 } else { 1e-9 };
+            assert!(
+                p.y.abs() < 1e-12 && (p.omega - 1.0).abs() < tolerance,
+                "{p:?}"
+            );
+            assert_eq!(p.kind, HopfKind::Supercritical);
+            if p.x.abs() > 1e-9 {
+                assert_eq!(s.unstable_roots == 1, p.x > 0.0, "{p:?}");
+            }
+        }
+    }
+}
+
+#[test]
+fn the_double_hopf_system_has_two_crossing_hopf_lines() {
+    let d = diagram(
+        "tests/data/models",
+        "double-hopf.toml",
+        "a=-1:0.7",
+        "b=-0.8:1",
+    );
+    // a = 0 (omega 1) and b = 0 (omega 2), each split at the crossing (0, 0).
+    let mut omegas: Vec<(i64, usize)> = d
+        .hopf
+        .iter()
+        .map(|s| ((s.points[0].omega * 1e6).round() as i64, s.unstable_roots))
+        .collect();
+    omegas.sort();
+    assert_eq!(
+        omegas,
+        [
+            (1_000_000, 0),
+            (1_000_000, 2),
+            (2_000_000, 0),
+            (2_000_000, 2)
+        ],
+        "{:?}",
+        d.hopf
+    );
+}
