@@ -131,7 +131,7 @@ pub struct ModelArgs {
     /// Find every Hopf point along this parameter.
     #[arg(long, conflicts_with = "map")]
     pub hopf: Option<String>,
-    /// A parameter value for --hopf and --map (overrides [values]); repeatable.
+    /// A parameter value for --hopf, --map and --curve (overrides [values]); repeatable.
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub set: Vec<String>,
     /// Lower end of the --hopf search (default -1e9).
@@ -147,7 +147,12 @@ pub struct ModelArgs {
     /// A map axis NAME=LO:HI:N (N points, ends included); give it twice.
     #[arg(long, value_name = "NAME=LO:HI:N", requires = "out")]
     pub map: Vec<String>,
-    /// Directory for map.csv and map.svg.
+    /// A box axis NAME=LO:HI of the Hopf and fold curves and their codimension-2 points;
+    /// give it twice.
+    #[arg(long, value_name = "NAME=LO:HI", allow_hyphen_values = true,
+          conflicts_with_all = ["map", "hopf", "merge", "shard"])]
+    pub curve: Vec<String>,
+    /// Directory for map.csv and map.svg, or curve.csv, points.json and curve.svg.
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// Compute only every N-th row of the map, from row I (I/N), into DIR/map.shard-I-of-N.csv.

@@ -1,6 +1,7 @@
 //! `hopf model FILE`: a user's ODE model. The exact analysis at its equilibrium (default),
 //! every Hopf point along a parameter with alpha, l1 and an optional simulation (`--hopf`), or a
-//! two-parameter stability map (`--map` twice). The work is `hopf-model`'s; this module reads
+//! two-parameter stability map (`--map` twice), or the Hopf and fold curves with their
+//! codimension-2 points in a box of two parameters (`--curve` twice). The work is `hopf-model`'s; this module reads
 //! the flags, words the errors that concern them, and renders.
 
 use std::path::PathBuf;
@@ -9,9 +10,10 @@ use std::time::Instant;
 use hopf_eval::format_number;
 use hopf_jobs::{shard_files, Shard};
 use hopf_model::{
-    analyse_numeric_equilibrium, find_hopf_points, map_table, merge_map, Error as ModelError,
-    HopfQuery, MapPlan, MapRecord, MapRequest, Model, MAP_PREFIX,
+    analyse_numeric_equilibrium, find_hopf_points, hopf_curves, map_table, merge_map, CurveRequest,
+    Error as ModelError, HopfQuery, MapPlan, MapRecord, MapRequest, Model, MAP_PREFIX,
 };
+use hopf_report::curve::{curve_files, curve_text, points_json};
 use hopf_report::model::{
     analysis_report, dropped_roots, hopf_points_json, hopf_points_text, map_files, map_summary,
     merge_summary, numeric_report, rejected_lines, search_context,
@@ -33,6 +35,9 @@ pub fn run(args: &ModelArgs) -> Outcome {
     if let Some(parameter) = &args.hopf {
         return hopf(args, name, model, parameter);
     }
+    if !args.curve.is_empty() {
+        return curve(args, &file);
+    }
     if !args.map.is_empty() {
         return map(args, &file);
     }
@@ -41,12 +46,12 @@ pub fn run(args: &ModelArgs) -> Outcome {
     }
     if args.out.is_some() {
         return Err(Failure::input(
-            "--out names the directory of a map; use it with --map or --merge",
+            "--out names the directory of a map or of curves; use it with --map, --merge or --curve",
         ));
     }
     if !args.set.is_empty() {
         return Err(Failure::input(
-            "--set gives values to the numeric commands; use it with --hopf or --map",
+            "--set gives values to the numeric commands; use it with --hopf, --map or --curve",
         ));
     }
     if model.exact_equilibrium().is_err() {
@@ -131,6 +136,52 @@ fn hopf(args: &ModelArgs, name: &str, model: &Model, parameter: &str) -> Outcome
         SymbolicFormat::Json => hopf_points_json(model, parameter, &findings),
         _ => hopf_points_text(model, parameter, &context, &findings),
     })
+}
+
+fn curve(args: &ModelArgs, file: &ModelFile) -> Outcome {
+    if args.curve.len() != 2 {
+        return Err(Failure::input(format!(
+            "--curve is given {} time(s); the curves need exactly two, --curve X=LO:HI --curve Y=LO:HI",
+            args.curve.len()
+        )));
+    }
+    if args.format == SymbolicFormat::Latex {
+        return Err(Failure::input(
+            "--format latex is not an output of --curve; use text or json",
+        ));
+    }
+    let (name, model) = (file.name.as_str(), &file.model);
+    let request = CurveRequest {
+        x: &args.curve[0],
+        y: &args.curve[1],
+        assignments: &args.set,
+        max_terms: args.max_terms as f64,
+        axis_place: "--curve",
+        assignment_place: "--set",
+    };
+    let diagram = hopf_curves(model, &request).map_err(|e| match &e {
+        ModelError::BadBox { text, .. } => Failure::input(format!("--curve {}: {e}", shown(text))),
+        ModelError::SameAxes { parameter } => {
+            Failure::input(format!("--curve names {parameter} twice; {e}"))
+        }
+        _ => failure(name, e),
+    })?;
+    let mut report = match args.format {
+        SymbolicFormat::Json => points_json(&diagram),
+        _ => curve_text(&diagram, &model.name),
+    };
+    if let Some(out) = &args.out {
+        let files = curve_files(&diagram, &model.name)?;
+        write_all(out, &files).map_err(Failure::input)?;
+        if args.format != SymbolicFormat::Json {
+            let paths: Vec<String> = files
+                .iter()
+                .map(|(n, _)| out.join(n).display().to_string())
+                .collect();
+            report += &format!("Wrote {}\n", paths.join(", "));
+        }
+    }
+    Ok(report)
 }
 
 fn map(args: &ModelArgs, file: &ModelFile) -> Outcome {

@@ -22,6 +22,7 @@
 #![deny(missing_docs)]
 
 pub mod converge;
+pub mod curve;
 mod error;
 pub mod flutter;
 pub mod grid;
