@@ -1,61 +1,312 @@
-//! The exact side of the codimension-2 points: where the Hopf curve `Delta_(n-1) = 0` touches
-//! an edge of the box (a root of even multiplicity of its restriction to the edge, found
-//! exactly by Sturm sequences).
+//! The exact side of the codimension-2 points, on the plane polynomials `P = Delta_(n-1)(X, Y)`,
+//! `Q = a_n(X, Y)` and `N = a_(n-1)(X, Y)` (hopf-poly's resultants, real root isolation and
+//! exact signs at real algebraic points):
+//!
+//! - **BT and ZH:** the common real points of the square-free `P` and `Q` in the box: the roots
+//!   `X` of `Res_Y(P, Q)` and `Y` of `Res_X(P, Q)`, isolated in the box's ranges, every pair kept
+//!   where `P` and `Q` vanish there exactly (so no spurious solution is kept). A point is BT
+//!   where `N` vanishes too (a double zero root), ZH where the eigenvalues show a pair
+//!   `+-i omega` beside the zero root.
+//! - **HH:** the real singular points of `P = 0`: `P` is split into its content in `X` (lines
+//!   `Y = c`), its content in `Y` (lines `X = c`) and a core free of both; the singular points
+//!   are the core's (`core = d core/dX = d core/dY = 0`, exactly) and the meeting points of the
+//!   parts. HH where the eigenvalues show two pairs on the imaginary axis.
+//! - **Seeds:** the points of the core with `d core/dY = 0` (where `X` is extremal along the
+//!   curve, its singular points among them): every closed branch has two, so none is missed
+//!   by the tracer however small.
+//! - **Notes:** a repeated factor of `P`, a factor shared by `P` and `Q`, a curve that touches an
+//!   edge of the box without crossing it or runs along it.
 
-use hopf_poly::Poly;
+use std::cmp::Ordering;
 
-use crate::codim2::Special;
+use hopf_poly::{resultant, sign_at_point, BigRational, Poly, RealRoot, UniPoly, VarMap};
+
+use crate::codim2::{ExactLocation, Special, SpecialKind, SpecialPoint};
 use crate::curve::{BoxMap, PointProbe};
-use crate::error::Result;
-use crate::exact_roots::ExactPolynomial;
-use crate::model::Model;
+use crate::error::{Error, Result};
+use crate::hopf_points::EIGENVALUE_TOLERANCE;
 
-/// The notes on where `p` touches an edge of the box without crossing it.
-fn edge_touches(p: &Poly, map: &BoxMap) -> Vec<String> {
+/// The plane polynomials of a diagram.
+pub(crate) struct PlanePolynomials<'a> {
+    /// `Delta_(n-1)(X, Y)`.
+    pub hopf: &'a Poly,
+    /// `a_n(X, Y)`.
+    pub fold: &'a Poly,
+    /// `a_(n-1)(X, Y)`.
+    pub next: &'a Poly,
+}
+
+/// A real point of the plane whose coordinates are isolated algebraic numbers.
+#[derive(Clone, Debug)]
+struct AlgebraicPoint {
+    x: RealRoot,
+    y: RealRoot,
+}
+
+impl AlgebraicPoint {
+    fn value(&self) -> [f64; 2] {
+        [root_value(&self.x), root_value(&self.y)]
+    }
+
+    /// Whether `f` vanishes here, exactly.
+    fn on(&self, f: &Poly) -> Result<bool> {
+        if f.is_zero() {
+            return Ok(true);
+        }
+        Ok(sign_at_point(f, 0, &self.x, 1, &self.y)? == Ordering::Equal)
+    }
+
+    /// The exact description of `X`: its primitive square-free polynomial in `name` and an
+    /// isolating interval refined to `1e-12` of it.
+    fn location(&self, name: &str) -> ExactLocation {
+        let mut x = self.x.clone();
+        let scale = BigRational::from_float(self.x.to_f64().abs().max(1.0) * 1e-12)
+            .expect("a finite width");
+        x.refine(&scale);
+        let (lo, hi) = x.interval();
+        let polynomial = match rational_root(&self.x) {
+            Some(r) => UniPoly::new(vec![-r, BigRational::from_integer(1.into())]),
+            None => x.polynomial().clone(),
+        };
+        ExactLocation {
+            polynomial: polynomial
+                .primitive()
+                .to_poly(&VarMap::new(&[name]), 0)
+                .to_plain(),
+            interval: (lo.to_string(), hi.to_string()),
+        }
+    }
+}
+
+/// The root where it is a rational found as one: given as such, or `0` where its interval
+/// holds `0` and its polynomial vanishes there.
+fn rational_root(r: &RealRoot) -> Option<BigRational> {
+    if let Some(x) = r.exact() {
+        return Some(x.clone());
+    }
+    let zero = BigRational::from_integer(0.into());
+    let (lo, hi) = r.interval();
+    (*lo <= zero && zero <= *hi && r.polynomial().eval(&zero) == zero).then_some(zero)
+}
+
+/// The root as an `f64`: exactly where it is a known rational, the nearest `f64` otherwise.
+fn root_value(r: &RealRoot) -> f64 {
+    rational_root(r).map_or_else(|| r.to_f64(), |x| hopf_poly::rational_to_f64(&x))
+}
+
+fn rational(v: f64) -> BigRational {
+    BigRational::from_float(v).expect("the box's ends are finite")
+}
+
+/// The real roots in `[lo, hi]` of the univariate polynomial `p` (in variable `index`).
+fn roots_in(p: &Poly, index: usize, lo: f64, hi: f64) -> Result<Vec<RealRoot>> {
+    if p.is_zero() {
+        return Ok(Vec::new());
+    }
+    Ok(UniPoly::from_poly(p, index)?
+        .square_free_part()
+        .real_roots_in(&rational(lo), &rational(hi)))
+}
+
+/// The common real points in the box of `f` and `g` (over `X, Y`, without a common factor),
+/// exactly.
+fn common_points(f: &Poly, g: &Poly, map: &BoxMap) -> Result<Vec<AlgebraicPoint>> {
+    let xs = roots_in(&resultant(f, g, 1)?, 0, map.x.lo, map.x.hi)?;
+    let ys = roots_in(&resultant(f, g, 0)?, 1, map.y.lo, map.y.hi)?;
+    let mut out = Vec::new();
+    for x in &xs {
+        for y in &ys {
+            let p = AlgebraicPoint {
+                x: x.clone(),
+                y: y.clone(),
+            };
+            if p.on(f)? && p.on(g)? {
+                out.push(p);
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// `p` split into its content in `Y` (a polynomial in `X`: lines `X = c`), its content in `X`
+/// (lines `Y = c`) and the rest; the non-constant ones.
+fn parts(p: &Poly) -> Result<Vec<Poly>> {
+    let in_x = p.content_in(1)?;
+    let rest = p.div_exact(&in_x)?;
+    let in_y = rest.content_in(0)?;
+    let core = rest.div_exact(&in_y)?;
+    Ok([in_x, in_y, core]
+        .into_iter()
+        .filter(|q| !q.is_constant())
+        .collect())
+}
+
+/// The pairs `+-i omega` on the imaginary axis of the Jacobian at `p`, their `omega`s
+/// increasing; with whether a zero root is there too. `None` where the equilibrium fails.
+fn axis_pairs(probe: &mut PointProbe, p: [f64; 2]) -> Option<(Vec<f64>, bool)> {
+    let (j, _) = probe.jacobian(p)?;
+    let tolerance = EIGENVALUE_TOLERANCE * j.norm().max(1.0);
+    let eigen = hopf_eval::eigenvalues(&j);
+    let mut omegas: Vec<f64> = eigen
+        .iter()
+        .filter(|z| z.re.abs() <= tolerance && z.im > tolerance)
+        .map(|z| z.im)
+        .collect();
+    omegas.sort_by(f64::total_cmp);
+    let zero = eigen.iter().any(|z| z.norm() <= tolerance);
+    Some((omegas, zero))
+}
+
+/// The notes on where `p` touches an edge of the box without crossing it (a real root of
+/// even multiplicity of its restriction to the edge), or runs along it.
+fn edge_notes(p: &Poly, map: &BoxMap) -> Result<Vec<String>> {
     let names = p.vars().names().to_vec();
     let mut notes = Vec::new();
-    for (fixed, free, range) in [(0, 1, &map.y), (1, 0, &map.x)] {
-        let edge = if fixed == 0 { &map.x } else { &map.y };
+    for (fixed, free) in [(0, 1), (1, 0)] {
+        let (edge, range) = if fixed == 0 {
+            (&map.x, &map.y)
+        } else {
+            (&map.y, &map.x)
+        };
         for at in [edge.lo, edge.hi] {
-            let parts = p.coefficients_in_var(&names[free]);
-            let Some(e) = ExactPolynomial::new(&parts, &[(names[fixed].as_str(), at)]) else {
-                continue;
-            };
-            if e.is_zero() {
+            let on_edge = p.substitute(fixed, &p.constant(rational(at)))?;
+            let edge_name = format!("{} = {}", names[fixed], hopf_eval::format_number(at));
+            if on_edge.is_zero() {
                 notes.push(format!(
-                    "the Hopf curve runs along the edge {} = {} of the box",
-                    names[fixed],
-                    hopf_eval::format_number(at)
+                    "the Hopf curve runs along the edge {edge_name} of the box"
                 ));
                 continue;
             }
-            for root in e.roots(range.lo, range.hi) {
-                if !root.sign_change {
+            let restricted = UniPoly::from_poly(&on_edge, free)?;
+            for root in restricted.real_roots_in(&rational(range.lo), &rational(range.hi)) {
+                if root.multiplicity() % 2 == 0 {
                     notes.push(format!(
-                        "the Hopf curve touches the edge {} = {} of the box at {} = {} without crossing it",
-                        names[fixed],
-                        hopf_eval::format_number(at),
+                        "the Hopf curve touches the edge {edge_name} of the box at {} = {} without crossing it",
                         names[free],
-                        hopf_eval::format_number(root.value)
+                        hopf_eval::format_number(root_value(&root))
                     ));
                 }
             }
         }
     }
-    notes
+    Ok(notes)
 }
 
 /// The BT, ZH and HH points of the box, the extremal and singular points of the Hopf curve as
-/// seeds, and the notes on degenerate features.
+/// seeds (in the unit square), and the notes on degenerate features.
 pub(crate) fn special_points(
-    hopf: &Poly,
-    _fold: &Poly,
+    planes: &PlanePolynomials,
     map: &BoxMap,
-    _probe: &mut PointProbe,
-    _model: &Model,
+    probe: &mut PointProbe,
 ) -> Result<Special> {
-    Ok(Special {
-        notes: edge_touches(hopf, map),
+    let mut special = Special {
+        notes: edge_notes(planes.hopf, map)?,
         ..Special::default()
-    })
+    };
+    let hopf = planes.hopf.square_free_part()?;
+    if hopf != planes.hopf.primitive_part() && hopf != -&planes.hopf.primitive_part() {
+        special.notes.push(format!(
+            "Delta_(n-1) has a repeated factor; its square-free part {hopf} is traced"
+        ));
+    }
+    let names: Vec<String> = hopf.vars().names().to_vec();
+    let pieces = parts(&hopf)?;
+    let Some(core) = pieces.last() else {
+        return Err(Error::CurveVanishes {
+            quantity: "Delta_(n-1)".into(),
+            x: names[0].clone(),
+            y: names[1].clone(),
+        });
+    };
+    // Seeds: X extremal along the core (its singular points among them).
+    let core_y = core.derivative(1);
+    let extremal = if core_y.is_zero() {
+        Vec::new()
+    } else {
+        common_points(core, &core_y, map)?
+    };
+    special.seeds = extremal.iter().map(|p| map.unit(p.value())).collect();
+    // HH: the core's singular points and where the parts meet.
+    let mut singular: Vec<AlgebraicPoint> = Vec::new();
+    for p in extremal {
+        if p.on(&core.derivative(0))? {
+            singular.push(p);
+        }
+    }
+    for (i, a) in pieces.iter().enumerate() {
+        for b in &pieces[i + 1..] {
+            singular.extend(common_points(a, b, map)?);
+        }
+    }
+    for p in singular {
+        let z = p.value();
+        if let Some((omegas, _)) = axis_pairs(probe, z) {
+            if omegas.len() >= 2 {
+                special.points.push(SpecialPoint {
+                    kind: SpecialKind::DoubleHopf,
+                    x: z[0],
+                    y: z[1],
+                    omegas: omegas[..2].to_vec(),
+                    l2: None,
+                    exact: Some(p.location(&names[0])),
+                });
+            }
+        }
+    }
+    bt_and_zh(&hopf, planes, map, probe, &mut special)?;
+    Ok(special)
+}
+
+/// The BT and ZH points: the common points of `Delta_(n-1) = 0` (square-free: `hopf`) and
+/// `a_n = 0`.
+fn bt_and_zh(
+    hopf: &Poly,
+    planes: &PlanePolynomials,
+    map: &BoxMap,
+    probe: &mut PointProbe,
+    special: &mut Special,
+) -> Result<()> {
+    if planes.fold.is_constant() {
+        return Ok(());
+    }
+    let fold = planes.fold.square_free_part()?;
+    let shared = hopf.gcd(&fold)?;
+    let hopf = if shared.is_constant() {
+        hopf.clone()
+    } else {
+        special.notes.push(format!(
+            "Delta_(n-1) and a_n share the factor {shared}: a zero root all along that curve, whose points are not classified"
+        ));
+        hopf.div_exact(&shared)?
+    };
+    let x_name = hopf.vars().names()[0].clone();
+    for p in common_points(&hopf, &fold, map)? {
+        let z = p.value();
+        let kind = if p.on(planes.next)? {
+            Some((SpecialKind::BogdanovTakens, Vec::new()))
+        } else {
+            match axis_pairs(probe, z) {
+                Some((omegas, _)) if !omegas.is_empty() => {
+                    Some((SpecialKind::ZeroHopf, vec![omegas[0]]))
+                }
+                _ => None,
+            }
+        };
+        match kind {
+            Some((kind, omegas)) => special.points.push(SpecialPoint {
+                kind,
+                x: z[0],
+                y: z[1],
+                omegas,
+                l2: None,
+                exact: Some(p.location(&x_name)),
+            }),
+            None => special.notes.push(format!(
+                "Delta_(n-1) = a_n = 0 at ({}, {}) without a pair on the imaginary axis (a zero root beside a neutral saddle, or no equilibrium there)",
+                hopf_eval::format_number(z[0]),
+                hopf_eval::format_number(z[1])
+            )),
+        }
+    }
+    Ok(())
 }

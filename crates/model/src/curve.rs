@@ -16,7 +16,7 @@ use hopf_eval::HopfKind;
 use hopf_poly::{BigRational, Poly, VarMap};
 
 use crate::codim2::SpecialPoint;
-use crate::codim2_exact::special_points;
+use crate::codim2_exact::{special_points, PlanePolynomials};
 use crate::curve_trace::{Branch, Tracer};
 use crate::error::{AxisProblem, Error, Result};
 use crate::hopf_points::{crossing_pair, liu_omega, ModelHopfSolver, EIGENVALUE_TOLERANCE};
@@ -502,7 +502,13 @@ pub fn hopf_curves(model: &Model, request: &CurveRequest) -> Result<CurveDiagram
     }
     let map = BoxMap { x, y };
     let mut probe = PointProbe::new(model, &analysis, values.clone(), axes)?;
-    let special = special_points(&hopf_polynomial, &fold_polynomial, &map, &mut probe, model)?;
+    let next = plane_polynomial(model, &h.coefficients[n - 1], &values, axes, "a_(n-1)")?;
+    let planes = PlanePolynomials {
+        hopf: &hopf_polynomial,
+        fold: &fold_polynomial,
+        next: &next,
+    };
+    let special = special_points(&planes, &map, &mut probe)?;
     let mut hopf_curve = PlaneCurve::new(&hopf_polynomial)?;
     let mut g = |z: [f64; 2]| map.value(&mut hopf_curve, z);
     let mut tracer = Tracer::new(&mut g, CURVE_GRID);

@@ -69,6 +69,13 @@ fn the_bogdanov_takens_normal_form_has_its_hopf_and_fold_lines() {
     // Fold: b1 = 0.
     assert_eq!(d.fold.len(), 1);
     assert!(d.fold[0].iter().all(|p| p[0].abs() < 1e-12));
+    // BT at (0, 0), exactly: the root of b1 in an interval about 0.
+    assert_eq!(d.points.len(), 1, "{:?}", d.points);
+    let bt = &d.points[0];
+    assert_eq!(bt.kind, SpecialKind::BogdanovTakens);
+    assert_eq!((bt.x, bt.y), (0.0, 0.0));
+    let exact = bt.exact.as_ref().unwrap();
+    assert_eq!(exact.polynomial, "b1");
 }
 
 #[test]
@@ -140,6 +147,12 @@ fn the_zero_hopf_block_system_has_hopf_segments_on_both_sides_of_the_fold() {
             }
         }
     }
+    // ZH at (0, 0) with omega = 1: a3 = -a (b^2 + 1) = 0 and Delta_2 = 0 there, a2 = 1 + 2ab + b^2 != 0.
+    let zh = of_kind(&d, SpecialKind::ZeroHopf);
+    assert_eq!(d.points.len(), 1, "{:?}", d.points);
+    assert_eq!((zh[0].x, zh[0].y), (0.0, 0.0));
+    assert!((zh[0].omegas[0] - 1.0).abs() < 1e-12);
+    assert_eq!(zh[0].exact.as_ref().unwrap().polynomial, "a");
 }
 
 #[test]
@@ -168,4 +181,37 @@ fn the_double_hopf_system_has_two_crossing_hopf_lines() {
         "{:?}",
         d.hopf
     );
+    // HH at (0, 0), the crossing of the lines a = 0 and b = 0, with omega 1 and 2.
+    let hh = of_kind(&d, SpecialKind::DoubleHopf);
+    assert_eq!(hh.len(), 1, "{:?}", d.points);
+    assert_eq!((hh[0].x, hh[0].y), (0.0, 0.0));
+    assert!((hh[0].omegas[0] - 1.0).abs() < 1e-12 && (hh[0].omegas[1] - 2.0).abs() < 1e-12);
+}
+
+#[test]
+fn a_small_closed_hopf_curve_between_grid_lines_is_found_from_its_extremal_points() {
+    // x' = m x - y - x r^2, y' = x + m y - y r^2 with m = 1e-6 - (a - 0.3)^2 - (b - 0.3)^2:
+    // Delta_1 = -2 m, a Hopf circle of radius 1e-3 about (0.3, 0.3), far inside one cell of
+    // the 64-cell grid of the box.
+    let model = hopf_model::Model::from_toml(
+        "[model]\nstates = [\"x\", \"y\"]\nparameters = [\"a\", \"b\"]\n[equations]\n\
+         x = \"(1e-6 - (a - 0.3)^2 - (b - 0.3)^2)*x - y - x*(x^2 + y^2)\"\n\
+         y = \"x + (1e-6 - (a - 0.3)^2 - (b - 0.3)^2)*y - y*(x^2 + y^2)\"\n\
+         [equilibrium]\nx = \"0\"\ny = \"0\"\n",
+    )
+    .unwrap();
+    let request = CurveRequest {
+        x: "a=0.29:0.61",
+        y: "b=0.29:0.61",
+        assignments: &[],
+        max_terms: f64::INFINITY,
+        axis_place: "the box",
+        assignment_place: "the values",
+    };
+    let d = hopf_curves(&model, &request).unwrap();
+    assert_eq!(d.hopf.len(), 1, "{:?}", d.hopf);
+    for p in &d.hopf[0].points {
+        let r = (p.x - 0.3).hypot(p.y - 0.3);
+        assert!((r - 1e-3).abs() < 1e-9, "{p:?}");
+    }
 }
