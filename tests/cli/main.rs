@@ -5,6 +5,7 @@ mod cli_reference;
 mod codegen;
 mod common;
 mod converge;
+mod curves;
 mod docs;
 mod flutter;
 mod hurwitz;

@@ -257,6 +257,30 @@ pub(crate) fn special_points(
     Ok(special)
 }
 
+/// Whether `f` vanishes somewhere in the box, exactly: on an edge (a real root of its
+/// restriction there), or inside (then its curve has an X-extremal point or is a vertical line).
+fn vanishes_in_box(f: &Poly, map: &BoxMap) -> Result<bool> {
+    for (fixed, free) in [(0, 1), (1, 0)] {
+        let (edge, range) = if fixed == 0 {
+            (&map.x, &map.y)
+        } else {
+            (&map.y, &map.x)
+        };
+        for at in [edge.lo, edge.hi] {
+            let on_edge = f.substitute(fixed, &f.constant(rational(at)))?;
+            if on_edge.is_zero() || !roots_in(&on_edge, free, range.lo, range.hi)?.is_empty() {
+                return Ok(true);
+            }
+        }
+    }
+    let f_y = f.derivative(1);
+    if f_y.is_zero() {
+        return Ok(!roots_in(f, 0, map.x.lo, map.x.hi)?.is_empty());
+    }
+    let core = f.div_exact(&f.content_in(1)?)?;
+    Ok(!core.is_constant() && !common_points(&core, &core.derivative(1), map)?.is_empty())
+}
+
 /// The BT and ZH points: the common points of `Delta_(n-1) = 0` (square-free: `hopf`) and
 /// `a_n = 0`.
 fn bt_and_zh(
@@ -274,9 +298,11 @@ fn bt_and_zh(
     let hopf = if shared.is_constant() {
         hopf.clone()
     } else {
-        special.notes.push(format!(
-            "Delta_(n-1) and a_n share the factor {shared}: a zero root all along that curve, whose points are not classified"
-        ));
+        if vanishes_in_box(&shared, map)? {
+            special.notes.push(format!(
+                "Delta_(n-1) and a_n share the factor {shared}: a zero root all along that curve, whose points are not classified"
+            ));
+        }
         hopf.div_exact(&shared)?
     };
     let x_name = hopf.vars().names()[0].clone();

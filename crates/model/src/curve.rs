@@ -508,7 +508,15 @@ pub fn hopf_curves(model: &Model, request: &CurveRequest) -> Result<CurveDiagram
         fold: &fold_polynomial,
         next: &next,
     };
-    let special = special_points(&planes, &map, &mut probe)?;
+    let special = match special_points(&planes, &map, &mut probe) {
+        Err(Error::Poly(e @ hopf_poly::Error::TooLarge(_))) => crate::codim2::Special {
+            notes: vec![format!(
+                "no exact search for BT, ZH and HH points (and no extremal seeds): {e}"
+            )],
+            ..Default::default()
+        },
+        other => other?,
+    };
     let mut hopf_curve = PlaneCurve::new(&hopf_polynomial)?;
     let mut g = |z: [f64; 2]| map.value(&mut hopf_curve, z);
     let mut tracer = Tracer::new(&mut g, CURVE_GRID);
