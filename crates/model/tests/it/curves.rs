@@ -215,3 +215,83 @@ fn a_small_closed_hopf_curve_between_grid_lines_is_found_from_its_extremal_point
         assert!((r - 1e-3).abs() < 1e-9, "{p:?}");
     }
 }
+
+#[test]
+fn the_rosenzweig_macarthur_hopf_curve_is_rosenzweigs_closed_form() {
+    // Rosenzweig (1971), Science 171: 385: the Hopf point K = (e + m h) / (a h (e - m h)), here
+    // with a = h = e = 1, K = (1 + m) / (1 - m); supercritical (Kuznetsov, Elements, Sec. 3.5).
+    let d = diagram(
+        "examples/models",
+        "rosenzweig-macarthur.toml",
+        "K=0.5:10",
+        "m=0.05:1",
+    );
+    assert_eq!(d.hopf.len(), 1, "{:?}", d.hopf);
+    for p in &d.hopf[0].points {
+        assert!(
+            (p.x - (1.0 + p.y) / (1.0 - p.y)).abs() < 1e-9 * p.x,
+            "{p:?}"
+        );
+        assert_eq!(p.kind, HopfKind::Supercritical);
+    }
+    // The factor m that Delta_1 shares with a_2 does not vanish in the box: no note.
+    assert!(d.notes.is_empty(), "{:?}", d.notes);
+}
+
+#[test]
+fn the_lorenz_hopf_curve_is_subcritical_at_sparrows_closed_form() {
+    // Lorenz (1963); Sparrow (1982), The Lorenz Equations, Sec. 2.2: the equilibria C+- lose
+    // stability at r = sigma (sigma + beta + 3) / (sigma - beta - 1), subcritically.
+    let d = diagram("examples/models", "lorenz.toml", "r=1:40", "sigma=1:20");
+    assert_eq!(d.hopf.len(), 1, "{:?}", d.hopf);
+    let beta = 8.0 / 3.0;
+    for p in &d.hopf[0].points {
+        let sigma = p.y;
+        let r = sigma * (sigma + beta + 3.0) / (sigma - beta - 1.0);
+        assert!((p.x - r).abs() < 1e-9 * r, "{p:?}");
+        assert_eq!(p.kind, HopfKind::Subcritical);
+    }
+}
+
+#[test]
+fn a_hopf_curve_that_touches_an_edge_of_the_box_is_noted() {
+    // The Bautin normal form's Hopf line b1 = 0 is the box's edge b1 = 0.
+    let d = diagram(
+        "tests/data/models",
+        "bautin-normal-form.toml",
+        "b1=0:1",
+        "b2=-1:1",
+    );
+    assert!(
+        d.notes
+            .iter()
+            .any(|n| n.contains("runs along the edge b1 = 0")),
+        "{:?}",
+        d.notes
+    );
+    // Delta_1 = 2 (b1^2 + b2^2 - 1/4) for x' = -(b1^2 + b2^2 - 1/4) x - y, y' = x - (..) y
+    // touches the edge b2 = 1/2 at b1 = 0 (a tangent circle).
+    let model = hopf_model::Model::from_toml(
+        "[model]\nstates = [\"x\", \"y\"]\nparameters = [\"a\", \"b\"]\n[equations]\n\
+         x = \"(1/4 - a^2 - b^2)*x - y - x*(x^2 + y^2)\"\n\
+         y = \"x + (1/4 - a^2 - b^2)*y - y*(x^2 + y^2)\"\n\
+         [equilibrium]\nx = \"0\"\ny = \"0\"\n",
+    )
+    .unwrap();
+    let request = CurveRequest {
+        x: "a=-1:1",
+        y: "b=-1:0.5",
+        assignments: &[],
+        max_terms: f64::INFINITY,
+        axis_place: "the box",
+        assignment_place: "the values",
+    };
+    let d = hopf_curves(&model, &request).unwrap();
+    assert!(
+        d.notes
+            .iter()
+            .any(|n| n.contains("touches the edge b = 0.5 of the box at a = 0 without crossing it")),
+        "{:?}",
+        d.notes
+    );
+}
