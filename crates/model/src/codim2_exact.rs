@@ -26,7 +26,19 @@ use crate::curve::{BoxMap, PointProbe};
 use crate::error::{Error, Result};
 use crate::hopf_points::EIGENVALUE_TOLERANCE;
 
-/// The plane polynomials of a diagram.
+/// Whether `p` (over `X, Y, pi`) is free of `X` and `Y`: a constant in the plane.
+fn flat(p: &Poly) -> bool {
+    p.degree(0) == 0 && p.degree(1) == 0
+}
+
+/// `p` over `X, Y` alone, `pi` put in as the rational the `f64` nearest it is.
+fn numeric_pi(p: &Poly) -> Result<Poly> {
+    let pi = BigRational::from_float(std::f64::consts::PI).expect("pi is finite");
+    let q = p.substitute(2, &p.constant(pi))?;
+    Ok(q.with_vars(&VarMap::new(&p.vars().names()[..2]))?)
+}
+
+/// The plane polynomials of a diagram (over `X, Y, pi`).
 pub(crate) struct PlanePolynomials<'a> {
     /// `Delta_(n-1)(X, Y)`.
     pub hopf: &'a Poly,
@@ -41,6 +53,8 @@ pub(crate) struct PlanePolynomials<'a> {
 struct AlgebraicPoint {
     x: RealRoot,
     y: RealRoot,
+    /// Where `pi` occurs: the polynomial in `X` and `pi` whose root (at `pi`'s `f64`) `x` is.
+    with_pi: Option<Poly>,
 }
 
 impl AlgebraicPoint {
@@ -53,26 +67,32 @@ impl AlgebraicPoint {
         if f.is_zero() {
             return Ok(true);
         }
-        Ok(sign_at_point(f, 0, &self.x, 1, &self.y)? == Ordering::Equal)
+        Ok(sign_at_point(&numeric_pi(f)?, 0, &self.x, 1, &self.y)? == Ordering::Equal)
     }
 
-    /// The exact description of `X`: its primitive square-free polynomial in `name` and an
-    /// isolating interval refined to `1e-12` of it.
+    /// The exact description of `X`: its primitive square-free polynomial in `name` (and `pi`,
+    /// where it occurs: the interval is then that of the root at `pi`'s `f64`) and an isolating
+    /// interval refined to `1e-12` of it.
     fn location(&self, name: &str) -> ExactLocation {
         let mut x = self.x.clone();
         let scale = BigRational::from_float(self.x.to_f64().abs().max(1.0) * 1e-12)
             .expect("a finite width");
         x.refine(&scale);
         let (lo, hi) = x.interval();
-        let polynomial = match rational_root(&self.x) {
-            Some(r) => UniPoly::new(vec![-r, BigRational::from_integer(1.into())]),
-            None => x.polynomial().clone(),
-        };
-        ExactLocation {
-            polynomial: polynomial
+        let polynomial = match (rational_root(&self.x), &self.with_pi) {
+            (Some(r), _) => UniPoly::new(vec![-r, BigRational::from_integer(1.into())])
                 .primitive()
                 .to_poly(&VarMap::new(&[name]), 0)
                 .to_plain(),
+            (None, Some(p)) => p.to_plain(),
+            (None, None) => x
+                .polynomial()
+                .primitive()
+                .to_poly(&VarMap::new(&[name]), 0)
+                .to_plain(),
+        };
+        ExactLocation {
+            polynomial,
             interval: (lo.to_string(), hi.to_string()),
         }
     }
@@ -98,12 +118,12 @@ fn rational(v: f64) -> BigRational {
     BigRational::from_float(v).expect("the box's ends are finite")
 }
 
-/// The real roots in `[lo, hi]` of the univariate polynomial `p` (in variable `index`).
+/// The real roots in `[lo, hi]` of `p` (in variable `index` and `pi`).
 fn roots_in(p: &Poly, index: usize, lo: f64, hi: f64) -> Result<Vec<RealRoot>> {
     if p.is_zero() {
         return Ok(Vec::new());
     }
-    Ok(UniPoly::from_poly(p, index)?
+    Ok(UniPoly::from_poly(&numeric_pi(p)?, index)?
         .square_free_part()
         .real_roots_in(&rational(lo), &rational(hi)))
 }
@@ -111,7 +131,14 @@ fn roots_in(p: &Poly, index: usize, lo: f64, hi: f64) -> Result<Vec<RealRoot>> {
 /// The common real points in the box of `f` and `g` (over `X, Y`, without a common factor),
 /// exactly.
 fn common_points(f: &Poly, g: &Poly, map: &BoxMap) -> Result<Vec<AlgebraicPoint>> {
-    let xs = roots_in(&resultant(f, g, 1)?, 0, map.x.lo, map.x.hi)?;
+    let in_x = resultant(f, g, 1)?;
+    let xs = roots_in(&in_x, 0, map.x.lo, map.x.hi)?;
+    let with_pi = if in_x.degree(2) > 0 && !xs.is_empty() {
+        let square_free = in_x.square_free_part()?;
+        Some(square_free.div_exact(&square_free.content_in(0)?)?)
+    } else {
+        None
+    };
     let ys = roots_in(&resultant(f, g, 0)?, 1, map.y.lo, map.y.hi)?;
     let mut out = Vec::new();
     for x in &xs {
@@ -119,6 +146,7 @@ fn common_points(f: &Poly, g: &Poly, map: &BoxMap) -> Result<Vec<AlgebraicPoint>
             let p = AlgebraicPoint {
                 x: x.clone(),
                 y: y.clone(),
+                with_pi: with_pi.clone(),
             };
             if p.on(f)? && p.on(g)? {
                 out.push(p);
@@ -137,7 +165,7 @@ fn parts(p: &Poly) -> Result<Vec<Poly>> {
     let core = rest.div_exact(&in_y)?;
     Ok([in_x, in_y, core]
         .into_iter()
-        .filter(|q| !q.is_constant())
+        .filter(|q| !flat(q))
         .collect())
 }
 
@@ -177,7 +205,7 @@ fn edge_notes(p: &Poly, map: &BoxMap) -> Result<Vec<String>> {
                 ));
                 continue;
             }
-            let restricted = UniPoly::from_poly(&on_edge, free)?;
+            let restricted = UniPoly::from_poly(&numeric_pi(&on_edge)?, free)?;
             for root in restricted.real_roots_in(&rational(range.lo), &rational(range.hi)) {
                 if root.multiplicity() % 2 == 0 {
                     notes.push(format!(
@@ -204,7 +232,8 @@ pub(crate) fn special_points(
         ..Special::default()
     };
     let hopf = planes.hopf.square_free_part()?;
-    if hopf != planes.hopf.primitive_part() && hopf != -&planes.hopf.primitive_part() {
+    let plane_degree = |p: &Poly| p.degree(0) + p.degree(1);
+    if plane_degree(&hopf) < plane_degree(planes.hopf) {
         special.notes.push(format!(
             "Delta_(n-1) has a repeated factor; its square-free part {hopf} is traced"
         ));
@@ -278,7 +307,7 @@ fn vanishes_in_box(f: &Poly, map: &BoxMap) -> Result<bool> {
         return Ok(!roots_in(f, 0, map.x.lo, map.x.hi)?.is_empty());
     }
     let core = f.div_exact(&f.content_in(1)?)?;
-    Ok(!core.is_constant() && !common_points(&core, &core.derivative(1), map)?.is_empty())
+    Ok(!flat(&core) && !common_points(&core, &core.derivative(1), map)?.is_empty())
 }
 
 /// The BT and ZH points: the common points of `Delta_(n-1) = 0` (square-free: `hopf`) and
@@ -290,12 +319,12 @@ fn bt_and_zh(
     probe: &mut PointProbe,
     special: &mut Special,
 ) -> Result<()> {
-    if planes.fold.is_constant() {
+    if flat(planes.fold) {
         return Ok(());
     }
     let fold = planes.fold.square_free_part()?;
     let shared = hopf.gcd(&fold)?;
-    let hopf = if shared.is_constant() {
+    let hopf = if flat(&shared) {
         hopf.clone()
     } else {
         if vanishes_in_box(&shared, map)? {

@@ -11,7 +11,7 @@
 //! dropped. The codimension-2 points are [`crate::codim2`]'s.
 
 use hopf_derive::liu_quantities;
-use hopf_eval::compile::{compile, Evaluator, Output};
+use hopf_eval::compile::{compile, Evaluator, Output, PI};
 use hopf_eval::HopfKind;
 use hopf_poly::{BigRational, Poly, VarMap};
 
@@ -142,7 +142,7 @@ pub struct CurveDiagram {
     pub y: CurveRange,
     /// Every parameter's value (the two axes' at the box's lower corner).
     pub values: Vec<f64>,
-    /// `Delta_(n-1)(X, Y)` with the other parameters put in.
+    /// `Delta_(n-1)(X, Y)` with the other parameters put in (over `X`, `Y` and `pi`).
     pub hopf_polynomial: Poly,
     /// `a_n(X, Y)`, likewise.
     pub fold_polynomial: Poly,
@@ -169,9 +169,12 @@ impl PlaneCurve {
             Output::poly("g_x", poly.derivative(0)),
             Output::poly("g_y", poly.derivative(1)),
         ];
-        let names: Vec<&str> = poly.vars().names().iter().map(String::as_str).collect();
+        let names: Vec<&str> = poly.vars().names()[..2]
+            .iter()
+            .map(String::as_str)
+            .collect();
         Ok(PlaneCurve {
-            evaluator: Evaluator::new(&compile(&outputs, &names, &[])?),
+            evaluator: Evaluator::new(&compile(&outputs, &names, &[PI])?),
             out: [0.0; 3],
         })
     }
@@ -211,8 +214,9 @@ impl BoxMap {
     }
 }
 
-/// `p` (over the model's parameter variables) as a polynomial in `X` and `Y` alone, the other
-/// parameters at `values` (as the rationals the `f64`s are) and `pi` at the `f64` nearest it;
+/// `p` (over the model's parameter variables) as a polynomial in `X`, `Y` and `pi` (kept a
+/// variable, so that the exact side's coefficients stay small; the `f64` nearest it where a
+/// number is needed), the other parameters at `values` (as the rationals the `f64`s are);
 /// `quantity` names it for the error where a root symbol is left in it.
 pub(crate) fn plane_polynomial(
     model: &Model,
@@ -231,10 +235,6 @@ pub(crate) fn plane_polynomial(
         })?;
         q = q.substitute_by(name, &q.constant(value))?;
     }
-    if q.degree_in(PI_NAME) > 0 {
-        let pi = BigRational::from_float(std::f64::consts::PI).expect("pi is finite");
-        q = q.substitute_by(PI_NAME, &q.constant(pi))?;
-    }
     if let Some(root) = model.roots.iter().find(|r| q.degree_in(&r.name) > 0) {
         return Err(Error::CurveNotPolynomial {
             quantity: quantity.to_string(),
@@ -244,6 +244,7 @@ pub(crate) fn plane_polynomial(
     let names = [
         model.parameters[axes.0].clone(),
         model.parameters[axes.1].clone(),
+        PI_NAME.to_string(),
     ];
     Ok(q.with_vars(&VarMap::new(&names))?)
 }
@@ -530,7 +531,7 @@ pub fn hopf_curves(model: &Model, request: &CurveRequest) -> Result<CurveDiagram
         &mut probe,
         model,
     )?);
-    let fold = if fold_polynomial.is_zero() || fold_polynomial.is_constant() {
+    let fold = if fold_polynomial.degree(0) + fold_polynomial.degree(1) == 0 {
         Vec::new()
     } else {
         let mut fold_curve = PlaneCurve::new(&fold_polynomial)?;

@@ -295,3 +295,47 @@ fn a_hopf_curve_that_touches_an_edge_of_the_box_is_noted() {
         d.notes
     );
 }
+
+#[test]
+fn the_two_mode_panel_flutter_curve_ends_at_a_bogdanov_takens_point() {
+    // The heated panel of Cao & Yao (2019), Eq. 10 (examples/models/panel-2mode.toml), p2 = 1:
+    // the flutter curve p1_cr(R_T) meets the divergence curve a_4 = 0 where a_3 = 0 too, at the
+    // root near 33.56 of 25 pi^2 R_T^2 - (170 pi^4 + 10) R_T + 289 pi^6 + 34 pi^2 (found exactly;
+    // here the quadratic formula in f64).
+    let model = read_model("examples/models", "panel-2mode.toml");
+    let set = ["p2=1".to_string()];
+    let request = CurveRequest {
+        x: "R_T=0:80",
+        y: "p1=0:600",
+        assignments: &set,
+        max_terms: f64::INFINITY,
+        axis_place: "the box",
+        assignment_place: "the values",
+    };
+    let d = hopf_curves(&model, &request).unwrap();
+    let bt = of_kind(&d, SpecialKind::BogdanovTakens);
+    assert_eq!(d.points.len(), 1, "{:?}", d.points);
+    let pi = std::f64::consts::PI;
+    let (a, b, c) = (
+        25.0 * pi * pi,
+        -(170.0 * pi.powi(4) + 10.0),
+        289.0 * pi.powi(6) + 34.0 * pi * pi,
+    );
+    let r_t = (-b - (b * b - 4.0 * a * c).sqrt()) / (2.0 * a);
+    assert!((bt[0].x - r_t).abs() < 1e-9, "{:?} {r_t}", bt[0]);
+    assert_eq!(
+        bt[0].exact.as_ref().unwrap().polynomial,
+        "25*R_T^2*pi^2 - 170*R_T*pi^4 - 10*R_T + 289*pi^6 + 34*pi^2"
+    );
+    // The flutter segment ends there, omega -> 0.
+    let s = &d.hopf[0];
+    let end = s
+        .points
+        .iter()
+        .min_by(|p, q| p.omega.total_cmp(&q.omega))
+        .unwrap();
+    assert!(
+        (end.x - bt[0].x).abs() < 1e-6 && end.omega < 1e-3,
+        "{end:?}"
+    );
+}
