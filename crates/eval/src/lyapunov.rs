@@ -55,7 +55,7 @@ pub struct HopfNormalForm {
 }
 
 /// `m^-1 v` for a complex matrix, or `NoConvergence` where `m` is singular.
-fn solve(m: DMatrix<Complex<f64>>, v: Vec<Complex<f64>>) -> Result<Vec<Complex<f64>>> {
+pub(crate) fn solve(m: DMatrix<Complex<f64>>, v: Vec<Complex<f64>>) -> Result<Vec<Complex<f64>>> {
     let x = m
         .lu()
         .solve(&DVector::from_vec(v))
@@ -67,7 +67,7 @@ fn solve(m: DMatrix<Complex<f64>>, v: Vec<Complex<f64>>) -> Result<Vec<Complex<f
 
 /// A unit null vector of a square complex matrix (right singular vector of the smallest
 /// singular value).
-fn null_vector(m: &DMatrix<Complex<f64>>) -> Result<DVector<Complex<f64>>> {
+pub(crate) fn null_vector(m: &DMatrix<Complex<f64>>) -> Result<DVector<Complex<f64>>> {
     let svd = m.clone().svd(true, true);
     let v_t = svd.v_t.ok_or(Error::NoConvergence("SVD"))?;
     let (k, _) = svd

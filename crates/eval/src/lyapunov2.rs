@@ -23,10 +23,10 @@
 //! `w' = i omega w + G21/2 w |w|^2 + G32/12 w |w|^4`, and `l2 = Re(G32) / (12 omega)` (as
 //! `l1 = Re(G21) / (2 omega)`, time scaled by `omega`).
 
-use nalgebra::{Complex, DMatrix, DVector};
+use nalgebra::{Complex, DMatrix};
 
 use crate::error::{Error, Result};
-use crate::lyapunov::Trilinear;
+use crate::lyapunov::{null_vector, solve, Trilinear};
 
 /// The multilinear forms up to order five: `D(x, y, z, w)` and `E(x, y, z, w, v)` beside
 /// [`Trilinear`]'s `B` and `C`.
@@ -86,16 +86,6 @@ fn add_scaled(v: &mut [Complex<f64>], c: Complex<f64>, w: &[Complex<f64>]) {
     }
 }
 
-fn solve(m: DMatrix<Complex<f64>>, v: Vector) -> Result<Vector> {
-    let x = m
-        .lu()
-        .solve(&DVector::from_vec(v))
-        .ok_or(Error::NoConvergence(
-            "a singular matrix in Kuznetsov's formula for l2",
-        ))?;
-    Ok(x.iter().copied().collect())
-}
-
 impl<F: Quintilinear> Terms<'_, F> {
     fn b(&self, x: &[Complex<f64>], y: &[Complex<f64>]) -> Vector {
         self.forms.bilinear(x, y).unwrap_or_else(|| zero(self.n))
@@ -151,19 +141,6 @@ impl<F: Quintilinear> Terms<'_, F> {
 /// `<p, v> = conj(p)^T v`.
 fn inner(p: &[Complex<f64>], v: &[Complex<f64>]) -> Complex<f64> {
     p.iter().zip(v).map(|(a, b)| a.conj() * b).sum()
-}
-
-/// A unit null vector of a square complex matrix (smallest singular value).
-fn null_vector(m: &DMatrix<Complex<f64>>) -> Result<Vector> {
-    let svd = m.clone().svd(true, true);
-    let v_t = svd.v_t.ok_or(Error::NoConvergence("SVD"))?;
-    let (k, _) = svd
-        .singular_values
-        .iter()
-        .enumerate()
-        .min_by(|a, b| a.1.total_cmp(b.1))
-        .ok_or(Error::NoConvergence("SVD"))?;
-    Ok(v_t.row(k).iter().map(|z| z.conj()).collect())
 }
 
 /// `G21`, `G32`, `l1` and `l2` at a Hopf point of `x' = A x + ...` with the forms `forms`; the
@@ -235,8 +212,8 @@ pub fn bautin_coefficients(
         };
         t.a[(r, c)] - diagonal
     });
-    let q = null_vector(&shifted)?;
-    let p0 = null_vector(&shifted.adjoint())?;
+    let q: Vector = null_vector(&shifted)?.iter().copied().collect();
+    let p0: Vector = null_vector(&shifted.adjoint())?.iter().copied().collect();
     // <p, q> = 1: p = p0 / conj(<p0, q>).
     let scale = inner(&p0, &q).conj();
     let p: Vector = p0.iter().map(|z| z / scale).collect();

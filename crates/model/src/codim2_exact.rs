@@ -185,18 +185,43 @@ fn axis_pairs(probe: &mut PointProbe, p: [f64; 2]) -> Option<(Vec<f64>, bool)> {
     Some((omegas, zero))
 }
 
+/// One edge of the box: the coordinate `fixed` at `at`, the other, `free`, over `range`.
+struct Edge<'a> {
+    fixed: usize,
+    free: usize,
+    at: f64,
+    range: &'a crate::curve::CurveRange,
+}
+
+/// The box's four edges.
+fn edges(map: &BoxMap) -> [Edge<'_>; 4] {
+    let edge = |fixed: usize, at: f64| Edge {
+        fixed,
+        free: 1 - fixed,
+        at,
+        range: if fixed == 0 { &map.y } else { &map.x },
+    };
+    [
+        edge(0, map.x.lo),
+        edge(0, map.x.hi),
+        edge(1, map.y.lo),
+        edge(1, map.y.hi),
+    ]
+}
+
 /// The notes on where `p` touches an edge of the box without crossing it (a real root of
 /// even multiplicity of its restriction to the edge), or runs along it.
 fn edge_notes(p: &Poly, map: &BoxMap) -> Result<Vec<String>> {
     let names = p.vars().names().to_vec();
     let mut notes = Vec::new();
-    for (fixed, free) in [(0, 1), (1, 0)] {
-        let (edge, range) = if fixed == 0 {
-            (&map.x, &map.y)
-        } else {
-            (&map.y, &map.x)
-        };
-        for at in [edge.lo, edge.hi] {
+    for Edge {
+        fixed,
+        free,
+        at,
+        range,
+    } in edges(map)
+    {
+        {
             let on_edge = p.substitute(fixed, &p.constant(rational(at)))?;
             let edge_name = format!("{} = {}", names[fixed], hopf_eval::format_number(at));
             if on_edge.is_zero() {
@@ -289,13 +314,14 @@ pub(crate) fn special_points(
 /// Whether `f` vanishes somewhere in the box, exactly: on an edge (a real root of its
 /// restriction there), or inside (then its curve has an X-extremal point or is a vertical line).
 fn vanishes_in_box(f: &Poly, map: &BoxMap) -> Result<bool> {
-    for (fixed, free) in [(0, 1), (1, 0)] {
-        let (edge, range) = if fixed == 0 {
-            (&map.x, &map.y)
-        } else {
-            (&map.y, &map.x)
-        };
-        for at in [edge.lo, edge.hi] {
+    for Edge {
+        fixed,
+        free,
+        at,
+        range,
+    } in edges(map)
+    {
+        {
             let on_edge = f.substitute(fixed, &f.constant(rational(at)))?;
             if on_edge.is_zero() || !roots_in(&on_edge, free, range.lo, range.hi)?.is_empty() {
                 return Ok(true);

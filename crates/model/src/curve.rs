@@ -70,16 +70,7 @@ pub fn parse_range(model: &Model, text: &str, place: &str) -> Result<CurveRange>
     let Some((lo, hi)) = range.split_once(':') else {
         return Err(bad(AxisProblem::RangeForm));
     };
-    let number = |s: &str| s.trim().parse::<f64>().ok().filter(|v| v.is_finite());
-    let (Some(lo), Some(hi)) = (number(lo), number(hi)) else {
-        return Err(bad(AxisProblem::NotFinite));
-    };
-    if lo >= hi {
-        return Err(bad(AxisProblem::Order));
-    }
-    if !(hi - lo).is_finite() {
-        return Err(bad(AxisProblem::SpanNotFinite));
-    }
+    let (lo, hi) = crate::map_plan::parse_ends(lo, hi).map_err(bad)?;
     Ok(CurveRange {
         name: model.parameters[parameter].clone(),
         parameter,

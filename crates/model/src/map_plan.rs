@@ -47,22 +47,17 @@ pub fn parse_axis(model: &Model, text: &str, place: &str) -> Result<(String, Map
     let [lo, hi, n] = parts[..] else {
         return Err(bad(AxisProblem::Form));
     };
-    let number = |s: &str| s.trim().parse::<f64>().ok().filter(|v| v.is_finite());
-    let (Some(lo), Some(hi)) = (number(lo), number(hi)) else {
+    let ends = parse_ends(lo, hi);
+    if ends == Err(AxisProblem::NotFinite) {
         return Err(bad(AxisProblem::NotFinite));
-    };
+    }
     let count: usize = n
         .trim()
         .parse()
         .ok()
         .filter(|c| (MIN_AXIS_POINTS..=MAX_AXIS_POINTS).contains(c))
         .ok_or(bad(AxisProblem::Count))?;
-    if lo >= hi {
-        return Err(bad(AxisProblem::Order));
-    }
-    if !(hi - lo).is_finite() {
-        return Err(bad(AxisProblem::SpanNotFinite));
-    }
+    let (lo, hi) = ends.map_err(bad)?;
     Ok((
         name.trim().to_string(),
         MapAxis {
@@ -72,6 +67,21 @@ pub fn parse_axis(model: &Model, text: &str, place: &str) -> Result<(String, Map
             count,
         },
     ))
+}
+
+/// The ends `LO`, `HI` of a range: finite numbers, `LO < HI`, with a finite span.
+pub(crate) fn parse_ends(lo: &str, hi: &str) -> Result<(f64, f64), AxisProblem> {
+    let number = |s: &str| s.trim().parse::<f64>().ok().filter(|v| v.is_finite());
+    let (Some(lo), Some(hi)) = (number(lo), number(hi)) else {
+        return Err(AxisProblem::NotFinite);
+    };
+    if lo >= hi {
+        return Err(AxisProblem::Order);
+    }
+    if !(hi - lo).is_finite() {
+        return Err(AxisProblem::SpanNotFinite);
+    }
+    Ok((lo, hi))
 }
 
 /// What a map is asked for, as the caller received it.
