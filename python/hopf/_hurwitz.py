@@ -1,0 +1,72 @@
+"""``hopf.hurwitz``: the analysis of ``hopf hurwitz FILE`` for a SymPy matrix, a list of lists
+or a matrix file."""
+
+from __future__ import annotations
+
+import os
+from typing import Any, Sequence, Union
+
+from . import _native
+from ._analysis import Analysis
+from ._errors import InputError
+
+#: What ``hurwitz`` takes: a ``sympy.Matrix``, rows of entries (strings or numbers), or a path.
+MatrixLike = Union[Any, Sequence[Sequence[Any]], str, "os.PathLike[str]"]
+
+#: The name of an in-memory matrix in messages.
+IN_MEMORY = "<matrix>"
+
+
+def _entry_text(entry: Any) -> str:
+    text = str(entry)
+    if "," in text or "\n" in text:
+        raise InputError(
+            f"{IN_MEMORY}: the entry {text!r} is not allowed: an entry is a polynomial "
+            "(+ - * / ^ **, integers, fractions, names) without commas or line breaks"
+        )
+    return text
+
+
+def matrix_text(a: Any) -> str:
+    """The matrix ``a`` (SymPy matrix or rows) in the CLI's matrix-file form."""
+    if hasattr(a, "tolist") and hasattr(a, "shape"):
+        a = a.tolist()
+    if isinstance(a, (str, bytes)) or not hasattr(a, "__iter__"):
+        raise InputError(f"{IN_MEMORY}: expected a sympy.Matrix, a list of rows or a path, not {type(a).__name__}")
+    rows = []
+    for r in a:
+        if isinstance(r, (str, bytes)) or not hasattr(r, "__iter__"):
+            raise InputError(f"{IN_MEMORY}: each row must be a list of entries, not {type(r).__name__}")
+        rows.append(", ".join(_entry_text(e) for e in r))
+    return "\n".join(rows)
+
+
+def hurwitz(a: MatrixLike, *, algorithm: str = "auto", max_terms: float = 1_000_000) -> Analysis:
+    """The characteristic polynomial, Hurwitz minors and Liu's Hopf conditions of the square
+    matrix ``a``, exactly: what ``hopf hurwitz FILE`` computes.
+
+    ``a`` is a ``sympy.Matrix`` (entries polynomials with rational coefficients), a list of
+    lists of strings (or numbers), or the path of a matrix file (one row per line, entries
+    separated by commas). ``algorithm`` is ``"auto"``, ``"modular"`` or ``"bareiss"``;
+    ``max_terms`` caps the terms of any coefficient or minor (checked before expanding).
+
+    Raises :class:`hopf.InputError` (bad input: the CLI's one-line message) or
+    :class:`hopf.NoResultError`. The GIL is released while it runs; Ctrl-C interrupts it.
+
+    >>> import hopf
+    >>> h = hopf.hurwitz([["0", "1"], ["-k", "mu"]])
+    >>> h.coefficients
+    [1, -mu, k]
+    >>> h.hopf.zero, h.hopf.omega_squared
+    (-mu, k)
+    """
+    if isinstance(a, (str, os.PathLike)):
+        name = os.fspath(a)
+        try:
+            with open(name, encoding="utf-8") as f:
+                text = f.read()
+        except (OSError, UnicodeDecodeError) as e:
+            raise InputError(f"{name}: cannot read the matrix file: {e}") from None
+    else:
+        name, text = IN_MEMORY, matrix_text(a)
+    return Analysis(_native.hurwitz_text(text, name, algorithm, float(max_terms)))

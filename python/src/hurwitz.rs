@@ -1,0 +1,142 @@
+//! `hopf.hurwitz`: what `hopf hurwitz FILE` does (`PolyMatrix::parse_text`, then
+//! `hopf_derive::derive_within`, then `hopf_report::hurwitz::matrix_report`), with the
+//! polynomials handed back as terms for SymPy and python-flint.
+
+use hopf_derive::{derive_within, Algorithm, HurwitzAnalysis, LAMBDA, MAX_MATRIX_SIZE};
+use hopf_poly::{Error as PolyError, Poly, PolyMatrix};
+use hopf_report::hurwitz::matrix_report;
+use hopf_report::SymbolicFormat;
+use num_bigint::BigInt;
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyTuple};
+
+use crate::boundary::{guarded, input_error, of_kind};
+use crate::long_call::run_long;
+
+/// A polynomial's terms: `(numerator, denominator, exponents)` per term, exponents in the
+/// order of the analysis's variables.
+pub type Terms = Vec<(BigInt, BigInt, Vec<u16>)>;
+
+/// The terms of `p`.
+pub fn terms(p: &Poly) -> Terms {
+    p.terms()
+        .map(|(c, e)| (c.numer().clone(), c.denom().clone(), e.to_vec()))
+        .collect()
+}
+
+/// The algorithm named `name` (`auto`, `modular`, `bareiss`), as the CLI's `--algorithm`.
+pub fn algorithm(name: &str) -> PyResult<Algorithm> {
+    match name {
+        "auto" => Ok(Algorithm::Auto),
+        "modular" => Ok(Algorithm::Modular),
+        "bareiss" => Ok(Algorithm::Bareiss),
+        other => Err(input_error(format!(
+            "algorithm = {other:?} is not allowed: use \"auto\", \"modular\" or \"bareiss\""
+        ))),
+    }
+}
+
+/// The matrix in `text` (one row per line, entries separated by commas), read as the CLI reads
+/// a matrix file named `name`.
+fn read_matrix(text: &str, name: &str) -> PyResult<PolyMatrix> {
+    let matrix = PolyMatrix::parse_text(text, &[LAMBDA]).map_err(|e| match e {
+        PolyError::Parse { .. } => input_error(format!("{name}:{e}")),
+        PolyError::EmptyMatrix => input_error(format!(
+            "{name}: no matrix rows found (every line is blank or a comment); write one row per line, entries separated by commas"
+        )),
+        other => input_error(format!("{name}: {other}")),
+    })?;
+    let n = matrix.rows();
+    if n > MAX_MATRIX_SIZE {
+        return Err(input_error(format!(
+            "{name}: a {n}x{} matrix is larger than the {MAX_MATRIX_SIZE}x{MAX_MATRIX_SIZE} hopf hurwitz takes",
+            matrix.cols()
+        )));
+    }
+    Ok(matrix)
+}
+
+/// The analysis as a dict of terms, LaTeX and the CLI's text report.
+pub fn analysis_dict<'py>(
+    py: Python<'py>,
+    analysis: &HurwitzAnalysis,
+    variables: &[String],
+    text: String,
+) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    let polys = |ps: &[Poly]| -> Vec<Terms> { ps.iter().map(terms).collect() };
+    let latex = |ps: &[Poly]| -> Vec<String> { ps.iter().map(Poly::to_latex).collect() };
+    d.set_item("variables", variables.to_vec())?;
+    d.set_item("charpoly", polys(&analysis.coefficients))?;
+    d.set_item("minors", polys(&analysis.minors))?;
+    d.set_item("charpoly_latex", latex(&analysis.coefficients))?;
+    d.set_item("minors_latex", latex(&analysis.minors))?;
+    d.set_item("route", analysis.route.name())?;
+    d.set_item("text", text)?;
+    if let Some(h) = &analysis.hopf {
+        let positive: Vec<(String, Terms, String)> = h
+            .positive
+            .iter()
+            .map(|(label, p)| (label.clone(), terms(p), p.to_latex()))
+            .collect();
+        let omega = h.omega_squared.as_ref().map(|w| {
+            (
+                terms(w.numerator()),
+                terms(w.denominator()),
+                w.numerator().to_latex(),
+                w.denominator().to_latex(),
+            )
+        });
+        let hopf = PyTuple::new(
+            py,
+            [
+                (terms(&h.zero), h.zero.to_latex())
+                    .into_pyobject(py)?
+                    .into_any(),
+                positive.into_pyobject(py)?.into_any(),
+                omega.into_pyobject(py)?.into_any(),
+            ],
+        )?;
+        d.set_item("hopf", hopf)?;
+    }
+    Ok(d)
+}
+
+/// `hopf hurwitz`: the matrix text `text` (named `name` in messages) analysed by `algorithm`
+/// within `max_terms` terms per coefficient or minor.
+#[pyfunction]
+#[pyo3(signature = (text, name, algorithm_name = "auto", max_terms = 1e6))]
+pub fn hurwitz_text<'py>(
+    py: Python<'py>,
+    text: String,
+    name: String,
+    algorithm_name: &str,
+    max_terms: f64,
+) -> PyResult<Bound<'py, PyDict>> {
+    let algorithm = algorithm(algorithm_name)?;
+    let (analysis, variables, report) = run_long(py, 0, None, move |_| {
+        guarded(|| {
+            let matrix = read_matrix(&text, &name)?;
+            let derivation = derive_within(&matrix, algorithm, None, max_terms)
+                .map_err(|e| budgeted(&name, &e))?;
+            let analysis = HurwitzAnalysis::from(derivation);
+            let variables = matrix.vars().names().to_vec();
+            let report = matrix_report(&analysis, &variables, &name, SymbolicFormat::Text);
+            Ok((analysis, variables, report))
+        })
+    })?;
+    analysis_dict(py, &analysis, &variables, report)
+}
+
+/// A derivation's error as the CLI words it for `name`; a passed term budget says how to try
+/// anyway.
+pub fn budgeted(name: &str, e: &hopf_derive::Error) -> PyErr {
+    if matches!(e, hopf_derive::Error::TooLarge { .. }) {
+        of_kind(
+            e.kind(),
+            format!("{name}: {e}; raise max_terms to try it anyway"),
+        )
+    } else {
+        of_kind(e.kind(), format!("{name}: {e}"))
+    }
+}

@@ -1,0 +1,167 @@
+"""``hopf.hurwitz`` against the CLI's ``hopf hurwitz --format json`` for the same matrix, against
+SymPy's own characteristic polynomial and Hurwitz determinants on random matrices, and on every
+error path (the CLI's message where the CLI has the same input)."""
+
+from __future__ import annotations
+
+import random
+
+import pytest
+import sympy
+
+import hopf
+
+LAM = sympy.Symbol("lambda")
+
+
+def sympy_hurwitz(a: sympy.Matrix):
+    """SymPy's route, independent of hopf: ``det(lambda I - A)`` by ``Matrix.charpoly`` and the
+    leading minors of the Hurwitz matrix ``h_ij = a_(2j - i)`` (1-based)."""
+    coeffs = a.charpoly(LAM).all_coeffs()
+    n = len(coeffs) - 1
+    coeff = lambda k: coeffs[k] if 0 <= k <= n else 0  # noqa: E731
+    h = sympy.Matrix(n, n, lambda i, j: coeff(2 * (j + 1) - (i + 1)))
+    minors = [h[:k, :k].det(method="berkowitz") for k in range(1, n + 1)]
+    return coeffs, minors
+
+
+def random_matrix(rng: random.Random, n: int) -> sympy.Matrix:
+    x, y, z = sympy.symbols("x y z")
+    atoms = [0, 1, -2, sympy.Rational(1, 3), x, y, z, x * y, 2 * z - 1, x**2]
+    return sympy.Matrix(n, n, lambda i, j: rng.choice(atoms) * rng.choice([1, -1, 3]))
+
+
+def same(a, b) -> bool:
+    return sympy.expand(a - b) == 0
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_random_matrices_match_sympy(seed):
+    rng = random.Random(seed)
+    a = random_matrix(rng, 3 + seed % 2)
+    h = hopf.hurwitz(a)
+    coeffs, minors = sympy_hurwitz(a)
+    assert len(h.coefficients) == len(coeffs)
+    assert all(same(p, q) for p, q in zip(h.coefficients, coeffs))
+    assert all(same(p, q) for p, q in zip(h.minors, minors))
+    assert same(h.charpoly, a.charpoly(LAM).as_expr())
+    n = len(coeffs) - 1
+    # Liu: Delta_(n-1) = 0, a_n and Delta_1 .. Delta_(n-2) positive, omega^2 = a_n D_(n-3)/D_(n-2).
+    assert same(h.hopf.zero, minors[n - 2])
+    assert set(h.hopf.positive) == {f"a{n}"} | {f"Delta_{k}" for k in range(1, n - 1)}
+    assert same(h.hopf.positive[f"a{n}"], coeffs[n])
+    if h.hopf.omega_squared is not None:
+        delta = [1] + minors
+        assert sympy.simplify(h.hopf.omega_squared - coeffs[n] * delta[n - 3] / delta[n - 2]) == 0
+
+
+def test_the_issue_example_prints_the_cli_report():
+    h = hopf.hurwitz([["0", "1"], ["-k", "mu"]])
+    text = str(h)
+    assert "Delta_1 = -mu" in text and "omega^2 = a2 = k" in text
+    k, mu = sympy.symbols("k mu")
+    assert h.coefficients == [1, -mu, k]
+    assert h.hopf.zero == -mu and h.hopf.omega_squared == k
+    assert h.variables == (k, mu)
+
+
+def test_matches_the_cli_json(cli, tmp_path):
+    rows = [["-a", "b", "0"], ["1", "-c*a", "2/3*b"], ["a*b", "0", "-1 + c"]]
+    path = tmp_path / "m.txt"
+    path.write_text("\n".join(", ".join(r) for r in rows) + "\n")
+    theirs = cli.json("hurwitz", path, "--format", "json")
+    for ours in (hopf.hurwitz(rows), hopf.hurwitz(path), hopf.hurwitz(sympy.Matrix(sympy.sympify(rows)))):
+        assert [str(v) for v in ours.variables] == theirs["variables"]
+        names = {n: sympy.Symbol(n) for n in theirs["variables"]}
+        read = lambda s: sympy.sympify(s, locals=names)  # noqa: E731
+        assert all(same(p, read(q)) for p, q in zip(ours.coefficients, theirs["charpoly"]))
+        assert all(same(p, read(q)) for p, q in zip(ours.minors, theirs["hurwitz"]))
+        assert same(ours.hopf.zero, read(theirs["hopf"]["zero"]))
+        assert [same(p, read(q)) for p, q in zip(ours.hopf.positive.values(), theirs["hopf"]["positive"])] == [True] * 2
+        num, den = theirs["hopf"]["omega_squared"]
+        assert sympy.simplify(ours.hopf.omega_squared - read(num) / read(den)) == 0
+    assert str(hopf.hurwitz(path)) == cli.stdout("hurwitz", path)
+
+
+def test_terms_flint_and_notebook_forms():
+    h = hopf.hurwitz([["0", "1"], ["-k", "1/2*mu"]])
+    from fractions import Fraction
+
+    assert h.terms("a1") == {(0, 1): Fraction(-1, 2)}
+    assert set(h.terms()) == {"a0", "a1", "a2", "Delta_1", "Delta_2"}
+    assert "\\Delta_{1}" in h._repr_latex_() and h._repr_markdown_().startswith("**Hurwitz")
+    flint = pytest.importorskip("flint")
+    p = h.as_flint("Delta_2")
+    assert isinstance(p, flint.fmpq_mpoly) and str(p).replace(" ", "") in ("-1/2*k*mu", "-1/2*k*mu")
+
+
+def test_pi_is_the_constant_in_the_panel():
+    h = hopf.panel.derive(2)
+    assert sympy.pi in h.coefficients[-1].atoms(sympy.NumberSymbol)
+
+
+BAD_FILES = [
+    ("1, $\n", "unexpected character '$'"),
+    ("# only a comment\n\n", "no matrix rows found"),
+    ("1, 2\n3\n", None),
+    ("x^99999999999\n", None),
+]
+
+
+@pytest.mark.parametrize("text, words", BAD_FILES)
+def test_bad_matrix_files_raise_the_cli_message(cli, tmp_path, text, words):
+    path = tmp_path / "bad.txt"
+    path.write_text(text)
+    code, message = cli.error("hurwitz", path)
+    assert code == "2"
+    with pytest.raises(hopf.InputError) as e:
+        hopf.hurwitz(path)
+    assert str(e.value) == message
+    assert words is None or words in message
+    assert isinstance(e.value, ValueError)
+
+
+def test_too_large_a_matrix_is_the_cli_message(cli, tmp_path):
+    path = tmp_path / "big.txt"
+    path.write_text("\n".join(", ".join(["1"] * 41) for _ in range(41)) + "\n")
+    code, message = cli.error("hurwitz", path)
+    with pytest.raises(hopf.InputError, match="larger than the 40x40") as e:
+        hopf.hurwitz(path)
+    assert (code, str(e.value)) == ("2", message)
+
+
+def test_a_term_budget_passed_names_the_python_option(cli, tmp_path):
+    path = tmp_path / "m.txt"
+    path.write_text("a + b + c, d + e\nf + g, h + i\n")
+    _, message = cli.error("hurwitz", path, "--max-terms", "1")
+    with pytest.raises(hopf.InputError) as e:
+        hopf.hurwitz(path, max_terms=1)
+    assert str(e.value) == message.replace("--max-terms", "max_terms")
+
+
+@pytest.mark.parametrize(
+    "bad, words",
+    [
+        (42, "expected a sympy.Matrix"),
+        ([1, 2], "each row must be a list"),
+        ([["x, y"]], "without commas"),
+        ([["sin(x)"]], "<matrix>:1:"),
+    ],
+)
+def test_bad_in_memory_matrices(bad, words):
+    with pytest.raises(hopf.InputError, match=words.replace("(", r"\(")):
+        hopf.hurwitz(bad)
+
+
+def test_a_missing_file_and_a_bad_algorithm():
+    with pytest.raises(hopf.InputError, match="cannot read the matrix file"):
+        hopf.hurwitz("/nonexistent/matrix.txt")
+    with pytest.raises(hopf.InputError, match="algorithm = \"fast\" is not allowed"):
+        hopf.hurwitz([["1"]], algorithm="fast")
+    with pytest.raises(hopf.InputError, match="is not a coefficient or minor"):
+        hopf.hurwitz([["1"]]).terms("Delta_7")
+
+
+def test_a_1x1_matrix_has_no_hopf_conditions():
+    h = hopf.hurwitz([["-a"]])
+    assert h.hopf is None and h.minors == [sympy.Symbol("a")]
