@@ -6,12 +6,14 @@ use std::path::PathBuf;
 use std::sync::Arc;
 
 use hopf_eval::compile::codegen::{generate, Language};
+use hopf_eval::format_number;
 use hopf_jobs::{shard_files, Shard};
 use hopf_model::{
     analyse_numeric_equilibrium, find_hopf_points, map_table, merge_map, model_formulas, Formulas,
     HopfQuery, MapPlan, MapRecord, MapRequest, Model, ModelFormat, PointStatus, StabilityMap,
     MAP_PREFIX,
 };
+use hopf_poly::shown;
 use hopf_report::model::{
     analysis_report, dropped_roots, formulas_header, hopf_points_json, map_files, numeric_report,
     rejected_lines, search_context,
@@ -40,14 +42,36 @@ pub struct NativeModel {
     file: Arc<ModelFile>,
 }
 
-/// A model error as `name: error`, by its kind; a passed term budget says how to try anyway.
+/// A model error as `hopf model` words it (`failure` in `src/commands/model.rs`), with the
+/// Python argument where the CLI names its option; else `name: error` by its kind, a passed
+/// term budget saying how to try anyway.
 fn failure(name: &str, e: &hopf_model::Error) -> PyErr {
-    match e {
-        hopf_model::Error::Derive(d @ hopf_derive::Error::TooLarge { .. }) => {
-            crate::hurwitz::budgeted(name, d)
+    use hopf_model::Error as E;
+    let message = match e {
+        E::NotAnAssignment { item } => format!("values {}: {e}", shown(item)),
+        E::NotFinite { item, value } => format!(
+            "values {}: the value {} is not a finite number",
+            shown(item),
+            shown(value)
+        ),
+        E::NoValue { parameter } => {
+            format!("{e}; give it in [values] or with values={{\"{parameter}\": VALUE}}")
         }
-        _ => of_kind(e.kind(), format!("{name}: {e}")),
-    }
+        E::UnknownParameter { .. } => e.to_string(),
+        E::BadRange { lo, hi } => format!(
+            "range = ({}, {}): {e}",
+            format_number(*lo),
+            format_number(*hi)
+        ),
+        E::BadAxis { text, .. } => format!("map {}: {e}", shown(text)),
+        E::SameAxes { parameter } => format!("map names {parameter} twice; {e}"),
+        E::TooManyPoints { .. } => format!("map {e}"),
+        E::Derive(d @ hopf_derive::Error::TooLarge { .. }) => {
+            return crate::hurwitz::budgeted(name, d)
+        }
+        _ => format!("{name}: {e}"),
+    };
+    of_kind(e.kind(), message)
 }
 
 /// `(i, n)` as the library's shard, checked by its parser.
@@ -116,9 +140,11 @@ fn formulas(name: &str) -> PyResult<Formulas> {
         "charpoly" => Formulas::Charpoly,
         "hurwitz" => Formulas::Hurwitz,
         "all" => Formulas::All,
-        other => return Err(input_error(format!(
+        other => {
+            return Err(input_error(format!(
             "what = {other:?} is not allowed: for a model use \"charpoly\", \"hurwitz\" or \"all\""
-        ))),
+        )))
+        }
     })
 }
 
@@ -212,7 +238,7 @@ impl NativeModel {
                 let fail = |e: hopf_model::Error| failure(name, &e);
                 let k = model
                     .parameter_index(&parameter, "hopf_points")
-                    .map_err(fail)?;
+                    .map_err(|e| of_kind(e.kind(), format!("{name}: {e}")))?;
                 let parameter = model.parameters[k].as_str();
                 let values = model
                     .parameter_values(&assignments, "values", &[k])
