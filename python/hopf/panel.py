@@ -154,16 +154,16 @@ def regions(
     return RegionsPart(files=files, table=frame(csv_text, as_pandas))
 
 
-def merge_regions(parts: Sequence[RegionsPart], *, as_pandas: Optional[bool] = None) -> Any:
+def merge_regions(parts: Sequence[RegionsPart], *, as_pandas: Optional[bool] = None) -> RegionsPart:
     """The chart of the shards ``parts`` (every shard once, of one chart), merged and checked
-    as ``hopf regions --merge`` does."""
+    as ``hopf regions --merge`` does: its ``regions.csv`` and table."""
     with tempfile.TemporaryDirectory() as d:
         for part in parts:
             for name, text in part.files:
                 with open(os.path.join(d, name), "w", encoding="utf-8") as f:
                     f.write(text)
         text, _ = _native.panel_regions_merge(d)
-    return frame(text, as_pandas)
+    return RegionsPart(files=[("regions.csv", text)], table=frame(text, as_pandas))
 
 
 __all__ = ["derive", "flutter", "flutter_point", "flutter_config", "lco", "regions", "merge_regions", "FlutterGrid", "LcoResult", "RegionsPart"]

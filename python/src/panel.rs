@@ -10,7 +10,7 @@ use hopf_panel::config::{Analysis, ConfigTable};
 use hopf_panel::grid::flutter_grid;
 use hopf_panel::lco::lco_run;
 use hopf_panel::point::analyse_point;
-use hopf_panel::regions::{chart, merge, table, ChartRecord, ChartSpec, SHARD_PREFIX};
+use hopf_panel::regions::{chart, merge, table, ChartAxis, ChartRecord, ChartSpec, SHARD_PREFIX};
 use hopf_panel::si_flutter::PanelSolver;
 use hopf_panel::{analyse_panel, check_point_values, Method};
 use hopf_report::hurwitz::panel_report;
@@ -162,7 +162,16 @@ pub fn panel_regions(
     let (x, y) = (axis(p1), axis(r_t));
     let r_t_values: Vec<f64> = (0..y.count).map(|j| y.value(j)).collect();
     check_point_values(None, &[p2], &r_t_values).map_err(failure)?;
-    let spec = ChartSpec::new(modes, p2, x, y).map_err(failure)?;
+    let spec = ChartSpec::new(modes, p2, x, y).map_err(|e| match e {
+        hopf_panel::Error::ChartAxis { axis, why } => {
+            let (name, (lo, hi, n)) = match axis {
+                ChartAxis::P1 => ("p1", p1),
+                ChartAxis::RT => ("rt", r_t),
+            };
+            input_error(format!("{name} = ({lo}, {hi}, {n}): {why}"))
+        }
+        other => failure(other),
+    })?;
     let total = shard.share(spec.r_t.count) as u64;
     run_long(py, total, progress.as_ref(), move |hook| {
         guarded(|| {
