@@ -60,10 +60,18 @@ class Analysis:
     def _expr(self, terms: List[_poly.Term]) -> sympy.Expr:
         return _poly.to_sympy(terms, self.variables)
 
+    def expression(self, name: str) -> sympy.Expr:
+        """One quantity as a SymPy expression, by name (``"a3"``, ``"Delta_2"``), converting only
+        that one."""
+        cache = self.__dict__.setdefault("_expressions", {})
+        if name not in cache:
+            cache[name] = self._expr(self._lookup(self._named_terms(), name))
+        return cache[name]
+
     @cached_property
     def coefficients(self) -> List[sympy.Expr]:
         """``a0 .. an`` of ``det(lambda I - A) = a0 lambda^n + ... + an`` (``a0 = 1``)."""
-        return [self._expr(t) for t in self._native["charpoly"]]
+        return [self.expression(f"a{k}") for k in range(len(self._native["charpoly"]))]
 
     @cached_property
     def charpoly(self) -> sympy.Expr:
@@ -74,7 +82,7 @@ class Analysis:
     @cached_property
     def minors(self) -> List[sympy.Expr]:
         """The Hurwitz minors ``Delta_1 .. Delta_n``."""
-        return [self._expr(t) for t in self._native["minors"]]
+        return [self.expression(f"Delta_{k + 1}") for k in range(len(self._native["minors"]))]
 
     @cached_property
     def hopf(self) -> Optional[HopfConditions]:

@@ -8,18 +8,58 @@ from fractions import Fraction
 from typing import Any, Dict, List, Sequence, Tuple
 
 import sympy
+from sympy.core.add import _addsort
+from sympy.core.mul import _mulsort
 
 #: One term: numerator, denominator, exponents (in the order of the variables).
 Term = Tuple[int, int, Sequence[int]]
 
 
-def to_sympy(terms: List[Term], gens: Sequence[sympy.Symbol]) -> sympy.Expr:
-    """The SymPy expression of ``terms`` over ``gens``, via ``sympy.Poly.from_dict`` over QQ."""
+def to_sympy(terms: List[Term], gens: Sequence[sympy.Expr]) -> sympy.Expr:
+    """The SymPy expression of ``terms`` over ``gens``.
+
+    Built from the terms without SymPy's canonicalisation, in the canonical form it would
+    reach: each product's factors sorted as ``Mul`` sorts them (number first), the sum's terms
+    sorted as ``Add`` sorts them (number first). The result is the expression that
+    ``sympy.Poly.from_dict(..., domain=QQ).as_expr()`` gives, with the same ``args``, about
+    three times faster (the tests compare the two)."""
+    powers: Dict[Tuple[int, int], sympy.Expr] = {}
+    constant = sympy.Integer(0)
+    summands = []
+    for n, d, exps in terms:
+        factors = []
+        for v, k in enumerate(exps):
+            if k:
+                power = powers.get((v, k))
+                if power is None:
+                    power = powers[(v, k)] = gens[v] if k == 1 else sympy.Pow(gens[v], k)
+                factors.append(power)
+        c = sympy.Rational(n, d)
+        if not factors:
+            constant = c
+            continue
+        _mulsort(factors)
+        if c == 1 and len(factors) == 1:
+            summands.append(factors[0])
+        else:
+            summands.append(sympy.Mul._from_args(factors if c == 1 else [c] + factors))
+    if not summands:
+        return constant
+    if constant == 0 and len(summands) == 1:
+        return summands[0]
+    _addsort(summands)
+    if constant != 0:
+        summands.insert(0, constant)
+    return sympy.Add._from_args(summands)
+
+
+def to_sympy_canonical(terms: List[Term], gens: Sequence[sympy.Expr]) -> sympy.Expr:
+    """The same expression through ``sympy.Poly.from_dict(..., domain=QQ).as_expr()`` (the
+    reference :func:`to_sympy` is tested against)."""
     if not terms:
         return sympy.Integer(0)
     if not gens:
-        n, d, _ = terms[0]
-        return sympy.Rational(n, d)
+        return sympy.Rational(terms[0][0], terms[0][1])
     qq = sympy.QQ
     rep = {tuple(e): qq(n, d) for n, d, e in terms}
     return sympy.Poly.from_dict(rep, *gens, domain=qq).as_expr()

@@ -165,3 +165,20 @@ def test_a_missing_file_and_a_bad_algorithm():
 def test_a_1x1_matrix_has_no_hopf_conditions():
     h = hopf.hurwitz([["-a"]])
     assert h.hopf is None and h.minors == [sympy.Symbol("a")]
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_expressions_from_terms_are_sympys_canonical_ones(seed):
+    from hopf import _poly
+
+    rng = random.Random(seed)
+    a = random_matrix(rng, 4)
+    for h in (hopf.hurwitz(a), hopf.panel.derive(2)):
+        for terms in h._native["charpoly"] + h._native["minors"]:
+            ours = _poly.to_sympy(terms, h.variables)
+            theirs = _poly.to_sympy_canonical(terms, h.variables)
+            assert ours == theirs and ours.args == theirs.args and hash(ours) == hash(theirs)
+    assert _poly.to_sympy([], h.variables) == 0
+    assert _poly.to_sympy([(3, 2, (0, 0, 0))], sympy.symbols("x y z")) == sympy.Rational(3, 2)
+    x = sympy.Symbol("x")
+    assert _poly.to_sympy([(-1, 1, (1,)), (5, 1, (0,))], [x]).args == (5 - x).args
