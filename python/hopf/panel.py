@@ -39,7 +39,8 @@ def derive(modes: int, *, algorithm: str = "auto") -> Analysis:
 @dataclass(frozen=True)
 class FlutterGrid:
     """The flutter points of every ``(p2[i], R_T[j])``: arrays of shape ``(len(p2), len(rt))``.
-    ``p1_div`` is NaN where the flat panel is stable from ``p1 = 0``; every value is NaN where
+    ``l1`` is Kuznetsov's first Lyapunov coefficient at the flutter point (negative:
+    supercritical). ``p1_div`` is NaN where the flat panel is stable from ``p1 = 0``; every value is NaN where
     ``status`` is ``"no-flutter"`` (``"flutter"`` or ``"window"`` elsewhere, as the CLI's
     CSV)."""
 
@@ -48,6 +49,7 @@ class FlutterGrid:
     p1_cr: np.ndarray
     omega: np.ndarray
     p1_div: np.ndarray
+    l1: np.ndarray
     status: np.ndarray
 
 
@@ -69,9 +71,10 @@ def flutter(
     interrupts; ``progress`` is a callable ``(done, total)`` or True for tqdm."""
     p2s, rts = _values(p2), _values(rt)
     with reporter(progress, "flutter") as report:
-        text = _native.panel_flutter(int(modes), p2s, rts, method, False, report)
+        text, l1 = _native.panel_flutter(int(modes), p2s, rts, method, False, report)
     table = columns(text)
     shape = (len(p2s), len(rts))
+    table["l1"] = np.array([np.nan if v is None else v for v in l1], dtype=np.float64)
     grid = {k: v.reshape(shape) for k, v in table.items()}
     return FlutterGrid(
         p2=grid["p2"],
@@ -79,6 +82,7 @@ def flutter(
         p1_cr=grid["p1_cr"],
         omega=grid["omega"],
         p1_div=grid["p1_div"],
+        l1=grid["l1"],
         status=grid["status"],
     )
 
@@ -86,7 +90,8 @@ def flutter(
 def flutter_point(modes: int, p2: float, rt: float, *, method: str = "hurwitz") -> Dict[str, Any]:
     """One point with its first Lyapunov coefficient ``l1``, kind and the buckled branch: the
     dict of ``hopf flutter --p2 P --rt R --format json``."""
-    return json.loads(_native.panel_flutter(int(modes), [float(p2)], [float(rt)], method, True, None))
+    text, _ = _native.panel_flutter(int(modes), [float(p2)], [float(rt)], method, True, None)
+    return json.loads(text)
 
 
 def flutter_config(path: Union[str, "os.PathLike[str]"], *, method: str = "hurwitz", matched: bool = False) -> Dict[str, Any]:

@@ -7,7 +7,7 @@ use std::path::PathBuf;
 use hopf_eval::MapAxis;
 use hopf_jobs::{shard_files, Shard};
 use hopf_panel::config::{Analysis, ConfigTable};
-use hopf_panel::grid::flutter_grid;
+use hopf_panel::grid::{flutter_grid, grid_l1};
 use hopf_panel::lco::lco_run;
 use hopf_panel::point::analyse_point;
 use hopf_panel::regions::{chart, merge, table, ChartAxis, ChartRecord, ChartSpec, SHARD_PREFIX};
@@ -61,7 +61,8 @@ pub fn panel_derive<'py>(
 }
 
 /// `hopf flutter --p2 .. --rt ..`: one point's JSON report (`point` true, one value each), or
-/// the grid of every `(p2, R_T)` pair as the CLI's CSV.
+/// the grid of every `(p2, R_T)` pair as the CLI's CSV, with each point's `l1`
+/// (`hopf_panel::grid::grid_l1`).
 #[pyfunction]
 #[pyo3(signature = (modes, p2, r_t, method_name, point, progress=None))]
 pub fn panel_flutter(
@@ -72,7 +73,7 @@ pub fn panel_flutter(
     method_name: &str,
     point: bool,
     progress: Option<Bound<'_, PyAny>>,
-) -> PyResult<String> {
+) -> PyResult<(String, Vec<Option<f64>>)> {
     let m = method(method_name)?;
     if point {
         let ([p2], [r_t]) = (&p2[..], &r_t[..]) else {
@@ -82,13 +83,8 @@ pub fn panel_flutter(
         return run_long(py, 0, None, move |_| {
             guarded(|| {
                 let point = analyse_point(m, modes, p2, r_t).map_err(failure)?;
-                Ok(hopf_report::flutter::point_json(
-                    modes as u32,
-                    m,
-                    p2,
-                    r_t,
-                    &point,
-                ))
+                let json = hopf_report::flutter::point_json(modes as u32, m, p2, r_t, &point);
+                Ok((json, Vec::new()))
             })
         });
     }
@@ -97,7 +93,8 @@ pub fn panel_flutter(
     run_long(py, total, progress.as_ref(), move |hook| {
         guarded(|| {
             let grid = flutter_grid(m, modes, &p2, &r_t, &|| hook.step()).map_err(failure)?;
-            Ok(hopf_report::flutter::grid_csv(&grid))
+            let l1 = grid_l1(modes, &grid).map_err(failure)?;
+            Ok((hopf_report::flutter::grid_csv(&grid), l1))
         })
     })
 }

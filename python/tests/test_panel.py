@@ -35,6 +35,8 @@ def test_flutter_grid_is_the_cli_csv(cli):
         num = lambda s: float(s) if s else np.nan  # noqa: E731
         assert np.allclose([num(p1_cr), num(omega), num(p1_div)], [float(got[0]), float(got[1]), float(got[2])], rtol=1e-12, equal_nan=True)
         assert str(got[3]) == status
+    point = hopf.panel.flutter_point(2, 0.5, 15.0)
+    assert g.l1[1, 1] == point["l1"] and g.p1_cr[1, 1] == point["p1_cr"]
     # The 2-mode closed form at R_T = 0, p2 -> 0 (the paper's p1_cr = 273.96...; docs/paper.md).
     assert g.p1_cr[0, 0] == pytest.approx(273.965, rel=1e-4)
 

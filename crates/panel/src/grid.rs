@@ -3,6 +3,7 @@
 
 use rayon::prelude::*;
 
+use crate::dynamics::PanelDynamics;
 use crate::error::Result;
 use crate::flutter::{FlutterPoint, FlutterSolver, Method};
 
@@ -66,4 +67,29 @@ pub fn flutter_grid(
         .zip(solved)
         .map(|((p2, r_t), flutter)| GridPoint { p2, r_t, flutter })
         .collect())
+}
+
+/// Kuznetsov's first Lyapunov coefficient `l1` of the flat panel at each flutter point of
+/// `grid` (of the `modes`-mode panel), `None` where there is none: the `l1` of
+/// [`crate::point::analyse_point`] for every point at once, in parallel.
+///
+/// ```
+/// use hopf_panel::grid::{flutter_grid, grid_l1};
+/// use hopf_panel::Method;
+/// let grid = flutter_grid(Method::Hurwitz, 2, &[0.1], &[0.0, 1.0], &|| {}).unwrap();
+/// let l1 = grid_l1(2, &grid).unwrap();
+/// let point = hopf_panel::point::analyse_point(Method::Hurwitz, 2, 0.1, 1.0).unwrap();
+/// let hopf_panel::point::PointOutcome::Flutter(flat) = point.outcome else { panic!() };
+/// assert_eq!(l1[1], Some(flat.l1));
+/// ```
+pub fn grid_l1(modes: usize, grid: &[GridPoint]) -> Result<Vec<Option<f64>>> {
+    let dynamics = PanelDynamics::of_modes(modes)?;
+    grid.par_iter()
+        .map(|g| match &g.flutter {
+            Ok(p) => dynamics
+                .flutter_normal_form(p.p1_cr, g.p2, g.r_t)
+                .map(|f| Some(f.normal_form.l1)),
+            Err(_) => Ok(None),
+        })
+        .collect()
 }
