@@ -4,8 +4,10 @@
 For the 6x6, 8x8 and 10x10 panel Jacobians (3, 4 and 5 modes) and a random 6x6
 matrix it times the exact route to ``Delta_(n-1)`` (the Hopf condition):
 
-* ``hopf.hurwitz(sympy.Matrix)``: every coefficient and minor, plus their conversion to SymPy
-  expressions (built from terms; the conversion's share is printed);
+* ``hopf.hurwitz(sympy.Matrix)``: every coefficient and minor, plus the conversion of
+  ``Delta_(n-1)`` to a SymPy expression (built from terms; its share is printed), then of every
+  quantity; for the panel also with the panel's weighted homogeneity (``homogeneity=``, the rule
+  ``hopf derive`` uses);
 * SymPy's ``DomainMatrix`` route (Berkowitz ``charpoly``, then the Hurwitz block's
   fraction-free ``det``) and its ``Matrix`` route (``charpoly``, then ``det(method="bareiss")``),
   both for ``Delta_(n-1)`` only, the latter within a time limit;
@@ -81,13 +83,22 @@ def random_matrix(n, seed=1):
     return sympy.Matrix(n, n, lambda i, j: entry())
 
 
-def hopf_route(a):
+#: The panel's weights (those ``hopf derive`` uses): ``lambda I - A`` is homogeneous under them.
+PANEL_WEIGHTS = ("pi", {"pi": 1, "p1": 4, "p2": 2, "R_T": 2}, 2)
+
+
+def hopf_route(a, homogeneity=None):
+    """hopf.hurwitz (every coefficient and minor, exactly), then Delta_(n-1) as a SymPy
+    expression (what the SymPy routes give), and every quantity's conversion for reference."""
     start = time.perf_counter()
-    h = hopf.hurwitz(a)
+    h = hopf.hurwitz(a, max_terms=1e9, homogeneity=homogeneity)
     core = time.perf_counter() - start
     start = time.perf_counter()
-    h.coefficients, h.minors  # noqa: B018 - the conversion to SymPy expressions
-    return core, time.perf_counter() - start, h
+    h.expression(f"Delta_{a.rows - 1}")
+    conversion = time.perf_counter() - start
+    start = time.perf_counter()
+    h.coefficients, h.minors  # noqa: B018 - the conversion of the rest
+    return core, conversion, time.perf_counter() - start + conversion, h
 
 
 def domain_route(a):
@@ -196,7 +207,11 @@ def main():
              ("panel 10x10 (5 modes)", panel_matrix(5)), ("random 6x6", random_matrix(6))]
     rows, lam_rows = [], []
     for name, a in cases:
-        core, conversion, h = hopf_route(a)
+        core, conversion, every, h = hopf_route(a)
+        weighted = None
+        if name.startswith("panel"):
+            w_core, w_conversion, _, _ = hopf_route(a, PANEL_WEIGHTS)
+            weighted = w_core + w_conversion
         total = core + conversion
         point = check_point(h, rng)
         ours = value_of_terms(h.terms(f"Delta_{a.rows - 1}"), point)
@@ -209,16 +224,19 @@ def main():
         assert f is None or flint_value(f, h, point) == ours, "python-flint disagrees"
         terms = len(h.terms(f"Delta_{a.rows - 1}"))
         ratio = "" if t_domain is None else f"{t_domain / total:.0f}x"
+        w_ratio = "" if t_domain is None or weighted is None else f" ({t_domain / weighted:.0f}x)"
         rows.append(f"| {name} | {terms} | {fmt(core)} + {fmt(conversion)} = {fmt(total)} ({conversion / total:.0%}) "
-                    f"| {fmt(t_domain)} | {ratio} | {fmt(t_matrix) if t_matrix else f'> {args.limit:.0f} s'} | {fmt(t_flint)} |")
+                    f"| {fmt(every)} | {fmt(weighted)} | {fmt(t_domain)} | {ratio}{w_ratio} "
+                    f"| {fmt(t_matrix) if t_matrix else f'> {args.limit:.0f} s'} | {fmt(t_flint)} |")
         print(rows[-1], flush=True)
         c_ours, c_theirs, l_ours, l_theirs = lambdify_case(h, args.points, rng)
         lam_rows.append(f"| {name} | {fmt(c_ours)} | {fmt(c_theirs)} | {fmt(l_ours)} | {fmt(l_theirs)} | {l_theirs / l_ours:.1f}x |")
         print(lam_rows[-1], flush=True)
     print()
-    print("| matrix | terms of Delta_(n-1) | hopf.hurwitz: Rust + SymPy conversion = total (conversion's share) "
-          "| SymPy DomainMatrix | DomainMatrix / hopf | SymPy Matrix | python-flint |")
-    print("|---|---|---|---|---|---|---|")
+    print("| matrix | terms of Delta_(n-1) | hopf.hurwitz + Delta_(n-1) to SymPy = total (conversion's share) "
+          "| converting every a_k and Delta_k | with the panel's homogeneity | SymPy DomainMatrix "
+          "| DomainMatrix / hopf (with homogeneity) | SymPy Matrix | python-flint |")
+    print("|---|---|---|---|---|---|---|---|---|")
     print("\n".join(rows))
     print()
     print(f"| Delta_(n-1) of | hopf.lambdify compile | sympy.lambdify | hopf, {args.points:,} points | sympy (numpy), {args.points:,} points | speed-up |")

@@ -4,7 +4,7 @@ or a matrix file."""
 from __future__ import annotations
 
 import os
-from typing import Any, Sequence, Union
+from typing import Any, Mapping, Optional, Sequence, Tuple, Union
 
 from . import _native
 from ._analysis import Analysis
@@ -41,7 +41,13 @@ def matrix_text(a: Any) -> str:
     return "\n".join(rows)
 
 
-def hurwitz(a: MatrixLike, *, algorithm: str = "auto", max_terms: float = 1_000_000) -> Analysis:
+def hurwitz(
+    a: MatrixLike,
+    *,
+    algorithm: str = "auto",
+    max_terms: float = 1_000_000,
+    homogeneity: Optional[Tuple[str, Mapping[str, int], int]] = None,
+) -> Analysis:
     """The characteristic polynomial, Hurwitz minors and Liu's Hopf conditions of the square
     matrix ``a``, exactly: what ``hopf hurwitz FILE`` computes.
 
@@ -49,6 +55,11 @@ def hurwitz(a: MatrixLike, *, algorithm: str = "auto", max_terms: float = 1_000_
     lists of strings (or numbers), or the path of a matrix file (one row per line, entries
     separated by commas). ``algorithm`` is ``"auto"``, ``"modular"`` or ``"bareiss"``;
     ``max_terms`` caps the terms of any coefficient or minor (checked before expanding).
+    ``homogeneity=(eliminated, weights, lambda_weight)``: integer weights of the variables and
+    of lambda under which ``lambda I - A`` is homogeneous (the panel's are
+    ``("pi", {"pi": 1, "p1": 4, "p2": 2, "R_T": 2}, 2)``); ``eliminated`` is set to 1 during the
+    derivation and restored after, which makes it lighter (``hopf_derive::Homogeneity``; an
+    input that is not homogeneous under them is an :class:`hopf.InputError`).
 
     Raises :class:`hopf.InputError` (bad input: the CLI's one-line message) or
     :class:`hopf.NoResultError`. The GIL is released while it runs; Ctrl-C interrupts it.
@@ -69,4 +80,8 @@ def hurwitz(a: MatrixLike, *, algorithm: str = "auto", max_terms: float = 1_000_
             raise InputError(f"{name}: cannot read the matrix file: {e}") from None
     else:
         name, text = IN_MEMORY, matrix_text(a)
-    return Analysis(_native.hurwitz_text(text, name, algorithm, float(max_terms)))
+    weights = None
+    if homogeneity is not None:
+        eliminated, by_name, lam = homogeneity
+        weights = (str(eliminated), [(str(k), int(v)) for k, v in by_name.items()], int(lam))
+    return Analysis(_native.hurwitz_text(text, name, algorithm, float(max_terms), weights))

@@ -14,7 +14,13 @@ class NoResultError(RuntimeError):
 _Progress = Optional[Callable[[int, int], object]]
 _Files = List[Tuple[str, str]]
 
-def hurwitz_text(text: str, name: str, algorithm_name: str = "auto", max_terms: float = 1e6) -> Dict[str, Any]: ...
+def hurwitz_text(
+    text: str,
+    name: str,
+    algorithm_name: str = "auto",
+    max_terms: float = 1e6,
+    homogeneity: Optional[Tuple[str, List[Tuple[str, int]], int]] = None,
+) -> Dict[str, Any]: ...
 def compile_tape(exprs: List[str], args: List[str]) -> Tape: ...
 
 class Tape:

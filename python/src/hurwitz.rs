@@ -2,7 +2,10 @@
 //! `hopf_derive::derive_within`, then `hopf_report::hurwitz::matrix_report`), with the
 //! polynomials handed back as terms for SymPy and python-flint.
 
-use hopf_derive::{derive_within, Algorithm, HurwitzAnalysis, LAMBDA, MAX_MATRIX_SIZE};
+use hopf_derive::{
+    characteristic_coefficients, derive_within, Algorithm, Homogeneity, HurwitzAnalysis, LAMBDA,
+    MAX_MATRIX_SIZE,
+};
 use hopf_poly::{Error as PolyError, Poly, PolyMatrix};
 use hopf_report::hurwitz::matrix_report;
 use hopf_report::SymbolicFormat;
@@ -102,23 +105,35 @@ pub fn analysis_dict<'py>(
     Ok(d)
 }
 
+/// A weighted-homogeneity rule: the variable set to 1, every variable's weight, lambda's.
+pub type Weights = (String, Vec<(String, u32)>, u32);
+
 /// `hopf hurwitz`: the matrix text `text` (named `name` in messages) analysed by `algorithm`
-/// within `max_terms` terms per coefficient or minor.
+/// within `max_terms` terms per coefficient or minor; with `homogeneity`, the derivation of
+/// `hopf_derive::derive_within` under that `Homogeneity` (as `hopf derive` runs the panel's).
 #[pyfunction]
-#[pyo3(signature = (text, name, algorithm_name = "auto", max_terms = 1e6))]
+#[pyo3(signature = (text, name, algorithm_name = "auto", max_terms = 1e6, homogeneity = None))]
 pub fn hurwitz_text<'py>(
     py: Python<'py>,
     text: String,
     name: String,
     algorithm_name: &str,
     max_terms: f64,
+    homogeneity: Option<Weights>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let algorithm = algorithm(algorithm_name)?;
+    let homogeneity = homogeneity.map(|(eliminated, weights, lambda)| {
+        let weights: Vec<(&str, u32)> = weights.iter().map(|(n, w)| (n.as_str(), *w)).collect();
+        Homogeneity::new(&eliminated, &weights, lambda)
+    });
     let (analysis, variables, report) = run_long(py, 0, None, move |_| {
         guarded(|| {
             let matrix = read_matrix(&text, &name)?;
-            let derivation = derive_within(&matrix, algorithm, None, max_terms)
+            let derivation = derive_within(&matrix, algorithm, homogeneity.as_ref(), max_terms)
                 .map_err(|e| budgeted(&name, &e))?;
+            if homogeneity.is_some() {
+                check_homogeneous(&matrix, &derivation.coefficients, &name)?;
+            }
             let analysis = HurwitzAnalysis::from(derivation);
             let variables = matrix.vars().names().to_vec();
             let report = matrix_report(&analysis, &variables, &name, SymbolicFormat::Text);
@@ -126,6 +141,20 @@ pub fn hurwitz_text<'py>(
         })
     })?;
     analysis_dict(py, &analysis, &variables, report)
+}
+
+/// Refuses a derivation under weights that `lambda I - A` is not homogeneous under: then the
+/// restored coefficients differ from the matrix's own (Berkowitz, cheap). Where they agree, the
+/// coefficients are homogeneous, and so is every Hurwitz minor (a polynomial in them whose
+/// terms all have the minor's weight), so every restored minor is exact.
+fn check_homogeneous(matrix: &PolyMatrix, restored: &[Poly], name: &str) -> PyResult<()> {
+    let direct = characteristic_coefficients(matrix).map_err(|e| budgeted(name, &e))?;
+    if direct.as_slice() == restored {
+        return Ok(());
+    }
+    Err(input_error(format!(
+        "{name}: lambda*I - A is not homogeneous under the weights given (its characteristic polynomial's coefficients are not), so the homogeneity cannot be used; leave it out"
+    )))
 }
 
 /// A derivation's error as the CLI words it for `name`; a passed term budget says how to try

@@ -182,3 +182,26 @@ def test_expressions_from_terms_are_sympys_canonical_ones(seed):
     assert _poly.to_sympy([(3, 2, (0, 0, 0))], sympy.symbols("x y z")) == sympy.Rational(3, 2)
     x = sympy.Symbol("x")
     assert _poly.to_sympy([(-1, 1, (1,)), (5, 1, (0,))], [x]).args == (5 - x).args
+
+
+PANEL_WEIGHTS = ("pi", {"pi": 1, "p1": 4, "p2": 2, "R_T": 2}, 2)
+
+
+def test_the_panels_homogeneity_gives_the_same_analysis(root):
+    path = root / "examples" / "panel-2mode.txt"
+    plain, weighted = hopf.hurwitz(path), hopf.hurwitz(path, homogeneity=PANEL_WEIGHTS)
+    assert weighted.terms() == plain.terms()
+    # The panel's own derivation (hopf derive --modes 2) gives the same Delta_3.
+    assert sympy.expand(weighted.minors[2] - hopf.panel.derive(2).minors[2]) == 0
+
+
+@pytest.mark.parametrize(
+    "weights, words",
+    [
+        (("x", {"x": 1, "y": 1}, 1), "not homogeneous under the weights"),
+        (("x", {"x": 1}, 1), "`y` has no weight"),
+    ],
+)
+def test_weights_that_do_not_fit_are_refused(weights, words):
+    with pytest.raises(hopf.InputError, match=words):
+        hopf.hurwitz([["x", "1"], ["y", "x"]], homogeneity=weights)
