@@ -3,12 +3,38 @@ subexpressions, ``hopf_eval::compile``) and evaluated over numpy arrays without 
 
 from __future__ import annotations
 
-from typing import Any, List, Sequence, Union
+from typing import Any, List, Optional, Sequence, Union
 
 import numpy as np
+import sympy
 
 from . import _native
 from ._errors import InputError
+
+
+def _factor_text(f: sympy.Expr) -> Optional[str]:
+    if f.is_Symbol or f is sympy.pi:
+        return str(f)
+    if f.is_Pow and f.exp.is_Integer and f.exp > 0 and (f.base.is_Symbol or f.base is sympy.pi):
+        return f"{f.base}^{f.exp}"
+    return None
+
+
+def expression_text(expr: Any) -> str:
+    """``expr`` as the text hopf's parser reads: a polynomial written term by term straight from
+    SymPy's tree (SymPy's own printer sorts the terms, which takes seconds for thousands); any
+    other expression as SymPy prints it, for the parser to accept or name what it cannot."""
+    if isinstance(expr, str):
+        return expr
+    e = sympy.sympify(expr)
+    terms = []
+    for term in sympy.Add.make_args(e):
+        c, rest = term.as_coeff_Mul()
+        factors = [_factor_text(f) for f in sympy.Mul.make_args(rest)] if rest != 1 else []
+        if None in factors or not c.is_Rational:
+            return sympy.sstr(e, order="none")
+        terms.append("*".join([f"({c})"] + factors))
+    return " + ".join(terms)
 
 
 def _names(args: Any) -> List[str]:
@@ -24,7 +50,7 @@ class CompiledFunction:
 
     def __init__(self, exprs: Any, args: Any):
         self.single = not isinstance(exprs, (list, tuple))
-        texts = [str(e) for e in ([exprs] if self.single else exprs)]
+        texts = [expression_text(e) for e in ([exprs] if self.single else exprs)]
         self.args = _names(args)
         self._tape = _native.compile_tape(texts, self.args)
 
