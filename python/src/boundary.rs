@@ -10,13 +10,13 @@ use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::PyErr;
 
 create_exception!(
-    _native,
+    hopf,
     InputError,
     PyValueError,
     "The input is invalid (the CLI's exit code 2); the message is the CLI's one line."
 );
 create_exception!(
-    _native,
+    hopf,
     NoResultError,
     PyRuntimeError,
     "The input is valid but the asked-for result does not exist (the CLI's exit code 1)."

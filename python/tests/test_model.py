@@ -174,3 +174,17 @@ def test_bad_construction(root):
         hopf.Model.from_sympy(["x", "y"], ["a"], ["a - x"])
     with pytest.raises(hopf.InputError, match="the equilibrium is numeric"):
         hopf.Model.from_file(root / "examples/models/brusselator.ode").analysis()
+
+
+def test_progress_reaches_the_total_and_exceptions_pickle(root):
+    import pickle
+
+    seen = []
+    m = hopf.Model.from_file(root / BRUSSELATOR)
+    m.map(("a", 0.5, 2, 9), ("b", 0.5, 4, 7), progress=lambda done, total: seen.append((done, total)))
+    assert seen and seen[-1] == (7, 7) and all(t == 7 for _, t in seen)
+    try:
+        m.hopf_points("q")
+    except hopf.InputError as e:
+        again = pickle.loads(pickle.dumps(e))
+        assert type(again) is hopf.InputError and str(again) == str(e)
