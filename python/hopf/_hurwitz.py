@@ -8,7 +8,7 @@ from typing import Any, Mapping, Optional, Sequence, Tuple, Union
 
 from . import _native
 from ._analysis import Analysis
-from ._errors import InputError
+from ._errors import InputError, read_input
 
 #: What ``hurwitz`` takes: a ``sympy.Matrix``, rows of entries (strings or numbers), or a path.
 MatrixLike = Union[Any, Sequence[Sequence[Any]], str, "os.PathLike[str]"]
@@ -72,12 +72,7 @@ def hurwitz(
     (-mu, k)
     """
     if isinstance(a, (str, os.PathLike)):
-        name = os.fspath(a)
-        try:
-            with open(name, encoding="utf-8") as f:
-                text = f.read()
-        except (OSError, UnicodeDecodeError) as e:
-            raise InputError(f"{name}: cannot read the matrix file: {e}") from None
+        name, text = read_input(a, "matrix file")
     else:
         name, text = IN_MEMORY, matrix_text(a)
     weights = None

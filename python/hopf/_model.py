@@ -13,7 +13,7 @@ import numpy as np
 
 from . import _native
 from ._analysis import Analysis
-from ._errors import InputError
+from ._errors import InputError, read_input
 from ._progress import Progress, reporter
 
 #: An axis of a map: ``(parameter, lo, hi, count)``.
@@ -159,12 +159,7 @@ class Model:
     @classmethod
     def from_file(cls, path: Union[str, "os.PathLike[str]"]) -> "Model":
         """The model file ``path``: XPPAUT for ``.ode``, TOML otherwise (as the CLI)."""
-        name = os.fspath(path)
-        try:
-            with open(name, encoding="utf-8") as f:
-                text = f.read()
-        except (OSError, UnicodeDecodeError) as e:
-            raise InputError(f"{name}: cannot read the model file: {e}") from None
+        name, text = read_input(path, "model file")
         return cls(_native.NativeModel.read(text, name))
 
     @classmethod

@@ -23,6 +23,7 @@ import numpy as np
 
 from . import _native
 from ._analysis import Analysis
+from ._errors import read_input
 from ._progress import Progress, reporter
 from ._tables import columns, frame
 
@@ -97,9 +98,7 @@ def flutter_point(modes: int, p2: float, rt: float, *, method: str = "hurwitz") 
 def flutter_config(path: Union[str, "os.PathLike[str]"], *, method: str = "hurwitz", matched: bool = False) -> Dict[str, Any]:
     """The flutter speed of the physical panel configured in the TOML file ``path``: the dict
     of ``hopf flutter --config FILE --format json`` (``matched`` solves for the Mach number)."""
-    name = os.fspath(path)
-    with open(name, encoding="utf-8") as f:
-        text = f.read()
+    name, text = read_input(path, "configuration file")
     return json.loads(_native.panel_config_flutter(text, name, method, bool(matched)))
 
 
