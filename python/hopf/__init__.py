@@ -8,8 +8,10 @@ matching ``hopf`` command and raises its one-line message as an exception.
 Exact analysis
     hurwitz(A)            a sympy.Matrix, a list of lists of strings, or a matrix file ->
                           Analysis: .coefficients, .charpoly, .minors, .hopf (zero, positive,
-                          omega_squared), .variables, .terms(), .as_flint(); shown typeset in
-                          notebooks (_repr_latex_, _repr_markdown_); str() is the CLI's report.
+                          omega_squared), .variables, .expression(name), .terms(), .as_flint();
+                          shown typeset in notebooks (_repr_latex_, _repr_markdown_); str() is
+                          the CLI's report. homogeneity=(eliminated, weights, lambda_weight)
+                          derives under weighted homogeneity (checked).
 
 Models  (``hopf model``)
     Model.from_file(path) TOML or XPPAUT .ode;  Model.from_sympy(states, parameters,
@@ -24,7 +26,8 @@ Models  (``hopf model``)
     model.codegen(lang)   the formulas as Rust, C, Python, Julia or LaTeX
 
 The heated panel  (hopf.panel)
-    derive(modes), flutter(modes, p2, rt, method=...), flutter_point, flutter_config(path),
+    derive(modes), flutter(modes, p2, rt, method=...) -> arrays of p1_cr, omega, p1_div, l1,
+    flutter_point, flutter_config(path) (a physical panel from TOML),
     lco(...), regions(...), merge_regions(parts)
 
 The paper  (hopf.paper)
