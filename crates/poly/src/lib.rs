@@ -33,6 +33,7 @@ mod laplace;
 mod matrix;
 mod matrix_text;
 pub mod modular;
+mod modular_resultant;
 mod mul;
 mod pack;
 mod parse;

@@ -64,6 +64,18 @@ proptest! {
     }
 
     #[test]
+    fn resultant_in_three_variables_is_the_sylvester_determinant(
+        a in arb_bivariate(4, 2), b in arb_bivariate(4, 2), za in 0u16..=2, zb in 1u16..=2,
+    ) {
+        // A third variable z takes the subresultant route instead of the modular one.
+        let vars = VarMap::new(&["x", "y", "z"]);
+        let z = |p: &Poly, k: u16| &p.with_vars(&vars).unwrap() + &Poly::from_terms(&vars, vec![(rational(1), vec![1, 0, k])]);
+        let (a, b) = (z(&a, za), z(&b, zb));
+        prop_assume!(a.degree(1) > 0 && b.degree(1) > 0);
+        prop_assert_eq!(resultant(&a, &b, 1).unwrap(), sylvester_determinant(&a, &b, 1));
+    }
+
+    #[test]
     fn a_common_factor_makes_the_resultant_zero(a in arb_bivariate(4, 2), b in arb_bivariate(4, 2), c in arb_bivariate(3, 2)) {
         prop_assume!(c.degree(1) > 0);
         prop_assert!(resultant(&(&a * &c), &(&b * &c), 1).unwrap().is_zero());
