@@ -141,7 +141,7 @@ fn univariate_resultant(mut a: Vec<u64>, mut b: Vec<u64>, p: Prime) -> u64 {
 }
 
 /// `a mod b` modulo `p`, trimmed (empty for zero); `b`'s leading coefficient is not zero.
-fn remainder(a: &[u64], b: &[u64], p: Prime) -> Vec<u64> {
+pub(crate) fn remainder(a: &[u64], b: &[u64], p: Prime) -> Vec<u64> {
     let mut r = a.to_vec();
     let inverse = p
         .inverse(b[b.len() - 1])

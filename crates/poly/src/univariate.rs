@@ -413,30 +413,19 @@ fn pseudo_remainder(a: &UniPoly, b: &UniPoly) -> UniPoly {
         .1
 }
 
-/// Without trailing zeros (modulo a prime).
-fn trimmed_mod(mut p: Vec<u64>) -> Vec<u64> {
-    while p.last() == Some(&0) {
-        p.pop();
-    }
-    p
-}
-
 /// The degree of `gcd(a, b)` over the integers modulo `prime` (`None` if both are zero).
 fn modular_gcd_degree(prime: crate::modular::Prime, a: Vec<u64>, b: Vec<u64>) -> Option<usize> {
-    let (mut a, mut b) = (trimmed_mod(a), trimmed_mod(b));
-    while !b.is_empty() {
-        let inverse = prime
-            .inverse(b[b.len() - 1])
-            .expect("trimmed: non-zero leading");
-        while a.len() >= b.len() {
-            let factor = prime.mul(a[a.len() - 1], inverse);
-            let shift = a.len() - b.len();
-            for (k, &bk) in b.iter().enumerate() {
-                a[shift + k] = prime.sub(a[shift + k], prime.mul(factor, bk));
-            }
-            a = trimmed_mod(a);
+    let trimmed = |mut p: Vec<u64>| {
+        while p.last() == Some(&0) {
+            p.pop();
         }
-        std::mem::swap(&mut a, &mut b);
+        p
+    };
+    let (mut a, mut b) = (trimmed(a), trimmed(b));
+    while !b.is_empty() {
+        let r = crate::modular_resultant::remainder(&a, &b, prime);
+        a = b;
+        b = r;
     }
     a.len().checked_sub(1)
 }
