@@ -114,8 +114,9 @@ pub fn hopf_conditions(coefficients: &[Poly], minors: &[Poly]) -> Option<HopfCon
 
 impl HopfConditions {
     /// Every condition without its constant and monomial factors: `Delta_(n-1)`, then the
-    /// positive ones with their labels (see [`StrippedCondition`]). Computed on demand (a pass
-    /// over each polynomial's coefficients), not with the conditions.
+    /// positive ones with their labels (see [`StrippedCondition`]), the rests formed when
+    /// `with_rests`. Computed on demand (a pass over each polynomial's coefficients, and one
+    /// more for the rests), not with the conditions.
     ///
     /// ```
     /// use hopf_derive::{characteristic_coefficients, hopf_conditions, hurwitz_minors};
@@ -124,17 +125,21 @@ impl HopfConditions {
     /// let a = PolyMatrix::parse_text("0, 1\n-3*k, -2*c^3", &["lambda"]).unwrap();
     /// let coefficients = characteristic_coefficients(&a).unwrap();
     /// let hopf = hopf_conditions(&coefficients, &hurwitz_minors(&coefficients).unwrap()).unwrap();
-    /// let (zero, positive) = hopf.stripped();
+    /// let (zero, positive) = hopf.stripped(true);
     /// assert_eq!(zero.monomial.to_plain(), "c^3");
-    /// assert!(zero.rest.is_constant());
+    /// assert!(zero.rest.unwrap().is_constant());
     /// assert_eq!(positive[0].1.constant, hopf_poly::rational(3));
+    /// assert!(hopf.stripped(false).0.rest.is_none());
     /// ```
-    pub fn stripped(&self) -> (StrippedCondition, Vec<(String, StrippedCondition)>) {
+    pub fn stripped(
+        &self,
+        with_rests: bool,
+    ) -> (StrippedCondition, Vec<(String, StrippedCondition)>) {
         (
-            StrippedCondition::of(&self.zero),
+            StrippedCondition::of(&self.zero, with_rests),
             self.positive
                 .iter()
-                .map(|(label, p)| (label.clone(), StrippedCondition::of(p)))
+                .map(|(label, p)| (label.clone(), StrippedCondition::of(p, with_rests)))
                 .collect(),
         )
     }
@@ -155,14 +160,22 @@ pub struct StrippedCondition {
     pub monomial: Poly,
     /// The variables of `monomial` with an odd exponent, multiplied (one when none).
     pub odd: Poly,
-    /// What is left: `p / (constant * monomial)`.
-    pub rest: Poly,
+    /// What is left, `p / (constant * monomial)`, when it was asked for.
+    pub rest: Option<Poly>,
+    /// The number of terms of `p` (and of the rest): 1 when the rest is a constant.
+    pub terms: usize,
 }
 
 impl StrippedCondition {
-    /// The split of `p`.
-    pub fn of(p: &Poly) -> StrippedCondition {
-        let (constant, exponents, rest) = p.split_monomial_content();
+    /// The split of `p`, with the rest when `with_rest`.
+    pub fn of(p: &Poly, with_rest: bool) -> StrippedCondition {
+        let (constant, exponents, rest) = if with_rest {
+            let (c, e, rest) = p.split_monomial_content();
+            (c, e, Some(rest))
+        } else {
+            let (c, e) = p.monomial_content();
+            (c, e, None)
+        };
         let one = BigRational::one();
         let odd: Vec<u16> = exponents.iter().map(|e| e % 2).collect();
         StrippedCondition {
@@ -170,6 +183,7 @@ impl StrippedCondition {
             monomial: Poly::from_terms(p.vars(), vec![(one.clone(), exponents)]),
             odd: Poly::from_terms(p.vars(), vec![(one, odd)]),
             rest,
+            terms: p.nterms(),
         }
     }
 

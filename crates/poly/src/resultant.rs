@@ -2,8 +2,9 @@
 //! remainder sequences, with square-free parts and the split into constant, monomial and the
 //! rest.
 
+use num_bigint::BigInt;
 use num_rational::BigRational;
-use num_traits::Zero;
+use num_traits::{One, Signed, Zero};
 
 use crate::error::{Error, Result};
 use crate::modular_resultant::bivariate_resultant;
@@ -296,9 +297,39 @@ impl Poly {
     /// assert_eq!(rest.to_plain(), "x - 4*y");
     /// ```
     pub fn split_monomial_content(&self) -> (BigRational, Vec<u16>, Poly) {
+        let (content, low) = self.monomial_content();
+        if self.is_zero() {
+            return (content, low, self.clone());
+        }
+        // rest = numerator * (lcm / denominator) / gcd, in integers (no rational gcds).
+        let (g, l) = (content.numer().abs(), content.denom());
+        let negative = content.is_negative();
+        let terms = self
+            .terms()
+            .map(|(c, e)| {
+                let mut n = c.numer() * (l / c.denom()) / &g;
+                if negative {
+                    n = -n;
+                }
+                let e = e.iter().zip(&low).map(|(x, l)| x - l).collect();
+                (BigRational::new_raw(n, BigInt::one()), e)
+            })
+            .collect();
+        (content, low, Poly::from_terms(self.vars(), terms))
+    }
+
+    /// The constant and the monomial of [`Poly::split_monomial_content`], without forming the
+    /// rest (one pass of integer gcds over the coefficients).
+    ///
+    /// ```
+    /// use hopf_poly::{ratio, Poly};
+    /// let (c, monomial) = Poly::parse("-6*x^2*y^3 + 3/2*x^3*y^2").unwrap().monomial_content();
+    /// assert_eq!((c, monomial), (ratio(3, 2), vec![2, 2]));
+    /// ```
+    pub fn monomial_content(&self) -> (BigRational, Vec<u16>) {
         let n = self.nvars();
         if self.is_zero() {
-            return (BigRational::zero(), vec![0; n], self.clone());
+            return (BigRational::zero(), vec![0; n]);
         }
         let mut low = self.exponents(0).to_vec();
         for (_, e) in self.terms() {
@@ -306,13 +337,7 @@ impl Poly {
                 *l = (*l).min(x);
             }
         }
-        let content = self.content();
-        let scale = content.recip();
-        let terms = self
-            .terms()
-            .map(|(c, e)| (c * &scale, e.iter().zip(&low).map(|(x, l)| x - l).collect()))
-            .collect();
-        (content, low, Poly::from_terms(self.vars(), terms))
+        (self.content(), low)
     }
 }
 

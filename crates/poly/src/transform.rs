@@ -90,12 +90,14 @@ impl Poly {
             return BigRational::zero();
         }
         let mut g = BigInt::zero();
-        let mut l = BigInt::one();
         for c in &self.coeffs {
-            g = g.gcd(c.numer());
-            l = l.lcm(c.denom());
+            if !g.is_one() {
+                g = g.gcd(c.numer());
+            }
         }
-        let c = BigRational::new(g, l);
+        // g and the denominators' lcm are coprime (each coefficient is in lowest terms).
+        let l = crate::coeff::denominator_lcm(self.coeffs.iter());
+        let c = BigRational::new_raw(g, l);
         if self.coeffs[0].is_negative() {
             -c
         } else {

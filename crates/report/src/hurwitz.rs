@@ -150,7 +150,7 @@ fn hopf_text(h: &HopfConditions, n: usize, stripped: Stripped) -> String {
 /// The conditions without their constant and monomial factors, with the signs of what was
 /// removed; empty when no condition has such a factor.
 fn stripped_text(h: &HopfConditions, n: usize, detail: Stripped) -> String {
-    let (zero, positive) = h.stripped();
+    let (zero, positive) = h.stripped(detail == Stripped::WithRests);
     let zero_label = format!("Delta_{}", n - 1);
     let named = std::iter::once((zero_label, "F".to_string(), &zero, true)).chain(
         positive
@@ -160,10 +160,10 @@ fn stripped_text(h: &HopfConditions, n: usize, detail: Stripped) -> String {
     let mut lines = String::new();
     let mut rests = String::new();
     for (label, name, s, vanishes) in named {
-        if s.is_trivial() || s.rest.is_zero() {
+        if s.is_trivial() || s.terms == 0 {
             continue;
         }
-        let constant_rest = s.rest.is_constant();
+        let constant_rest = s.terms == 1;
         let odd = if s.odd.is_constant() {
             String::new()
         } else {
@@ -188,8 +188,8 @@ fn stripped_text(h: &HopfConditions, n: usize, detail: Stripped) -> String {
             "  {label} = {product}, so {reduced} ({})\n",
             removed_signs(s, vanishes)
         );
-        if !constant_rest && detail == Stripped::WithRests {
-            rests += &format!("  {name} = {}\n", s.rest);
+        if let (false, Some(rest)) = (constant_rest, &s.rest) {
+            rests += &format!("  {name} = {rest}\n");
         }
     }
     if lines.is_empty() {
@@ -216,7 +216,7 @@ fn removed_signs(s: &StrippedCondition, vanishes: bool) -> String {
         let relation = if s.positive_sign().is_gt() { ">" } else { "<" };
         signs.push(format!(
             "{} {relation} 0",
-            s.rest.constant(s.constant.clone())
+            s.monomial.constant(s.constant.clone())
         ));
     }
     if !s.monomial.is_constant() {

@@ -64,12 +64,12 @@ pub struct StrippedJson {
 }
 
 impl StrippedJson {
-    fn of(s: &StrippedCondition, detail: Stripped) -> StrippedJson {
+    fn of(s: &StrippedCondition) -> StrippedJson {
         StrippedJson {
             constant: s.constant.to_string(),
             monomial: s.monomial.to_sympy(),
             odd: s.odd.to_sympy(),
-            rest: (detail == Stripped::WithRests).then(|| s.rest.to_sympy()),
+            rest: s.rest.as_ref().map(Poly::to_sympy),
             positive_sign: if s.positive_sign().is_lt() { -1 } else { 1 },
         }
     }
@@ -77,7 +77,7 @@ impl StrippedJson {
 
 impl HopfJson {
     fn of(h: &HopfConditions, detail: Stripped) -> HopfJson {
-        let (zero, positive) = h.stripped();
+        let (zero, positive) = h.stripped(detail == Stripped::WithRests);
         HopfJson {
             zero: h.zero.to_sympy(),
             positive: h.positive.iter().map(|(_, p)| p.to_sympy()).collect(),
@@ -86,11 +86,8 @@ impl HopfJson {
                 .as_ref()
                 .map(|w| [w.numerator().to_sympy(), w.denominator().to_sympy()]),
             stripped: StrippedHopfJson {
-                zero: StrippedJson::of(&zero, detail),
-                positive: positive
-                    .iter()
-                    .map(|(_, s)| StrippedJson::of(s, detail))
-                    .collect(),
+                zero: StrippedJson::of(&zero),
+                positive: positive.iter().map(|(_, s)| StrippedJson::of(s)).collect(),
             },
         }
     }
