@@ -53,7 +53,8 @@ pub(crate) fn div(a: &BigRational, b: &BigRational) -> BigRational {
 /// The least common multiple of the denominators (1 for no coefficients).
 pub(crate) fn denominator_lcm<'a>(coeffs: impl Iterator<Item = &'a BigRational>) -> BigInt {
     coeffs.fold(BigInt::one(), |l, c| {
-        if c.denom().is_one() {
+        // A denominator that divides the lcm so far (most do: they repeat) costs one division.
+        if c.denom().is_one() || (&l % c.denom()).is_zero() {
             l
         } else {
             l.lcm(c.denom())

@@ -13,9 +13,9 @@ use crate::SymbolicFormat;
 pub enum Stripped {
     /// The factors, their signs, and the rests (`F`, `P_a4`, ...) in full.
     WithRests,
-    /// The factors and their signs; the rests are the minors above divided by them (the
-    /// panel's `hopf derive`, whose minors are large: printing them twice would double its
-    /// printing time).
+    /// The Hopf condition's factors and their signs; its rest `F` is the minor above divided
+    /// by them (the panel's `hopf derive`, whose minors are large: printing them twice, and
+    /// splitting every condition, would double its printing time).
     FactorsOnly,
 }
 
@@ -150,7 +150,7 @@ fn hopf_text(h: &HopfConditions, n: usize, stripped: Stripped) -> String {
 /// The conditions without their constant and monomial factors, with the signs of what was
 /// removed; empty when no condition has such a factor.
 fn stripped_text(h: &HopfConditions, n: usize, detail: Stripped) -> String {
-    let (zero, positive) = h.stripped(detail == Stripped::WithRests);
+    let (zero, positive) = stripped_conditions(h, detail);
     let zero_label = format!("Delta_{}", n - 1);
     let named = std::iter::once((zero_label, "F".to_string(), &zero, true)).chain(
         positive
@@ -196,11 +196,24 @@ fn stripped_text(h: &HopfConditions, n: usize, detail: Stripped) -> String {
         return lines;
     }
     if detail == Stripped::FactorsOnly {
-        rests = "  (F and each P are the polynomials above divided by the factors; `hopf hurwitz` on the matrix prints them)\n".to_string();
+        rests = "  (F is the minor above divided by these factors; `hopf hurwitz` on the matrix prints it, and every other condition so)\n".to_string();
     }
     format!(
         "\nWithout their constant and monomial factors (where no variable of a monomial is 0):\n{lines}{rests}"
     )
+}
+
+/// The conditions split for a report: all with their rests, or (`FactorsOnly`) the Hopf
+/// condition's factors alone (what the panel's report needs, in a few percent of
+/// `hopf derive`'s time; the positive conditions' would double its printing time).
+pub(crate) fn stripped_conditions(
+    h: &HopfConditions,
+    detail: Stripped,
+) -> (StrippedCondition, Vec<(String, StrippedCondition)>) {
+    match detail {
+        Stripped::WithRests => h.stripped(true),
+        Stripped::FactorsOnly => (StrippedCondition::of(&h.zero, false), Vec::new()),
+    }
 }
 
 /// `constant*monomial` as printed (`4*p2^2`, `-2`, `-k^3`).

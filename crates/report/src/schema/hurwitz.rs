@@ -77,7 +77,7 @@ impl StrippedJson {
 
 impl HopfJson {
     fn of(h: &HopfConditions, detail: Stripped) -> HopfJson {
-        let (zero, positive) = h.stripped(detail == Stripped::WithRests);
+        let (zero, positive) = crate::hurwitz::stripped_conditions(h, detail);
         HopfJson {
             zero: h.zero.to_sympy(),
             positive: h.positive.iter().map(|(_, p)| p.to_sympy()).collect(),
