@@ -13,9 +13,9 @@ use crate::SymbolicFormat;
 pub enum Stripped {
     /// The factors, their signs, and the rests (`F`, `P_a4`, ...) in full.
     WithRests,
-    /// The factors and their signs; the rests are the minors above divided by them (the
-    /// panel's `hopf derive`, whose minors are large: printing them twice would double its
-    /// printing time).
+    /// The Hopf condition's factors and their signs; its rest `F` is the minor above divided
+    /// by them (the panel's `hopf derive`, whose minors are large: printing them twice, and
+    /// splitting every condition, would double its printing time).
     FactorsOnly,
 }
 
@@ -150,7 +150,7 @@ fn hopf_text(h: &HopfConditions, n: usize, stripped: Stripped) -> String {
 /// The conditions without their constant and monomial factors, with the signs of what was
 /// removed; empty when no condition has such a factor.
 fn stripped_text(h: &HopfConditions, n: usize, detail: Stripped) -> String {
-    let (zero, positive) = h.stripped();
+    let (zero, positive) = stripped_conditions(h, detail);
     let zero_label = format!("Delta_{}", n - 1);
     let named = std::iter::once((zero_label, "F".to_string(), &zero, true)).chain(
         positive
@@ -160,10 +160,10 @@ fn stripped_text(h: &HopfConditions, n: usize, detail: Stripped) -> String {
     let mut lines = String::new();
     let mut rests = String::new();
     for (label, name, s, vanishes) in named {
-        if s.is_trivial() || s.rest.is_zero() {
+        if s.is_trivial() || s.terms == 0 {
             continue;
         }
-        let constant_rest = s.rest.is_constant();
+        let constant_rest = s.terms == 1;
         let odd = if s.odd.is_constant() {
             String::new()
         } else {
@@ -188,19 +188,32 @@ fn stripped_text(h: &HopfConditions, n: usize, detail: Stripped) -> String {
             "  {label} = {product}, so {reduced} ({})\n",
             removed_signs(s, vanishes)
         );
-        if !constant_rest && detail == Stripped::WithRests {
-            rests += &format!("  {name} = {}\n", s.rest);
+        if let (false, Some(rest)) = (constant_rest, &s.rest) {
+            rests += &format!("  {name} = {rest}\n");
         }
     }
     if lines.is_empty() {
         return lines;
     }
     if detail == Stripped::FactorsOnly {
-        rests = "  (F and each P are the polynomials above divided by the factors; `hopf hurwitz` on the matrix prints them)\n".to_string();
+        rests = "  (F is the minor above divided by these factors; `hopf hurwitz` on the matrix prints it, and every other condition so)\n".to_string();
     }
     format!(
         "\nWithout their constant and monomial factors (where no variable of a monomial is 0):\n{lines}{rests}"
     )
+}
+
+/// The conditions split for a report: all with their rests, or (`FactorsOnly`) the Hopf
+/// condition's factors alone (what the panel's report needs, in a few percent of
+/// `hopf derive`'s time; the positive conditions' would double its printing time).
+pub(crate) fn stripped_conditions(
+    h: &HopfConditions,
+    detail: Stripped,
+) -> (StrippedCondition, Vec<(String, StrippedCondition)>) {
+    match detail {
+        Stripped::WithRests => h.stripped(true),
+        Stripped::FactorsOnly => (StrippedCondition::of(&h.zero, false), Vec::new()),
+    }
 }
 
 /// `constant*monomial` as printed (`4*p2^2`, `-2`, `-k^3`).
@@ -216,7 +229,7 @@ fn removed_signs(s: &StrippedCondition, vanishes: bool) -> String {
         let relation = if s.positive_sign().is_gt() { ">" } else { "<" };
         signs.push(format!(
             "{} {relation} 0",
-            s.rest.constant(s.constant.clone())
+            s.monomial.constant(s.constant.clone())
         ));
     }
     if !s.monomial.is_constant() {
