@@ -12,9 +12,9 @@ use crate::budget::{
 use crate::charpoly::characteristic_coefficients;
 use crate::error::{Error, Result};
 use crate::homogeneity::Homogeneity;
-use crate::hopf::{hopf_conditions, HopfConditions};
+use crate::hopf::{hopf_conditions, hopf_conditions_with, HopfConditions};
 use crate::hurwitz::hurwitz_minors;
-use crate::modular::hurwitz_minors_modular;
+use crate::modular::{modular_minors, ModularMinors};
 use hopf_poly::Poly;
 
 /// How the minors are derived.
@@ -53,12 +53,19 @@ pub struct Derivation {
     pub route: Algorithm,
     /// `(stage, wall time)` in order.
     pub stages: Vec<(String, Duration)>,
+    /// Liu's `a_n Delta_(n-3)` when the route formed it (the modular route does, in integers).
+    omega_numerator: Option<Poly>,
 }
 
 impl Derivation {
     /// Liu's Hopf conditions of the result (`None` for a 1x1 matrix).
     pub fn hopf(&self) -> Option<HopfConditions> {
-        hopf_conditions(&self.coefficients, &self.minors)
+        match &self.omega_numerator {
+            Some(product) => {
+                hopf_conditions_with(&self.coefficients, &self.minors, product.clone())
+            }
+            None => hopf_conditions(&self.coefficients, &self.minors),
+        }
     }
 }
 
@@ -170,28 +177,31 @@ pub fn derive_within(
     };
     let modular = if wants_modular {
         let weights = homogeneity.map_or(Vec::new(), Homogeneity::remaining_weights);
-        match hurwitz_minors_modular(&coefficients, &weights) {
+        match modular_minors(&coefficients, &weights, true) {
             Err(Error::GridTooLarge { .. }) if algorithm == Algorithm::Auto => None,
             other => other?,
         }
     } else {
         None
     };
-    let (minors, route) = match modular {
-        Some(m) => {
+    let (minors, omega_numerator, route) = match modular {
+        Some(ModularMinors {
+            minors,
+            omega_numerator,
+        }) => {
             laps.lap(format!(
                 "Hurwitz minors (multi-modular evaluation-interpolation{set})"
             ));
-            (m, Algorithm::Modular)
+            (minors, omega_numerator, Algorithm::Modular)
         }
         None => {
             let m = hurwitz_minors(&coefficients)?;
             laps.lap(format!("Hurwitz minors (fraction-free Bareiss{set})"));
-            (m, Algorithm::Bareiss)
+            (m, None, Algorithm::Bareiss)
         }
     };
-    let (coefficients, minors) = match homogeneity {
-        None => (coefficients, minors),
+    let (coefficients, minors, omega_numerator) = match homogeneity {
+        None => (coefficients, minors, omega_numerator),
         Some(h) => {
             let vars = a.vars();
             let coefficients = coefficients
@@ -204,8 +214,14 @@ pub fn derive_within(
                 .enumerate()
                 .map(|(m, p)| h.restore(p, h.minor_weight(m + 1), vars))
                 .collect::<Result<Vec<_>>>()?;
+            // a_n Delta_(n-3), with Delta_0 = Delta_(-1) = 1 of weight 0.
+            let n = coefficients.len() - 1;
+            let weight = h.coefficient_weight(n) + h.minor_weight(n.saturating_sub(3));
+            let omega_numerator = omega_numerator
+                .map(|p| h.restore(&p, weight, vars))
+                .transpose()?;
             laps.lap(format!("restore {} from the weights", h.eliminated()));
-            (coefficients, minors)
+            (coefficients, minors, omega_numerator)
         }
     };
     Ok(Derivation {
@@ -213,5 +229,6 @@ pub fn derive_within(
         minors,
         route,
         stages: laps.stages,
+        omega_numerator,
     })
 }

@@ -92,19 +92,32 @@ pub struct HopfConditions {
 /// ```
 pub fn hopf_conditions(coefficients: &[Poly], minors: &[Poly]) -> Option<HopfConditions> {
     let n = coefficients.len() - 1;
+    let (numerator, _) = omega_squared_quantities(n)?;
+    let product = numerator.iter().fold(coefficients[0].one(), |acc, q| {
+        &acc * q.of(coefficients, minors)
+    });
+    hopf_conditions_with(coefficients, minors, product)
+}
+
+/// [`hopf_conditions`] with the numerator of `omega^2`, `a_n Delta_(n-3)`, already multiplied
+/// (the modular route forms it in integers).
+pub(crate) fn hopf_conditions_with(
+    coefficients: &[Poly],
+    minors: &[Poly],
+    omega_numerator: Poly,
+) -> Option<HopfConditions> {
+    let n = coefficients.len() - 1;
     let (zero, positive) = liu_quantities(n)?;
-    let (numerator, denominator) = omega_squared_quantities(n)?;
-    let one = coefficients[0].one();
-    let product = numerator
-        .iter()
-        .fold(one.clone(), |acc, q| &acc * q.of(coefficients, minors));
-    let denominator = denominator.map_or(one, |q| q.of(coefficients, minors).clone());
+    let (_, denominator) = omega_squared_quantities(n)?;
+    let denominator = denominator.map_or(coefficients[0].one(), |q| {
+        q.of(coefficients, minors).clone()
+    });
     Some(HopfConditions {
         zero: zero.of(coefficients, minors).clone(),
         positive: positive
             .iter()
             .map(|q| (q.label(), q.of(coefficients, minors).clone()))
             .collect(),
-        omega_squared: RationalFunction::new(product, denominator).ok(),
+        omega_squared: RationalFunction::new(omega_numerator, denominator).ok(),
     })
 }

@@ -221,14 +221,17 @@ pub fn primes() -> impl Iterator<Item = Prime> {
 }
 
 /// The primes of a multi-modular computation, with what Garner's algorithm needs:
-/// `(p_0 .. p_(k-1))^-1 mod p_k` and `p_j mod p_k`.
+/// `(p_0 .. p_(k-1))^-1 mod p_k` and `p_j mod p_k`, and half of each product of the first
+/// primes (for the symmetric value).
 #[derive(Clone, Debug, Default)]
 pub struct CrtBasis {
     primes: Vec<Prime>,
-    /// `inverse_of_product[k] = (p_0 .. p_(k-1))^-1 mod p_k`.
+    /// `inverse_of_product[k] = (p_0 .. p_(k-1))^-1 mod p_k`, Montgomery form.
     inverse_of_product: Vec<u64>,
-    /// `radix[k][j] = p_j mod p_k` for `j < k`.
+    /// `radix[k][j] = p_j mod p_k` for `j < k`, Montgomery form.
     radix: Vec<Vec<u64>>,
+    /// `half_product[k] = (p_0 .. p_k) / 2`, rounded down.
+    half_product: Vec<BigInt>,
 }
 
 impl CrtBasis {
@@ -236,10 +239,16 @@ impl CrtBasis {
     pub fn push(&mut self, p: Prime) {
         let radix: Vec<u64> = self.primes.iter().map(|q| q.value() % p.value()).collect();
         let product = radix.iter().fold(1 % p.value(), |acc, &q| p.mul(acc, q));
-        self.inverse_of_product
-            .push(p.inverse(product).expect("distinct primes"));
-        self.radix.push(radix);
+        let inverse = p.inverse(product).expect("distinct primes");
+        self.inverse_of_product.push(p.to_montgomery(inverse));
+        self.radix
+            .push(radix.into_iter().map(|q| p.to_montgomery(q)).collect());
         self.primes.push(p);
+        let product = self
+            .primes
+            .iter()
+            .fold(BigInt::one(), |acc, q| acc * q.value());
+        self.half_product.push(product >> 1u32);
     }
 
     /// Number of primes.
@@ -271,14 +280,15 @@ impl Crt {
     pub fn push(&mut self, r: u64, basis: &CrtBasis) {
         let k = self.digits.len();
         let p = basis.primes[k];
-        // The mixed-radix number so far, modulo p (Horner from the top digit).
+        // The mixed-radix number so far, modulo p (Horner from the top digit; the radix is in
+        // Montgomery form, so each step takes one reduction).
         let radix = &basis.radix[k];
         let mut acc = 0u64;
-        for j in (0..k).rev() {
-            acc = p.add(p.mul(acc, radix[j]), self.digits[j] % p.value());
+        for (&digit, &q) in self.digits.iter().zip(radix).rev() {
+            acc = p.add(p.mul_montgomery(acc, q), reduce_digit(digit, p));
         }
         self.digits
-            .push(p.mul(p.sub(r, acc), basis.inverse_of_product[k]));
+            .push(p.mul_montgomery(p.sub(r, acc), basis.inverse_of_product[k]));
     }
 
     /// True when the newest digit says the symmetric value is complete: within
@@ -303,18 +313,36 @@ impl Crt {
 
     /// The value of least absolute value with these residues.
     pub fn value(&self, basis: &CrtBasis) -> BigInt {
-        let mut value = BigInt::zero();
-        let mut modulus = BigInt::one();
-        for (d, p) in self.digits.iter().zip(&basis.primes) {
-            value += &modulus * BigInt::from(*d);
-            modulus *= BigInt::from(p.value());
+        let Some(top) = self.digits.len().checked_sub(1) else {
+            return BigInt::zero();
+        };
+        // Horner from the top digit, in place.
+        let mut value = BigInt::from(self.digits[top]);
+        for (d, p) in self.digits[..top].iter().zip(&basis.primes).rev() {
+            value *= p.value();
+            value += *d;
         }
-        let half: BigInt = &modulus >> 1u32;
-        if value > half {
-            value - modulus
+        let half = &basis.half_product[top];
+        if value > *half {
+            // The product is odd: modulus = 2 half + 1.
+            value - half - half - 1u32
         } else {
             value
         }
+    }
+}
+
+/// A digit below an earlier (larger) prime of the basis, reduced modulo `p`: the primes lie
+/// between 2^61 and 2^62, so one subtraction is enough (a remainder otherwise).
+#[inline(always)]
+fn reduce_digit(d: u64, p: Prime) -> u64 {
+    let q = p.value();
+    if d < q {
+        d
+    } else if d - q < q {
+        d - q
+    } else {
+        d % q
     }
 }
 
@@ -435,7 +463,23 @@ impl GridInterpolator {
         contains: impl Fn(&[usize]) -> bool,
     ) -> Result<()> {
         let dims: Vec<usize> = axes.iter().map(|a| a.count).collect();
-        debug_assert_eq!(values.len(), dims.iter().product::<usize>());
+        self.interpolate_set(values, axes, &LowerSet::new(&dims, contains))
+    }
+
+    /// Interpolates the values at the indices of `set` (a lower set of the box of `axes`, its
+    /// lines found once for many primes) in place; otherwise as
+    /// [`GridInterpolator::interpolate`].
+    pub fn interpolate_set(
+        &mut self,
+        values: &mut [u64],
+        axes: &[AxisExponents],
+        set: &LowerSet,
+    ) -> Result<()> {
+        debug_assert_eq!(
+            values.len(),
+            axes.iter().map(|a| a.count).product::<usize>()
+        );
+        debug_assert_eq!(set.lines.len(), axes.len());
         let tables: Vec<usize> = axes
             .iter()
             .map(|axis| self.tables_of(*axis))
@@ -444,19 +488,23 @@ impl GridInterpolator {
         for pass in [Pass::DividedDifferences, Pass::ToMonomials] {
             for (v, &t) in tables.iter().enumerate() {
                 let table = &self.tables[t].1;
-                for_each_line(&dims, v, &contains, |offsets| {
+                let stride = set.strides[v];
+                for &(base, len) in &set.lines[v] {
+                    let offsets = (base..base + len * stride).step_by(stride);
                     self.line.clear();
                     self.line.extend(offsets.clone().map(|o| values[o]));
+                    self.scratch.clear();
+                    self.scratch.resize(len, 0);
                     match pass {
-                        Pass::DividedDifferences => table.divided_differences(&mut self.line, p),
-                        Pass::ToMonomials => {
-                            table.to_monomials(&mut self.line, &mut self.scratch, p)
+                        Pass::DividedDifferences => {
+                            table.divided_differences(&self.line, &mut self.scratch, p)
                         }
+                        Pass::ToMonomials => table.to_monomials(&self.line, &mut self.scratch, p),
                     }
-                    for (o, &c) in offsets.zip(&self.line) {
+                    for (o, &c) in offsets.zip(&self.scratch) {
                         values[o] = c;
                     }
-                });
+                }
             }
         }
         Ok(())
@@ -482,17 +530,61 @@ enum Pass {
     ToMonomials,
 }
 
-/// Calls `f` with the flat offsets of every line along axis `v` of the box `dims`, each cut
-/// where it leaves the lower set `contains` (lines that start outside it are skipped).
-fn for_each_line(
+/// The lines of a lower set of grid indices along each axis of its box, each cut where it leaves
+/// the set: found once, they serve the interpolations modulo every prime.
+#[derive(Clone, Debug)]
+pub struct LowerSet {
+    /// `strides[v]`: the flat distance between neighbours along axis `v` (row-major box).
+    strides: Vec<usize>,
+    /// `lines[v]`: `(first flat offset, length)` of every line along axis `v` that starts in
+    /// the set.
+    lines: Vec<Vec<(usize, usize)>>,
+}
+
+impl LowerSet {
+    /// The lower set `contains` (a test of a multi-index) of the box `dims` (row-major,
+    /// variable 0 slowest).
+    ///
+    /// ```
+    /// use hopf_poly::modular::LowerSet;
+    /// // The triangle i + j <= 2 in the 3 x 3 box: 6 indices, 3 lines along each axis.
+    /// let set = LowerSet::new(&[3, 3], |i| i[0] + i[1] <= 2);
+    /// assert_eq!(set.len(), 6);
+    /// ```
+    pub fn new(dims: &[usize], contains: impl Fn(&[usize]) -> bool) -> LowerSet {
+        let strides: Vec<usize> = (0..dims.len())
+            .map(|v| dims[v + 1..].iter().product())
+            .collect();
+        let lines = (0..dims.len())
+            .map(|v| lines_along(dims, v, &contains))
+            .collect();
+        LowerSet { strides, lines }
+    }
+
+    /// The number of indices in the set.
+    pub fn len(&self) -> usize {
+        self.lines
+            .first()
+            .map_or(0, |lines| lines.iter().map(|&(_, len)| len).sum())
+    }
+
+    /// True when the set holds no index.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+}
+
+/// `(first flat offset, length)` of every line along axis `v` of the box `dims` that starts in
+/// the lower set `contains`, cut where it leaves it.
+fn lines_along(
     dims: &[usize],
     v: usize,
     contains: &impl Fn(&[usize]) -> bool,
-    mut f: impl FnMut(std::iter::StepBy<std::ops::Range<usize>>),
-) {
+) -> Vec<(usize, usize)> {
     let inner: usize = dims[v + 1..].iter().product();
     let outer: usize = dims[..v].iter().product();
     let mut index = vec![0usize; dims.len()];
+    let mut lines = Vec::new();
     for o in 0..outer {
         for i in 0..inner {
             let base = o * dims[v] * inner + i;
@@ -509,20 +601,24 @@ fn for_each_line(
                 len += 1;
             }
             if len > 0 {
-                f((base..base + len * inner).step_by(inner));
+                lines.push((base, len));
             }
         }
     }
+    lines
 }
 
-/// One axis's nodes `y_j = x_j^stride` (`x_j = x0 + j`), in Montgomery form, the inverses of
-/// their differences and of `x_j^low`.
+/// One axis's two triangular matrices, in Montgomery form, for the nodes `y_j = x_j^stride`
+/// (`x_j = x0 + j`) and the values divided by `x_j^low`: the leading block of each serves a
+/// line cut to that length.
 struct AxisTables {
-    nodes: Vec<u64>,
-    /// `1 / (y_i - y_(i-j))` at `i (i - 1) / 2 + j - 1` for `1 <= j <= i`, Montgomery form.
-    inverse_differences: Vec<u64>,
-    /// `x_j^-low`, Montgomery form; empty for `low = 0`.
-    inverse_low_powers: Vec<u64>,
+    count: usize,
+    /// Row `i` (entries `0..=i`, at `i (i + 1) / 2`): `f[y_0 .. y_i] = sum_j D[i][j] f_j`,
+    /// `D[i][j] = x_j^-low / prod_(k <= i, k != j) (y_j - y_k)`.
+    divided: Vec<u64>,
+    /// Row `k` (entries `j = k..count`, at `k count - k (k - 1) / 2`): `T[k][j]`, the
+    /// coefficient of `y^k` in the Newton basis polynomial `prod_(i < j) (y - y_i)`.
+    monomial: Vec<u64>,
 }
 
 impl AxisTables {
@@ -533,52 +629,80 @@ impl AxisTables {
             .map(|j| (first_node + j) % p.value())
             .collect();
         let y: Vec<u64> = x.iter().map(|&x| p.pow(x, axis.stride as u64)).collect();
+        // 1 / (y_i - y_j) for j < i, at i (i - 1) / 2 + j.
         let differences: Vec<u64> = (1..n)
-            .flat_map(|i| (1..=i).map(move |j| (i, j)))
-            .map(|(i, j)| p.sub(y[i], y[i - j]))
+            .flat_map(|i| (0..i).map(move |j| (i, j)))
+            .map(|(i, j)| p.sub(y[i], y[j]))
             .collect();
-        let low_powers: Vec<u64> = if axis.low == 0 {
-            Vec::new()
+        let inverse_differences = batch_inverses(&differences, p)?;
+        let inverse_low: Vec<u64> = if axis.low == 0 {
+            vec![1; n]
         } else {
-            x.iter().map(|&x| p.pow(x, axis.low as u64)).collect()
+            let low_powers: Vec<u64> = x.iter().map(|&x| p.pow(x, axis.low as u64)).collect();
+            batch_inverses(&low_powers, p)?
         };
+        let inverse = |i: usize, j: usize| inverse_differences[i * (i - 1) / 2 + j];
+        let mut divided = Vec::with_capacity(n * (n + 1) / 2);
+        for i in 0..n {
+            let start = divided.len();
+            if i == 0 {
+                divided.push(inverse_low[0]);
+                continue;
+            }
+            let previous = start - i;
+            for j in 0..i {
+                // D[i][j] = D[i-1][j] / (y_j - y_i) = -D[i-1][j] / (y_i - y_j).
+                let d = p.mul(divided[previous + j], inverse(i, j));
+                divided.push(p.sub(0, d));
+            }
+            let diagonal = (0..i).fold(inverse_low[i], |acc, k| p.mul(acc, inverse(i, k)));
+            divided.push(diagonal);
+        }
+        // Columns of T: n_0 = 1, n_(j+1) = n_j (y - y_j).
+        let mut column = vec![0u64; n];
+        let mut columns = Vec::with_capacity(n);
+        if n > 0 {
+            column[0] = 1;
+        }
+        for j in 0..n {
+            columns.push(column[..=j].to_vec());
+            for k in (0..=j + 1).rev() {
+                if k >= n {
+                    continue;
+                }
+                let shifted = if k == 0 { 0 } else { column[k - 1] };
+                column[k] = p.sub(shifted, p.mul(column[k], y[j]));
+            }
+        }
+        let mut monomial = Vec::with_capacity(n * (n + 1) / 2);
+        for k in 0..n {
+            monomial.extend(columns[k..].iter().map(|c| c[k]));
+        }
         let montgomery = |v: Vec<u64>| v.into_iter().map(|c| p.to_montgomery(c)).collect();
         Some(AxisTables {
-            nodes: montgomery(y),
-            inverse_differences: montgomery(batch_inverses(&differences, p)?),
-            inverse_low_powers: montgomery(batch_inverses(&low_powers, p)?),
+            count: n,
+            divided: montgomery(divided),
+            monomial: montgomery(monomial),
         })
     }
 
-    /// Values at the first `f.len()` nodes in, divided differences out (`f` divided by `x^low`
-    /// first).
-    fn divided_differences(&self, f: &mut [u64], p: Prime) {
-        for (value, &w) in f.iter_mut().zip(&self.inverse_low_powers) {
-            *value = p.mul_montgomery(*value, w);
-        }
-        for j in 1..f.len() {
-            for i in (j..f.len()).rev() {
-                let w = self.inverse_differences[i * (i - 1) / 2 + j - 1];
-                f[i] = p.mul_montgomery(p.sub(f[i], f[i - 1]), w);
-            }
+    /// Values at the first `f.len()` nodes in `f`, divided differences out in `out`.
+    fn divided_differences(&self, f: &[u64], out: &mut [u64], p: Prime) {
+        for (i, o) in out.iter_mut().enumerate() {
+            let row = &self.divided[i * (i + 1) / 2..][..=i];
+            *o = p.dot_montgomery(row, &f[..=i]);
         }
     }
 
-    /// Newton coefficients on the first `f.len()` nodes in, monomial coefficients out:
-    /// `c(y) = f_0 + (y - y_0)(f_1 + (y - y_1)(f_2 + ..))` by Horner's rule. `c` is scratch.
-    fn to_monomials(&self, f: &mut [u64], c: &mut Vec<u64>, p: Prime) {
-        let n = f.len();
-        c.clear();
-        c.resize(n, 0);
-        for k in (0..n).rev() {
-            // c <- c (y - y_k) + f_k; the degree of c is n - 1 - k before the step.
-            let node = self.nodes[k];
-            for i in (1..n - k).rev() {
-                c[i] = p.sub(c[i - 1], p.mul_montgomery(c[i], node));
-            }
-            c[0] = p.add(p.sub(0, p.mul_montgomery(c[0], node)), f[k]);
+    /// Newton coefficients on the first `f.len()` nodes in `f`, monomial coefficients out in
+    /// `out`: `c_k = sum_(j >= k) T[k][j] f_j`.
+    fn to_monomials(&self, f: &[u64], out: &mut [u64], p: Prime) {
+        let (n, len) = (self.count, f.len());
+        for (k, o) in out.iter_mut().enumerate() {
+            let start = k * n - k * k.saturating_sub(1) / 2;
+            let row = &self.monomial[start..][..len - k];
+            *o = p.dot_montgomery(row, &f[k..]);
         }
-        f.copy_from_slice(c);
     }
 }
 

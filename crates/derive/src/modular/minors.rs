@@ -7,7 +7,7 @@
 //! squares first.
 //! The Bareiss pass (`hurwitz_minors`) is the oracle this is tested against.
 
-use hopf_poly::modular::{primes, AxisExponents, Crt, CrtBasis, GridInterpolator, Prime};
+use hopf_poly::modular::{primes, AxisExponents, Crt, CrtBasis, GridInterpolator, LowerSet, Prime};
 use hopf_poly::{BigInt, BigRational, Poly, VarMap};
 use rayon::prelude::*;
 
@@ -506,6 +506,24 @@ pub fn hurwitz_minors_modular(
     coefficients: &[Poly],
     degree_weights: &[(String, u32)],
 ) -> Result<Option<Vec<Poly>>> {
+    Ok(modular_minors(coefficients, degree_weights, false)?.map(|m| m.minors))
+}
+
+/// The minors of the modular route, and Liu's `a_n Delta_(n-3)` when asked for.
+pub(crate) struct ModularMinors {
+    /// `Delta_1 .. Delta_n`.
+    pub(crate) minors: Vec<Poly>,
+    /// `a_n Delta_(n-3)` (`Delta_0 = Delta_(-1) = 1`), the numerator of Liu's `omega^2`,
+    /// multiplied in the integers of the scaling (no rational arithmetic).
+    pub(crate) omega_numerator: Option<Poly>,
+}
+
+/// [`hurwitz_minors_modular`], with Liu's `a_n Delta_(n-3)` if `with_omega_numerator`.
+pub(crate) fn modular_minors(
+    coefficients: &[Poly],
+    degree_weights: &[(String, u32)],
+    with_omega_numerator: bool,
+) -> Result<Option<ModularMinors>> {
     let n = coefficients.len() - 1;
     if n < 2 {
         return Ok(None);
@@ -531,7 +549,13 @@ pub fn hurwitz_minors_modular(
         });
     }
     // One CRT accumulator per coefficient of each minor's support (zeros included).
-    let indices: Vec<Vec<Vec<usize>>> = supports.iter().map(Support::indices).collect();
+    let mut indices: Vec<Vec<Vec<usize>>> = supports.iter().map(Support::indices).collect();
+    let mut layouts: Vec<Layout> = supports
+        .par_iter()
+        .zip(&indices)
+        .map(|(s, i)| Layout::new(&s.dims(), i, &grid, |index| s.contains(index)))
+        .collect();
+    let mut values = Vec::new();
     let mut crts: Vec<Vec<Crt>> = indices
         .iter()
         .map(|i| vec![Crt::default(); i.len()])
@@ -548,12 +572,26 @@ pub fn hurwitz_minors_modular(
             });
         }
         basis.push(p);
-        let residues = minors_modulo(&prep, &grid, &supports, &indices, &open, p)?;
+        let residues = minors_modulo(&prep, &grid, &supports, &layouts, &open, p, &mut values)?;
         for (m, coefficients) in residues.into_iter().enumerate() {
             let Some(coefficients) = coefficients else {
                 continue;
             };
             open[m] = !push_residues(&mut crts[m], coefficients, &basis);
+        }
+        if basis.len() == 1 {
+            // The later primes interpolate on the lower closure of the coefficients that are
+            // non-zero modulo the first one (a coefficient divisible by it at a corner of the
+            // support, probability about 2^-62, makes the final check fail: never silent).
+            for m in 0..n - 1 {
+                (layouts[m], indices[m], crts[m]) = tightened(
+                    &supports[m],
+                    &layouts[m],
+                    std::mem::take(&mut indices[m]),
+                    std::mem::take(&mut crts[m]),
+                    &grid,
+                );
+            }
         }
         p = prime_source.next().ok_or(Error::NotSettled {
             primes: basis.len(),
@@ -573,7 +611,8 @@ pub fn hurwitz_minors_modular(
     if !agrees_at_random_point(&prep, &minors, p)? {
         return Err(Error::CheckFailed);
     }
-    // Delta_n = a_n Delta_(n-1), multiplied in integers: L a_n(c x) times L^(n-1) Delta_(n-1)(c x).
+    // Delta_n = a_n Delta_(n-1) and Liu's a_n Delta_(n-3), multiplied in integers:
+    // L a_n(c x) times L^m Delta_m(c x) is L^(m+1) (a_n Delta_m)(c x).
     let scaled_a_n = Poly::from_terms(
         &prep.vars,
         prep.terms[n]
@@ -586,8 +625,20 @@ pub fn hurwitz_minors_modular(
             })
             .collect::<Result<Vec<_>>>()?,
     );
-    minors.push(prep.unscale(&scaled_a_n.checked_mul(&scaled[n - 2])?, n));
-    Ok(Some(minors))
+    let one = scaled_a_n.one();
+    let times_a_n = |m: usize| -> Result<Poly> {
+        let scaled_m = if m == 0 { &one } else { &scaled[m - 1] };
+        Ok(prep.unscale(&scaled_a_n.checked_mul(scaled_m)?, m + 1))
+    };
+    minors.push(times_a_n(n - 1)?);
+    let omega_numerator = match with_omega_numerator {
+        true => Some(times_a_n(n.saturating_sub(3))?),
+        false => None,
+    };
+    Ok(Some(ModularMinors {
+        minors,
+        omega_numerator,
+    }))
 }
 
 /// Below this many coefficients a minor's CRT step stays on the calling thread (handing work to
@@ -661,7 +712,13 @@ fn agrees_at_random_point(prep: &Prepared, minors: &[Poly], p: Prime) -> Result<
 /// Every minor at the grid points that some support in `lines` asks for, laid out
 /// `[point][minor]` over the whole grid (other points left 0); the grid lines (last variable
 /// running) are shared out between threads. `lines[l]` is how many points of line `l` to take.
-fn grid_minors(prep: &Prepared, red: &Reduced, grid: &[usize], lines: &[usize]) -> Vec<u64> {
+fn grid_minors(
+    prep: &Prepared,
+    red: &Reduced,
+    grid: &[usize],
+    lines: &[usize],
+    out: &mut Vec<u64>,
+) {
     let n = prep.terms.len() - 1;
     let k = grid.len();
     let p = red.p;
@@ -675,7 +732,8 @@ fn grid_minors(prep: &Prepared, red: &Reduced, grid: &[usize], lines: &[usize]) 
         .collect();
     let points: usize = grid.iter().map(|d| d + 1).product();
     let line_len = grid[k - 1] + 1;
-    let mut out = vec![0u64; points * (n - 1)];
+    // Reused from prime to prime: every entry read is written first.
+    out.resize(points * (n - 1), 0);
     out.par_chunks_mut(line_len * (n - 1))
         .enumerate()
         .filter(|(line, _)| lines[*line] > 0)
@@ -685,31 +743,114 @@ fn grid_minors(prep: &Prepared, red: &Reduced, grid: &[usize], lines: &[usize]) 
                 work.minors_on_line(red, &tables, grid, line, &mut out[..lines[line] * (n - 1)])
             },
         );
-    out
 }
 
-/// For each grid line (last variable running), how many of its points the supports of the
-/// `open` minors contain (they are lower sets, so those points come first).
-fn line_lengths(grid: &[usize], supports: &[Support], open: &[bool]) -> Vec<usize> {
-    let last = grid.len() - 1;
-    let count: usize = grid[..last].iter().map(|d| d + 1).product();
-    let mut prefix = vec![0usize; last];
-    (0..count)
-        .map(|line| {
-            let mut rest = line;
-            for v in (0..last).rev() {
-                prefix[v] = rest % (grid[v] + 1);
-                rest /= grid[v] + 1;
-            }
-            supports
+/// Where one minor's support lies in the grid and in its own box, found once for every prime.
+struct Layout {
+    /// The flat grid point of each support index (in the support's order).
+    points: Vec<usize>,
+    /// The flat offset in the support's own box of each support index.
+    offsets: Vec<usize>,
+    /// The support's lines, for the interpolation.
+    set: LowerSet,
+    /// For each grid line (last variable running), how many of its first points the support
+    /// holds (a lower set, so those points come first).
+    line_lengths: Vec<usize>,
+}
+
+impl Layout {
+    /// The layout of the lower set `contains` of the box `dims`, whose indices in box order
+    /// are `indices`, in `grid`.
+    fn new(
+        dims: &[usize],
+        indices: &[Vec<usize>],
+        grid: &[usize],
+        contains: impl Fn(&[usize]) -> bool,
+    ) -> Layout {
+        let flat = |index: &[usize], dims: &mut dyn Iterator<Item = usize>| {
+            index
                 .iter()
-                .zip(open)
-                .filter(|(_, &o)| o)
-                .map(|(s, _)| s.line_length(&prefix))
-                .max()
-                .unwrap_or(0)
-        })
-        .collect()
+                .zip(dims)
+                .fold(0usize, |acc, (&i, d)| acc * d + i)
+        };
+        let last = grid.len() - 1;
+        let lines: usize = grid[..last].iter().map(|d| d + 1).product();
+        let mut line_lengths = vec![0usize; lines];
+        for index in indices {
+            let line = flat(&index[..last], &mut grid.iter().map(|d| d + 1));
+            line_lengths[line] = line_lengths[line].max(index[last] + 1);
+        }
+        Layout {
+            points: indices
+                .iter()
+                .map(|i| flat(i, &mut grid.iter().map(|d| d + 1)))
+                .collect(),
+            offsets: indices
+                .iter()
+                .map(|i| flat(i, &mut dims.iter().copied()))
+                .collect(),
+            set: LowerSet::new(dims, contains),
+            line_lengths,
+        }
+    }
+}
+
+/// A minor's support, `layout`, `indices` and CRT accumulators cut to the lower closure of the
+/// coefficients whose residues so far are not all zero.
+fn tightened(
+    support: &Support,
+    layout: &Layout,
+    indices: Vec<Vec<usize>>,
+    crts: Vec<Crt>,
+    grid: &[usize],
+) -> (Layout, Vec<Vec<usize>>, Vec<Crt>) {
+    let dims = support.dims();
+    let mut kept = vec![false; dims.iter().product()];
+    for (&o, crt) in layout.offsets.iter().zip(&crts) {
+        kept[o] = !crt.is_zero();
+    }
+    // Every index below a kept one along an axis is kept: one sweep from the top of the box
+    // (a kept offset marks its lower neighbours, which come later in the sweep).
+    let strides: Vec<usize> = (0..dims.len())
+        .map(|v| dims[v + 1..].iter().product())
+        .collect();
+    for o in (0..kept.len()).rev() {
+        if kept[o] {
+            for (v, &stride) in strides.iter().enumerate() {
+                if (o / stride) % dims[v] > 0 {
+                    kept[o - stride] = true;
+                }
+            }
+        }
+    }
+    let (indices, crts): (Vec<Vec<usize>>, Vec<Crt>) = indices
+        .into_iter()
+        .zip(crts)
+        .zip(&layout.offsets)
+        .filter(|(_, &o)| kept[o])
+        .map(|(pair, _)| pair)
+        .unzip();
+    let flat = |index: &[usize]| {
+        index
+            .iter()
+            .zip(&dims)
+            .fold(0usize, |acc, (&i, &d)| acc * d + i)
+    };
+    let layout = Layout::new(&dims, &indices, grid, |index| {
+        support.contains(index) && kept[flat(index)]
+    });
+    (layout, indices, crts)
+}
+
+/// For each grid line, how many of its points the supports of the `open` minors contain.
+fn line_lengths(layouts: &[Layout], open: &[bool]) -> Vec<usize> {
+    let mut lengths = vec![0usize; layouts[0].line_lengths.len()];
+    for (layout, _) in layouts.iter().zip(open).filter(|(_, &o)| o) {
+        for (l, &own) in lengths.iter_mut().zip(&layout.line_lengths) {
+            *l = (*l).max(own);
+        }
+    }
+    lengths
 }
 
 /// Buffers for the minors along one grid line.
@@ -811,78 +952,41 @@ impl LineWork {
 }
 
 /// The coefficients modulo `p` of every minor still `open` (at its support's indices, in
-/// order), from one evaluation of the grid at the points those supports contain.
+/// order), from one evaluation of the grid at the points those supports contain (into
+/// `values`, reused from prime to prime).
 fn minors_modulo(
     prep: &Prepared,
     grid: &[usize],
     supports: &[Support],
-    indices: &[Vec<Vec<usize>>],
+    layouts: &[Layout],
     open: &[bool],
     p: Prime,
+    values: &mut Vec<u64>,
 ) -> Result<Vec<Option<Vec<u64>>>> {
     let red = Reduced::new(prep, p);
-    let values = grid_minors(prep, &red, grid, &line_lengths(grid, supports, open));
-    (0..open.len())
+    grid_minors(prep, &red, grid, &line_lengths(layouts, open), values);
+    let values = &values[..];
+    let count = open.len();
+    (0..count)
         .into_par_iter()
         .map_init(
             || GridInterpolator::new(p, FIRST_NODE),
             |interpolator, m| {
                 open[m]
                     .then(|| {
-                        let minor = MinorValues {
-                            values: &values,
-                            m,
-                            count: open.len(),
-                            grid,
-                        };
-                        minor.interpolate(&supports[m], &indices[m], interpolator)
+                        let layout = &layouts[m];
+                        let axes = &supports[m].axes;
+                        let mut sub = vec![0u64; axes.iter().map(|a| a.count).product()];
+                        for (&o, &point) in layout.offsets.iter().zip(&layout.points) {
+                            sub[o] = values[point * count + m];
+                        }
+                        interpolator.interpolate_set(&mut sub, axes, &layout.set)?;
+                        Ok(layout.offsets.iter().map(|&o| sub[o]).collect())
                     })
                     .transpose()
             },
         )
         .collect()
-}
-
-/// Minor `m`'s values in the grid's `[point][minor]` layout (`count` minors).
-struct MinorValues<'a> {
-    values: &'a [u64],
-    m: usize,
-    count: usize,
-    grid: &'a [usize],
-}
-
-impl MinorValues<'_> {
-    /// The value at a grid index.
-    fn at(&self, index: &[usize]) -> u64 {
-        let flat = index
-            .iter()
-            .zip(self.grid)
-            .fold(0usize, |acc, (&i, &d)| acc * (d + 1) + i);
-        self.values[flat * self.count + self.m]
-    }
-
-    /// Interpolates the minor on its support (a lower set in the corner of the grid); returns
-    /// its coefficients modulo p at `indices`, the support's indices in order.
-    fn interpolate(
-        &self,
-        support: &Support,
-        indices: &[Vec<usize>],
-        interpolator: &mut GridInterpolator,
-    ) -> Result<Vec<u64>> {
-        let dims = support.dims();
-        let offset = |index: &[usize]| {
-            index
-                .iter()
-                .zip(&dims)
-                .fold(0usize, |acc, (&i, &d)| acc * d + i)
-        };
-        let mut sub = vec![0u64; dims.iter().product()];
-        for index in indices {
-            sub[offset(index)] = self.at(index);
-        }
-        interpolator.interpolate_on(&mut sub, &support.axes, |i| support.contains(i))?;
-        Ok(indices.iter().map(|i| sub[offset(i)]).collect())
-    }
 }
 
 /// `L^m D_m` (integer coefficients) from the CRT values at the support's `indices`, halved

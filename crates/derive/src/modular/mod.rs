@@ -7,3 +7,4 @@ mod scale;
 mod support;
 
 pub use minors::{hurwitz_minors_modular, MAX_GRID_POINTS};
+pub(crate) use minors::{modular_minors, ModularMinors};

@@ -90,20 +90,4 @@ impl Support {
             .map(|(&i, a)| a.exponent(i) as u32)
             .collect()
     }
-
-    /// How many nodes of the line along the last axis through `prefix` (the other axes' indices)
-    /// lie in the support.
-    pub(crate) fn line_length(&self, prefix: &[usize]) -> usize {
-        let mut index = prefix.to_vec();
-        index.push(0);
-        let last = prefix.len();
-        let mut len = 0;
-        while len < self.axes[last].count && {
-            index[last] = len;
-            self.contains(&index)
-        } {
-            len += 1;
-        }
-        len
-    }
 }
