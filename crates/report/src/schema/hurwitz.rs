@@ -33,20 +33,37 @@ pub struct HopfJson {
 }
 
 impl HurwitzJson {
-    /// The document of `analysis` over `variables`.
+    /// The document of `analysis` over `variables`. Liu's conditions repeat minors and `a_n`
+    /// (the largest polynomials of the document): their text is printed once.
     pub fn of(analysis: &HurwitzAnalysis, variables: &[String]) -> HurwitzJson {
+        let charpoly: Vec<String> = analysis.coefficients.iter().map(Poly::to_sympy).collect();
+        let hurwitz: Vec<String> = analysis.minors.iter().map(Poly::to_sympy).collect();
+        let printed = |p: &Poly| -> String {
+            let same = |(q, text): (&Poly, &String)| {
+                (q.nterms() == p.nterms() && q == p).then(|| text.clone())
+            };
+            analysis
+                .minors
+                .iter()
+                .zip(&hurwitz)
+                .rev()
+                .chain(analysis.coefficients.iter().zip(&charpoly).rev())
+                .find_map(same)
+                .unwrap_or_else(|| p.to_sympy())
+        };
+        let hopf = analysis.hopf.as_ref().map(|h| HopfJson {
+            zero: printed(&h.zero),
+            positive: h.positive.iter().map(|(_, p)| printed(p)).collect(),
+            omega_squared: h
+                .omega_squared
+                .as_ref()
+                .map(|w| [printed(w.numerator()), printed(w.denominator())]),
+        });
         HurwitzJson {
             variables: variables.to_vec(),
-            charpoly: analysis.coefficients.iter().map(Poly::to_sympy).collect(),
-            hurwitz: analysis.minors.iter().map(Poly::to_sympy).collect(),
-            hopf: analysis.hopf.as_ref().map(|h| HopfJson {
-                zero: h.zero.to_sympy(),
-                positive: h.positive.iter().map(|(_, p)| p.to_sympy()).collect(),
-                omega_squared: h
-                    .omega_squared
-                    .as_ref()
-                    .map(|w| [w.numerator().to_sympy(), w.denominator().to_sympy()]),
-            }),
+            charpoly,
+            hurwitz,
+            hopf,
         }
     }
 }
