@@ -2,7 +2,7 @@
 //! interpolation modulo a prime: the pieces of multi-modular evaluation-interpolation algorithms.
 
 use num_bigint::BigInt;
-use num_traits::{One, Signed, ToPrimitive, Zero};
+use num_traits::{One, Signed, Zero};
 
 use crate::error::{Error, Result};
 
@@ -157,9 +157,10 @@ impl Prime {
 
     /// A big integer reduced modulo p.
     pub fn reduce(self, n: &BigInt) -> u64 {
-        let r = (n.magnitude() % self.p)
-            .to_u64()
-            .expect("reduced below the modulus");
+        // Horner over the words from the top: r 2^64 is one Montgomery product by 2^128 mod p.
+        let r = n.magnitude().iter_u64_digits().rev().fold(0u64, |r, word| {
+            self.add(self.mul_montgomery(r, self.r2), word % self.p)
+        });
         if n.is_negative() && r != 0 {
             self.p - r
         } else {

@@ -182,7 +182,7 @@ impl Reduced {
     ///
     /// `coefficients` are in Montgomery form. Returns true when the minors in `out` are final (a
     /// zero pivot sent the point to elimination with exchanges); otherwise `out` holds the
-    /// numerators and `factor[i - 1] = s_i`.
+    /// numerators and `factor[i - 1] = s_i`, both in Montgomery form.
     fn minors(
         &self,
         coefficients: &[u64],
@@ -205,13 +205,13 @@ impl Reduced {
             }
         }
         factor.clear();
-        factor.resize(n, 1);
+        factor.resize(n, one);
         let (mut s_previous, mut s_current) = (one, one);
         let mut numerator = one;
         for i in 1..n {
             let pivot = current[0];
             numerator = p.mul_montgomery(numerator, pivot);
-            out[i - 1] = p.from_montgomery(numerator);
+            out[i - 1] = numerator;
             if i == n - 1 {
                 break;
             }
@@ -231,24 +231,33 @@ impl Reduced {
             let s_next = p.mul_montgomery(s_previous, pivot);
             s_previous = s_current;
             s_current = s_next;
-            factor[i] = p.from_montgomery(s_current);
+            factor[i] = s_current;
         }
         false
     }
 
-    /// `(s_1 .. s_(n-1))`, the denominator of `D_(n-1)` left by `minors`.
+    /// `(s_1 .. s_(n-1))`, the denominator of `D_(n-1)` left by `minors`, in Montgomery form.
     fn denominator(&self, factor: &[u64]) -> u64 {
         factor[..factor.len() - 1]
             .iter()
-            .fold(1u64, |acc, &f| self.p.mul(acc, f))
+            .fold(self.p.to_montgomery(1), |acc, &f| {
+                self.p.mul_montgomery(acc, f)
+            })
     }
 
-    /// Divides the numerators by their denominators, given `(s_1 .. s_(n-1))^-1`: `inverse`
-    /// runs through `(s_1 .. s_m)^-1` for m = n-1 down to 1.
+    /// `x^-1` (plain) of `x` in Montgomery form.
+    fn plain_inverse(&self, x: u64) -> Option<u64> {
+        // (x R)^-1 R = x^-1.
+        Some(self.p.to_montgomery(self.p.inverse(x)?))
+    }
+
+    /// Divides the numerators (Montgomery form) by their denominators into plain values, given
+    /// `(s_1 .. s_(n-1))^-1` (plain): `inverse` runs through `(s_1 .. s_m)^-1` for m = n-1 down
+    /// to 1 (one reduction a product: the factors are in Montgomery form).
     fn normalise(&self, mut inverse: u64, factor: &[u64], out: &mut [u64]) {
         for m in (0..out.len()).rev() {
-            out[m] = self.p.mul(out[m], inverse);
-            inverse = self.p.mul(inverse, factor[m]);
+            out[m] = self.p.mul_montgomery(out[m], inverse);
+            inverse = self.p.mul_montgomery(inverse, factor[m]);
         }
     }
 
@@ -262,8 +271,7 @@ impl Reduced {
     ) {
         if !self.minors(coefficients, scratch, factor, out) {
             let inverse = self
-                .p
-                .inverse(self.denominator(factor))
+                .plain_inverse(self.denominator(factor))
                 .expect("non-zero factors");
             self.normalise(inverse, factor, out);
         }
@@ -555,7 +563,6 @@ pub(crate) fn modular_minors(
         .zip(&indices)
         .map(|(s, i)| Layout::new(&s.dims(), i, &grid, |index| s.contains(index)))
         .collect();
-    let mut values = Vec::new();
     let mut crts: Vec<Vec<Crt>> = indices
         .iter()
         .map(|i| vec![Crt::default(); i.len()])
@@ -564,20 +571,34 @@ pub(crate) fn modular_minors(
     // A minor whose coefficients have all settled takes no further primes. Each prime's grid
     // and interpolations run in parallel.
     let mut open = vec![true; n - 1];
-    let mut p = first;
+    // The first prime alone (its residues cut the supports), then as many primes at once as
+    // there are threads: each prime's grid and interpolations run on one thread or several,
+    // and the residues are taken in the order of the primes (a minor that settles takes none
+    // of the rest of its batch, so the result does not depend on the threads).
+    let mut batch = vec![first];
+    let mut buffers: Vec<Vec<u64>> = Vec::new();
     while open.iter().any(|&o| o) {
-        if basis.len() >= MAX_PRIMES {
-            return Err(Error::NotSettled {
-                primes: basis.len(),
-            });
-        }
-        basis.push(p);
-        let residues = minors_modulo(&prep, &grid, &supports, &layouts, &open, p, &mut values)?;
-        for (m, coefficients) in residues.into_iter().enumerate() {
-            let Some(coefficients) = coefficients else {
-                continue;
-            };
-            open[m] = !push_residues(&mut crts[m], coefficients, &basis);
+        buffers.resize_with(batch.len(), Vec::new);
+        let residues: Vec<Vec<Option<Vec<u64>>>> = batch
+            .par_iter()
+            .zip(&mut buffers)
+            .map(|(&p, values)| minors_modulo(&prep, &grid, &supports, &layouts, &open, p, values))
+            .collect::<Result<_>>()?;
+        for (&p, residues) in batch.iter().zip(residues) {
+            if !open.iter().any(|&o| o) {
+                break;
+            }
+            if basis.len() >= MAX_PRIMES {
+                return Err(Error::NotSettled {
+                    primes: basis.len(),
+                });
+            }
+            basis.push(p);
+            for (m, coefficients) in residues.into_iter().enumerate() {
+                if let (true, Some(coefficients)) = (open[m], coefficients) {
+                    open[m] = !push_residues(&mut crts[m], coefficients, &basis);
+                }
+            }
         }
         if basis.len() == 1 {
             // The later primes interpolate on the lower closure of the coefficients that are
@@ -593,10 +614,16 @@ pub(crate) fn modular_minors(
                 );
             }
         }
-        p = prime_source.next().ok_or(Error::NotSettled {
-            primes: basis.len(),
-        })?;
+        batch = (0..rayon::current_num_threads().max(1))
+            .map(|_| {
+                prime_source.next().ok_or(Error::NotSettled {
+                    primes: basis.len(),
+                })
+            })
+            .collect::<Result<_>>()?;
     }
+    // A prime of no residue: fresh for the check.
+    let p = batch[0];
     let scaled: Vec<Poly> = crts
         .iter()
         .zip(supports.iter().zip(&indices))
@@ -607,7 +634,6 @@ pub(crate) fn modular_minors(
         .enumerate()
         .map(|(m, p)| prep.unscale(p, m + 1))
         .collect();
-    // `p` is the prime after the last one used: fresh for the check.
     if !agrees_at_random_point(&prep, &minors, p)? {
         return Err(Error::CheckFailed);
     }
@@ -676,16 +702,29 @@ fn agrees_at_random_point(prep: &Prepared, minors: &[Poly], p: Prime) -> Result<
     let original: Vec<u64> = (0..k)
         .map(|v| p.mul(p.reduce(prep.scaling.variable(v)), point[v]))
         .collect();
+    // Powers of the original point up to the minors' degrees, in Montgomery form.
+    let mut degrees = vec![0u32; k];
+    for minor in minors {
+        debug_assert_eq!(minor.vars(), &prep.vars);
+        for (_, e) in minor.terms() {
+            for (d, x) in degrees.iter_mut().zip(prep.grid_exponents(e)) {
+                *d = (*d).max(x);
+            }
+        }
+    }
+    let original_powers: Vec<Vec<u64>> = (0..k)
+        .map(|v| powers_of(original[v], degrees[v], p))
+        .collect();
     let eval = |poly: &Poly| -> Option<u64> {
         let mut sum = 0u64;
-        for (c, e) in poly.with_vars(&prep.vars).ok()?.terms() {
-            let mut t = p.reduce_ratio(c.numer(), c.denom())?;
+        for (c, e) in poly.terms() {
+            let mut t = p.to_montgomery(p.reduce_ratio(c.numer(), c.denom())?);
             for (v, x) in prep.grid_exponents(e).into_iter().enumerate() {
-                t = p.mul(t, p.pow(original[v], u64::from(x)));
+                t = p.mul_montgomery(t, original_powers[v][x as usize]);
             }
             sum = p.add(sum, t);
         }
-        Some(sum)
+        Some(p.from_montgomery(sum))
     };
     let powers: Vec<Vec<u64>> = (0..k)
         .map(|v| powers_of(point[v], max_exponent(prep, v), p))
@@ -903,7 +942,10 @@ impl LineWork {
             rest /= grid[v] + 1;
         }
         for (coefficients, terms) in self.line.iter_mut().zip(&red.terms) {
-            coefficients.fill(0);
+            // Each a_k's own degree in the last variable: its dot products are no longer.
+            let degree = terms.iter().map(|(_, e)| e[last] as usize).max();
+            coefficients.clear();
+            coefficients.resize(degree.map_or(0, |d| d + 1), 0);
             for (c, e) in terms {
                 let mut t = *c;
                 for v in 0..last {
@@ -918,28 +960,33 @@ impl LineWork {
         let len = out.len() / (n - 1);
         for (x, powers) in tables[last].iter().enumerate().take(len) {
             for (value, coefficients) in self.a.iter_mut().zip(&self.line) {
-                *value = p.dot_montgomery(coefficients, powers);
+                *value = p.dot_montgomery(coefficients, &powers[..coefficients.len()]);
             }
             let slot = &mut out[x * (n - 1)..(x + 1) * (n - 1)];
             let done = red.minors(&self.a, &mut self.scratch, &mut self.factor, slot);
             self.factors[x * n..(x + 1) * n].copy_from_slice(&self.factor);
             self.denominators[x] = if done {
-                1
+                p.to_montgomery(1)
             } else {
                 red.denominator(&self.factor)
             };
             self.finished[x] = done;
         }
-        let mut running = 1u64;
+        // Montgomery products of the denominators; the inverses come out plain.
+        let mut running = p.to_montgomery(1);
         for (prefix, &d) in self.prefixes.iter_mut().zip(&self.denominators).take(len) {
-            running = p.mul(running, d);
+            running = p.mul_montgomery(running, d);
             *prefix = running;
         }
-        let mut inverse = p.inverse(running).expect("non-zero denominators");
+        let mut inverse = red.plain_inverse(running).expect("non-zero denominators");
         for x in (0..len).rev() {
-            let before = if x == 0 { 1 } else { self.prefixes[x - 1] };
-            let own = p.mul(inverse, before);
-            inverse = p.mul(inverse, self.denominators[x]);
+            let before = if x == 0 {
+                p.to_montgomery(1)
+            } else {
+                self.prefixes[x - 1]
+            };
+            let own = p.mul_montgomery(inverse, before);
+            inverse = p.mul_montgomery(inverse, self.denominators[x]);
             if !self.finished[x] {
                 red.normalise(
                     own,

@@ -217,8 +217,15 @@ fn cancel_prime(c: &mut BigInt, q: u32, most: u32) -> u32 {
     done
 }
 
-/// `|n| mod d`, without allocating.
+/// `|n| mod d`, without allocating (word divisions for `d < 2^32`, the divisors of the
+/// scaling).
 fn remainder(n: &BigInt, d: u64) -> u64 {
+    if d < 1 << 32 {
+        return n.magnitude().iter_u64_digits().rev().fold(0u64, |r, word| {
+            let high = ((r << 32) | (word >> 32)) % d;
+            ((high << 32) | (word & 0xFFFF_FFFF)) % d
+        });
+    }
     n.magnitude()
         .iter_u64_digits()
         .rev()
