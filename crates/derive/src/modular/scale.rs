@@ -191,6 +191,12 @@ fn cancel_prime(c: &mut BigInt, q: u32, most: u32) -> u32 {
     if c.is_zero() {
         return most;
     }
+    if q == 2 {
+        // The factors of 2 are the trailing zero bits: one shift.
+        let twos = c.trailing_zeros().map_or(most, |t| most.min(t as u32));
+        *c >>= twos;
+        return twos;
+    }
     let chunk = (32.0 / f64::from(q).log2()).floor().max(1.0) as u32;
     let mut done = 0;
     while done < most {
@@ -281,6 +287,17 @@ mod tests {
         let s = Scaling::choose(&terms, 1);
         assert_eq!(*s.overall(), BigInt::from(big));
         assert_eq!(s.unscale(BigInt::from(big), 1, &[1]), ratio(1, 1));
+    }
+
+    #[test]
+    fn factors_of_two_cancel_up_to_the_limit_and_keep_the_sign() {
+        // -96 = -3 * 2^5 and 96 = 12 * 2^3: worked by hand.
+        let mut c = BigInt::from(-96);
+        assert_eq!(cancel_prime(&mut c, 2, 10), 5);
+        assert_eq!(c, BigInt::from(-3));
+        let mut c = BigInt::from(96);
+        assert_eq!(cancel_prime(&mut c, 2, 3), 3);
+        assert_eq!(c, BigInt::from(12));
     }
 
     #[test]
