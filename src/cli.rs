@@ -230,7 +230,7 @@ pub struct DeriveArgs {
     #[arg(long, value_enum, default_value = "text")]
     pub format: SymbolicFormat,
     /// Algorithm for the Hurwitz minors.
-    #[arg(long, value_enum, default_value = "modular")]
+    #[arg(long, value_enum, default_value = "auto")]
     pub algorithm: AlgorithmArg,
     /// Print a per-stage timing table on stderr.
     #[arg(long)]

@@ -17,7 +17,7 @@ pub fn run(args: &DeriveArgs) -> Outcome {
                 Failure::input(format!(
                     "--algorithm bareiss with --modes {modes} is not allowed: the Bareiss oracle is offered up to \
                      {max} modes (12 s at 6 modes, growing about twentyfold a mode); the default \
-                     modular route gives the same polynomials"
+                     route (auto: modular from 3 modes) gives the same polynomials"
                 ))
             }
             other => Failure::input(other),
