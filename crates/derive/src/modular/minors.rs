@@ -7,7 +7,7 @@
 //! squares first.
 //! The Bareiss pass (`hurwitz_minors`) is the oracle this is tested against.
 
-use hopf_poly::modular::{primes, AxisExponents, Crt, CrtBasis, GridInterpolator, Prime};
+use hopf_poly::modular::{primes, AxisExponents, Crt, CrtBasis, GridInterpolator, LowerSet, Prime};
 use hopf_poly::{BigInt, BigRational, Poly, VarMap};
 use rayon::prelude::*;
 
@@ -182,7 +182,7 @@ impl Reduced {
     ///
     /// `coefficients` are in Montgomery form. Returns true when the minors in `out` are final (a
     /// zero pivot sent the point to elimination with exchanges); otherwise `out` holds the
-    /// numerators and `factor[i - 1] = s_i`.
+    /// numerators and `factor[i - 1] = s_i`, both in Montgomery form.
     fn minors(
         &self,
         coefficients: &[u64],
@@ -205,13 +205,13 @@ impl Reduced {
             }
         }
         factor.clear();
-        factor.resize(n, 1);
+        factor.resize(n, one);
         let (mut s_previous, mut s_current) = (one, one);
         let mut numerator = one;
         for i in 1..n {
             let pivot = current[0];
             numerator = p.mul_montgomery(numerator, pivot);
-            out[i - 1] = p.from_montgomery(numerator);
+            out[i - 1] = numerator;
             if i == n - 1 {
                 break;
             }
@@ -231,24 +231,33 @@ impl Reduced {
             let s_next = p.mul_montgomery(s_previous, pivot);
             s_previous = s_current;
             s_current = s_next;
-            factor[i] = p.from_montgomery(s_current);
+            factor[i] = s_current;
         }
         false
     }
 
-    /// `(s_1 .. s_(n-1))`, the denominator of `D_(n-1)` left by `minors`.
+    /// `(s_1 .. s_(n-1))`, the denominator of `D_(n-1)` left by `minors`, in Montgomery form.
     fn denominator(&self, factor: &[u64]) -> u64 {
         factor[..factor.len() - 1]
             .iter()
-            .fold(1u64, |acc, &f| self.p.mul(acc, f))
+            .fold(self.p.to_montgomery(1), |acc, &f| {
+                self.p.mul_montgomery(acc, f)
+            })
     }
 
-    /// Divides the numerators by their denominators, given `(s_1 .. s_(n-1))^-1`: `inverse`
-    /// runs through `(s_1 .. s_m)^-1` for m = n-1 down to 1.
+    /// `x^-1` (plain) of `x` in Montgomery form.
+    fn plain_inverse(&self, x: u64) -> Option<u64> {
+        // (x R)^-1 R = x^-1.
+        Some(self.p.to_montgomery(self.p.inverse(x)?))
+    }
+
+    /// Divides the numerators (Montgomery form) by their denominators into plain values, given
+    /// `(s_1 .. s_(n-1))^-1` (plain): `inverse` runs through `(s_1 .. s_m)^-1` for m = n-1 down
+    /// to 1 (one reduction a product: the factors are in Montgomery form).
     fn normalise(&self, mut inverse: u64, factor: &[u64], out: &mut [u64]) {
         for m in (0..out.len()).rev() {
-            out[m] = self.p.mul(out[m], inverse);
-            inverse = self.p.mul(inverse, factor[m]);
+            out[m] = self.p.mul_montgomery(out[m], inverse);
+            inverse = self.p.mul_montgomery(inverse, factor[m]);
         }
     }
 
@@ -262,8 +271,7 @@ impl Reduced {
     ) {
         if !self.minors(coefficients, scratch, factor, out) {
             let inverse = self
-                .p
-                .inverse(self.denominator(factor))
+                .plain_inverse(self.denominator(factor))
                 .expect("non-zero factors");
             self.normalise(inverse, factor, out);
         }
@@ -506,6 +514,24 @@ pub fn hurwitz_minors_modular(
     coefficients: &[Poly],
     degree_weights: &[(String, u32)],
 ) -> Result<Option<Vec<Poly>>> {
+    Ok(modular_minors(coefficients, degree_weights, false)?.map(|m| m.minors))
+}
+
+/// The minors of the modular route, and Liu's `a_n Delta_(n-3)` when asked for.
+pub(crate) struct ModularMinors {
+    /// `Delta_1 .. Delta_n`.
+    pub(crate) minors: Vec<Poly>,
+    /// `a_n Delta_(n-3)` (`Delta_0 = Delta_(-1) = 1`), the numerator of Liu's `omega^2`,
+    /// multiplied in the integers of the scaling (no rational arithmetic).
+    pub(crate) omega_numerator: Option<Poly>,
+}
+
+/// [`hurwitz_minors_modular`], with Liu's `a_n Delta_(n-3)` if `with_omega_numerator`.
+pub(crate) fn modular_minors(
+    coefficients: &[Poly],
+    degree_weights: &[(String, u32)],
+    with_omega_numerator: bool,
+) -> Result<Option<ModularMinors>> {
     let n = coefficients.len() - 1;
     if n < 2 {
         return Ok(None);
@@ -531,7 +557,12 @@ pub fn hurwitz_minors_modular(
         });
     }
     // One CRT accumulator per coefficient of each minor's support (zeros included).
-    let indices: Vec<Vec<Vec<usize>>> = supports.iter().map(Support::indices).collect();
+    let mut indices: Vec<Vec<Vec<usize>>> = supports.iter().map(Support::indices).collect();
+    let mut layouts: Vec<Layout> = supports
+        .par_iter()
+        .zip(&indices)
+        .map(|(s, i)| Layout::new(&s.dims(), i, &grid, |index| s.contains(index)))
+        .collect();
     let mut crts: Vec<Vec<Crt>> = indices
         .iter()
         .map(|i| vec![Crt::default(); i.len()])
@@ -540,25 +571,59 @@ pub fn hurwitz_minors_modular(
     // A minor whose coefficients have all settled takes no further primes. Each prime's grid
     // and interpolations run in parallel.
     let mut open = vec![true; n - 1];
-    let mut p = first;
+    // The first prime alone (its residues cut the supports), then as many primes at once as
+    // there are threads: each prime's grid and interpolations run on one thread or several,
+    // and the residues are taken in the order of the primes (a minor that settles takes none
+    // of the rest of its batch, so the result does not depend on the threads).
+    let mut batch = vec![first];
+    let mut buffers: Vec<Vec<u64>> = Vec::new();
     while open.iter().any(|&o| o) {
-        if basis.len() >= MAX_PRIMES {
-            return Err(Error::NotSettled {
-                primes: basis.len(),
-            });
+        buffers.resize_with(batch.len(), Vec::new);
+        let residues: Vec<Vec<Option<Vec<u64>>>> = batch
+            .par_iter()
+            .zip(&mut buffers)
+            .map(|(&p, values)| minors_modulo(&prep, &grid, &supports, &layouts, &open, p, values))
+            .collect::<Result<_>>()?;
+        for (&p, residues) in batch.iter().zip(residues) {
+            if !open.iter().any(|&o| o) {
+                break;
+            }
+            if basis.len() >= MAX_PRIMES {
+                return Err(Error::NotSettled {
+                    primes: basis.len(),
+                });
+            }
+            basis.push(p);
+            for (m, coefficients) in residues.into_iter().enumerate() {
+                if let (true, Some(coefficients)) = (open[m], coefficients) {
+                    open[m] = !push_residues(&mut crts[m], coefficients, &basis);
+                }
+            }
         }
-        basis.push(p);
-        let residues = minors_modulo(&prep, &grid, &supports, &indices, &open, p)?;
-        for (m, coefficients) in residues.into_iter().enumerate() {
-            let Some(coefficients) = coefficients else {
-                continue;
-            };
-            open[m] = !push_residues(&mut crts[m], coefficients, &basis);
+        if basis.len() == 1 {
+            // The later primes interpolate on the lower closure of the coefficients that are
+            // non-zero modulo the first one (a coefficient divisible by it at a corner of the
+            // support, probability about 2^-62, makes the final check fail: never silent).
+            for m in 0..n - 1 {
+                (layouts[m], indices[m], crts[m]) = tightened(
+                    &supports[m],
+                    &layouts[m],
+                    std::mem::take(&mut indices[m]),
+                    std::mem::take(&mut crts[m]),
+                    &grid,
+                );
+            }
         }
-        p = prime_source.next().ok_or(Error::NotSettled {
-            primes: basis.len(),
-        })?;
+        batch = (0..rayon::current_num_threads().max(1))
+            .map(|_| {
+                prime_source.next().ok_or(Error::NotSettled {
+                    primes: basis.len(),
+                })
+            })
+            .collect::<Result<_>>()?;
     }
+    // A prime of no residue: fresh for the check.
+    let p = batch[0];
     let scaled: Vec<Poly> = crts
         .iter()
         .zip(supports.iter().zip(&indices))
@@ -569,11 +634,11 @@ pub fn hurwitz_minors_modular(
         .enumerate()
         .map(|(m, p)| prep.unscale(p, m + 1))
         .collect();
-    // `p` is the prime after the last one used: fresh for the check.
     if !agrees_at_random_point(&prep, &minors, p)? {
         return Err(Error::CheckFailed);
     }
-    // Delta_n = a_n Delta_(n-1), multiplied in integers: L a_n(c x) times L^(n-1) Delta_(n-1)(c x).
+    // Delta_n = a_n Delta_(n-1) and Liu's a_n Delta_(n-3), multiplied in integers:
+    // L a_n(c x) times L^m Delta_m(c x) is L^(m+1) (a_n Delta_m)(c x).
     let scaled_a_n = Poly::from_terms(
         &prep.vars,
         prep.terms[n]
@@ -586,8 +651,20 @@ pub fn hurwitz_minors_modular(
             })
             .collect::<Result<Vec<_>>>()?,
     );
-    minors.push(prep.unscale(&scaled_a_n.checked_mul(&scaled[n - 2])?, n));
-    Ok(Some(minors))
+    let one = scaled_a_n.one();
+    let times_a_n = |m: usize| -> Result<Poly> {
+        let scaled_m = if m == 0 { &one } else { &scaled[m - 1] };
+        Ok(prep.unscale(&scaled_a_n.checked_mul(scaled_m)?, m + 1))
+    };
+    minors.push(times_a_n(n - 1)?);
+    let omega_numerator = match with_omega_numerator {
+        true => Some(times_a_n(n.saturating_sub(3))?),
+        false => None,
+    };
+    Ok(Some(ModularMinors {
+        minors,
+        omega_numerator,
+    }))
 }
 
 /// Below this many coefficients a minor's CRT step stays on the calling thread (handing work to
@@ -625,16 +702,29 @@ fn agrees_at_random_point(prep: &Prepared, minors: &[Poly], p: Prime) -> Result<
     let original: Vec<u64> = (0..k)
         .map(|v| p.mul(p.reduce(prep.scaling.variable(v)), point[v]))
         .collect();
+    // Powers of the original point up to the minors' degrees, in Montgomery form.
+    let mut degrees = vec![0u32; k];
+    for minor in minors {
+        debug_assert_eq!(minor.vars(), &prep.vars);
+        for (_, e) in minor.terms() {
+            for (d, x) in degrees.iter_mut().zip(prep.grid_exponents(e)) {
+                *d = (*d).max(x);
+            }
+        }
+    }
+    let original_powers: Vec<Vec<u64>> = (0..k)
+        .map(|v| powers_of(original[v], degrees[v], p))
+        .collect();
     let eval = |poly: &Poly| -> Option<u64> {
         let mut sum = 0u64;
-        for (c, e) in poly.with_vars(&prep.vars).ok()?.terms() {
-            let mut t = p.reduce_ratio(c.numer(), c.denom())?;
+        for (c, e) in poly.terms() {
+            let mut t = p.to_montgomery(p.reduce_ratio(c.numer(), c.denom())?);
             for (v, x) in prep.grid_exponents(e).into_iter().enumerate() {
-                t = p.mul(t, p.pow(original[v], u64::from(x)));
+                t = p.mul_montgomery(t, original_powers[v][x as usize]);
             }
             sum = p.add(sum, t);
         }
-        Some(sum)
+        Some(p.from_montgomery(sum))
     };
     let powers: Vec<Vec<u64>> = (0..k)
         .map(|v| powers_of(point[v], max_exponent(prep, v), p))
@@ -661,7 +751,13 @@ fn agrees_at_random_point(prep: &Prepared, minors: &[Poly], p: Prime) -> Result<
 /// Every minor at the grid points that some support in `lines` asks for, laid out
 /// `[point][minor]` over the whole grid (other points left 0); the grid lines (last variable
 /// running) are shared out between threads. `lines[l]` is how many points of line `l` to take.
-fn grid_minors(prep: &Prepared, red: &Reduced, grid: &[usize], lines: &[usize]) -> Vec<u64> {
+fn grid_minors(
+    prep: &Prepared,
+    red: &Reduced,
+    grid: &[usize],
+    lines: &[usize],
+    out: &mut Vec<u64>,
+) {
     let n = prep.terms.len() - 1;
     let k = grid.len();
     let p = red.p;
@@ -675,7 +771,8 @@ fn grid_minors(prep: &Prepared, red: &Reduced, grid: &[usize], lines: &[usize]) 
         .collect();
     let points: usize = grid.iter().map(|d| d + 1).product();
     let line_len = grid[k - 1] + 1;
-    let mut out = vec![0u64; points * (n - 1)];
+    // Reused from prime to prime: every entry read is written first.
+    out.resize(points * (n - 1), 0);
     out.par_chunks_mut(line_len * (n - 1))
         .enumerate()
         .filter(|(line, _)| lines[*line] > 0)
@@ -685,31 +782,114 @@ fn grid_minors(prep: &Prepared, red: &Reduced, grid: &[usize], lines: &[usize]) 
                 work.minors_on_line(red, &tables, grid, line, &mut out[..lines[line] * (n - 1)])
             },
         );
-    out
 }
 
-/// For each grid line (last variable running), how many of its points the supports of the
-/// `open` minors contain (they are lower sets, so those points come first).
-fn line_lengths(grid: &[usize], supports: &[Support], open: &[bool]) -> Vec<usize> {
-    let last = grid.len() - 1;
-    let count: usize = grid[..last].iter().map(|d| d + 1).product();
-    let mut prefix = vec![0usize; last];
-    (0..count)
-        .map(|line| {
-            let mut rest = line;
-            for v in (0..last).rev() {
-                prefix[v] = rest % (grid[v] + 1);
-                rest /= grid[v] + 1;
-            }
-            supports
+/// Where one minor's support lies in the grid and in its own box, found once for every prime.
+struct Layout {
+    /// The flat grid point of each support index (in the support's order).
+    points: Vec<usize>,
+    /// The flat offset in the support's own box of each support index.
+    offsets: Vec<usize>,
+    /// The support's lines, for the interpolation.
+    set: LowerSet,
+    /// For each grid line (last variable running), how many of its first points the support
+    /// holds (a lower set, so those points come first).
+    line_lengths: Vec<usize>,
+}
+
+impl Layout {
+    /// The layout of the lower set `contains` of the box `dims`, whose indices in box order
+    /// are `indices`, in `grid`.
+    fn new(
+        dims: &[usize],
+        indices: &[Vec<usize>],
+        grid: &[usize],
+        contains: impl Fn(&[usize]) -> bool,
+    ) -> Layout {
+        let flat = |index: &[usize], dims: &mut dyn Iterator<Item = usize>| {
+            index
                 .iter()
-                .zip(open)
-                .filter(|(_, &o)| o)
-                .map(|(s, _)| s.line_length(&prefix))
-                .max()
-                .unwrap_or(0)
-        })
-        .collect()
+                .zip(dims)
+                .fold(0usize, |acc, (&i, d)| acc * d + i)
+        };
+        let last = grid.len() - 1;
+        let lines: usize = grid[..last].iter().map(|d| d + 1).product();
+        let mut line_lengths = vec![0usize; lines];
+        for index in indices {
+            let line = flat(&index[..last], &mut grid.iter().map(|d| d + 1));
+            line_lengths[line] = line_lengths[line].max(index[last] + 1);
+        }
+        Layout {
+            points: indices
+                .iter()
+                .map(|i| flat(i, &mut grid.iter().map(|d| d + 1)))
+                .collect(),
+            offsets: indices
+                .iter()
+                .map(|i| flat(i, &mut dims.iter().copied()))
+                .collect(),
+            set: LowerSet::new(dims, contains),
+            line_lengths,
+        }
+    }
+}
+
+/// A minor's support, `layout`, `indices` and CRT accumulators cut to the lower closure of the
+/// coefficients whose residues so far are not all zero.
+fn tightened(
+    support: &Support,
+    layout: &Layout,
+    indices: Vec<Vec<usize>>,
+    crts: Vec<Crt>,
+    grid: &[usize],
+) -> (Layout, Vec<Vec<usize>>, Vec<Crt>) {
+    let dims = support.dims();
+    let mut kept = vec![false; dims.iter().product()];
+    for (&o, crt) in layout.offsets.iter().zip(&crts) {
+        kept[o] = !crt.is_zero();
+    }
+    // Every index below a kept one along an axis is kept: one sweep from the top of the box
+    // (a kept offset marks its lower neighbours, which come later in the sweep).
+    let strides: Vec<usize> = (0..dims.len())
+        .map(|v| dims[v + 1..].iter().product())
+        .collect();
+    for o in (0..kept.len()).rev() {
+        if kept[o] {
+            for (v, &stride) in strides.iter().enumerate() {
+                if (o / stride) % dims[v] > 0 {
+                    kept[o - stride] = true;
+                }
+            }
+        }
+    }
+    let (indices, crts): (Vec<Vec<usize>>, Vec<Crt>) = indices
+        .into_iter()
+        .zip(crts)
+        .zip(&layout.offsets)
+        .filter(|(_, &o)| kept[o])
+        .map(|(pair, _)| pair)
+        .unzip();
+    let flat = |index: &[usize]| {
+        index
+            .iter()
+            .zip(&dims)
+            .fold(0usize, |acc, (&i, &d)| acc * d + i)
+    };
+    let layout = Layout::new(&dims, &indices, grid, |index| {
+        support.contains(index) && kept[flat(index)]
+    });
+    (layout, indices, crts)
+}
+
+/// For each grid line, how many of its points the supports of the `open` minors contain.
+fn line_lengths(layouts: &[Layout], open: &[bool]) -> Vec<usize> {
+    let mut lengths = vec![0usize; layouts[0].line_lengths.len()];
+    for (layout, _) in layouts.iter().zip(open).filter(|(_, &o)| o) {
+        for (l, &own) in lengths.iter_mut().zip(&layout.line_lengths) {
+            *l = (*l).max(own);
+        }
+    }
+    lengths
 }
 
 /// Buffers for the minors along one grid line.
@@ -762,7 +942,10 @@ impl LineWork {
             rest /= grid[v] + 1;
         }
         for (coefficients, terms) in self.line.iter_mut().zip(&red.terms) {
-            coefficients.fill(0);
+            // Each a_k's own degree in the last variable: its dot products are no longer.
+            let degree = terms.iter().map(|(_, e)| e[last] as usize).max();
+            coefficients.clear();
+            coefficients.resize(degree.map_or(0, |d| d + 1), 0);
             for (c, e) in terms {
                 let mut t = *c;
                 for v in 0..last {
@@ -777,28 +960,33 @@ impl LineWork {
         let len = out.len() / (n - 1);
         for (x, powers) in tables[last].iter().enumerate().take(len) {
             for (value, coefficients) in self.a.iter_mut().zip(&self.line) {
-                *value = p.dot_montgomery(coefficients, powers);
+                *value = p.dot_montgomery(coefficients, &powers[..coefficients.len()]);
             }
             let slot = &mut out[x * (n - 1)..(x + 1) * (n - 1)];
             let done = red.minors(&self.a, &mut self.scratch, &mut self.factor, slot);
             self.factors[x * n..(x + 1) * n].copy_from_slice(&self.factor);
             self.denominators[x] = if done {
-                1
+                p.to_montgomery(1)
             } else {
                 red.denominator(&self.factor)
             };
             self.finished[x] = done;
         }
-        let mut running = 1u64;
+        // Montgomery products of the denominators; the inverses come out plain.
+        let mut running = p.to_montgomery(1);
         for (prefix, &d) in self.prefixes.iter_mut().zip(&self.denominators).take(len) {
-            running = p.mul(running, d);
+            running = p.mul_montgomery(running, d);
             *prefix = running;
         }
-        let mut inverse = p.inverse(running).expect("non-zero denominators");
+        let mut inverse = red.plain_inverse(running).expect("non-zero denominators");
         for x in (0..len).rev() {
-            let before = if x == 0 { 1 } else { self.prefixes[x - 1] };
-            let own = p.mul(inverse, before);
-            inverse = p.mul(inverse, self.denominators[x]);
+            let before = if x == 0 {
+                p.to_montgomery(1)
+            } else {
+                self.prefixes[x - 1]
+            };
+            let own = p.mul_montgomery(inverse, before);
+            inverse = p.mul_montgomery(inverse, self.denominators[x]);
             if !self.finished[x] {
                 red.normalise(
                     own,
@@ -811,78 +999,41 @@ impl LineWork {
 }
 
 /// The coefficients modulo `p` of every minor still `open` (at its support's indices, in
-/// order), from one evaluation of the grid at the points those supports contain.
+/// order), from one evaluation of the grid at the points those supports contain (into
+/// `values`, reused from prime to prime).
 fn minors_modulo(
     prep: &Prepared,
     grid: &[usize],
     supports: &[Support],
-    indices: &[Vec<Vec<usize>>],
+    layouts: &[Layout],
     open: &[bool],
     p: Prime,
+    values: &mut Vec<u64>,
 ) -> Result<Vec<Option<Vec<u64>>>> {
     let red = Reduced::new(prep, p);
-    let values = grid_minors(prep, &red, grid, &line_lengths(grid, supports, open));
-    (0..open.len())
+    grid_minors(prep, &red, grid, &line_lengths(layouts, open), values);
+    let values = &values[..];
+    let count = open.len();
+    (0..count)
         .into_par_iter()
         .map_init(
             || GridInterpolator::new(p, FIRST_NODE),
             |interpolator, m| {
                 open[m]
                     .then(|| {
-                        let minor = MinorValues {
-                            values: &values,
-                            m,
-                            count: open.len(),
-                            grid,
-                        };
-                        minor.interpolate(&supports[m], &indices[m], interpolator)
+                        let layout = &layouts[m];
+                        let axes = &supports[m].axes;
+                        let mut sub = vec![0u64; axes.iter().map(|a| a.count).product()];
+                        for (&o, &point) in layout.offsets.iter().zip(&layout.points) {
+                            sub[o] = values[point * count + m];
+                        }
+                        interpolator.interpolate_set(&mut sub, axes, &layout.set)?;
+                        Ok(layout.offsets.iter().map(|&o| sub[o]).collect())
                     })
                     .transpose()
             },
         )
         .collect()
-}
-
-/// Minor `m`'s values in the grid's `[point][minor]` layout (`count` minors).
-struct MinorValues<'a> {
-    values: &'a [u64],
-    m: usize,
-    count: usize,
-    grid: &'a [usize],
-}
-
-impl MinorValues<'_> {
-    /// The value at a grid index.
-    fn at(&self, index: &[usize]) -> u64 {
-        let flat = index
-            .iter()
-            .zip(self.grid)
-            .fold(0usize, |acc, (&i, &d)| acc * (d + 1) + i);
-        self.values[flat * self.count + self.m]
-    }
-
-    /// Interpolates the minor on its support (a lower set in the corner of the grid); returns
-    /// its coefficients modulo p at `indices`, the support's indices in order.
-    fn interpolate(
-        &self,
-        support: &Support,
-        indices: &[Vec<usize>],
-        interpolator: &mut GridInterpolator,
-    ) -> Result<Vec<u64>> {
-        let dims = support.dims();
-        let offset = |index: &[usize]| {
-            index
-                .iter()
-                .zip(&dims)
-                .fold(0usize, |acc, (&i, &d)| acc * d + i)
-        };
-        let mut sub = vec![0u64; dims.iter().product()];
-        for index in indices {
-            sub[offset(index)] = self.at(index);
-        }
-        interpolator.interpolate_on(&mut sub, &support.axes, |i| support.contains(i))?;
-        Ok(indices.iter().map(|i| sub[offset(i)]).collect())
-    }
 }
 
 /// `L^m D_m` (integer coefficients) from the CRT values at the support's `indices`, halved

@@ -76,15 +76,16 @@ impl StrippedJson {
 }
 
 impl HopfJson {
-    fn of(h: &HopfConditions, detail: Stripped) -> HopfJson {
+    /// Liu's conditions of `h`, each polynomial's text from `printed`.
+    fn of(h: &HopfConditions, detail: Stripped, printed: &dyn Fn(&Poly) -> String) -> HopfJson {
         let (zero, positive) = crate::hurwitz::stripped_conditions(h, detail);
         HopfJson {
-            zero: h.zero.to_sympy(),
-            positive: h.positive.iter().map(|(_, p)| p.to_sympy()).collect(),
+            zero: printed(&h.zero),
+            positive: h.positive.iter().map(|(_, p)| printed(p)).collect(),
             omega_squared: h
                 .omega_squared
                 .as_ref()
-                .map(|w| [w.numerator().to_sympy(), w.denominator().to_sympy()]),
+                .map(|w| [printed(w.numerator()), printed(w.denominator())]),
             stripped: StrippedHopfJson {
                 zero: StrippedJson::of(&zero),
                 positive: positive.iter().map(|(_, s)| StrippedJson::of(s)).collect(),
@@ -94,7 +95,8 @@ impl HopfJson {
 }
 
 impl HurwitzJson {
-    /// The document of `analysis` over `variables`.
+    /// The document of `analysis` over `variables`. Liu's conditions repeat minors and `a_n`
+    /// (the largest polynomials of the document): their text is printed once.
     pub fn of(analysis: &HurwitzAnalysis, variables: &[String]) -> HurwitzJson {
         HurwitzJson::of_stripped(analysis, variables, Stripped::WithRests)
     }
@@ -105,11 +107,30 @@ impl HurwitzJson {
         variables: &[String],
         stripped: Stripped,
     ) -> HurwitzJson {
+        let charpoly: Vec<String> = analysis.coefficients.iter().map(Poly::to_sympy).collect();
+        let hurwitz: Vec<String> = analysis.minors.iter().map(Poly::to_sympy).collect();
+        let printed = |p: &Poly| -> String {
+            let same = |(q, text): (&Poly, &String)| {
+                (q.nterms() == p.nterms() && q == p).then(|| text.clone())
+            };
+            analysis
+                .minors
+                .iter()
+                .zip(&hurwitz)
+                .rev()
+                .chain(analysis.coefficients.iter().zip(&charpoly).rev())
+                .find_map(same)
+                .unwrap_or_else(|| p.to_sympy())
+        };
+        let hopf = analysis
+            .hopf
+            .as_ref()
+            .map(|h| HopfJson::of(h, stripped, &printed));
         HurwitzJson {
             variables: variables.to_vec(),
-            charpoly: analysis.coefficients.iter().map(Poly::to_sympy).collect(),
-            hurwitz: analysis.minors.iter().map(Poly::to_sympy).collect(),
-            hopf: analysis.hopf.as_ref().map(|h| HopfJson::of(h, stripped)),
+            charpoly,
+            hurwitz,
+            hopf,
         }
     }
 }
