@@ -470,6 +470,18 @@ impl GridInterpolator {
     /// Interpolates the values at the indices of `set` (a lower set of the box of `axes`, its
     /// lines found once for many primes) in place; otherwise as
     /// [`GridInterpolator::interpolate`].
+    ///
+    /// ```
+    /// use hopf_poly::modular::{primes, AxisExponents, GridInterpolator, LowerSet};
+    /// // 1 + 2x + 3y on the triangle i + j <= 1 of the 2 x 2 box, nodes 5, 6 on both axes:
+    /// // the values at (5, 5), (5, 6), (6, 5); the fourth entry is outside the set.
+    /// let p = primes().next().unwrap();
+    /// let set = LowerSet::new(&[2, 2], |i| i[0] + i[1] <= 1);
+    /// let mut values = [26, 29, 28, 0];
+    /// let axes = [AxisExponents::dense(1), AxisExponents::dense(1)];
+    /// GridInterpolator::new(p, 5).interpolate_set(&mut values, &axes, &set).unwrap();
+    /// assert_eq!(values[..3], [1, 3, 2]);
+    /// ```
     pub fn interpolate_set(
         &mut self,
         values: &mut [u64],
