@@ -1,15 +1,12 @@
 //! `hopf.lambdify`: polynomials compiled by `hopf_eval::compile` to a tape, and the tape's
-//! `Evaluator::evaluate_batch` over many points, without the GIL, one block per core.
+//! `evaluate_parallel` over many points, without the GIL.
 
-use hopf_eval::compile::{compile, Evaluator, Output, PI};
+use hopf_eval::compile::{compile, evaluate_parallel, Output, PI};
 use hopf_poly::{Poly, VarMap};
 use pyo3::prelude::*;
 use pyo3::types::PyBytes;
 
 use crate::boundary::{guarded, input_error};
-
-/// Fewest points per thread: below this one thread evaluates everything.
-const MIN_POINTS_PER_THREAD: usize = 16_384;
 
 /// A compiled set of polynomials over named inputs.
 #[pyclass(module = "hopf._native", frozen)]
@@ -77,50 +74,13 @@ impl Tape {
             .chunks_exact(8)
             .map(|b| f64::from_ne_bytes(b.try_into().expect("8 bytes")))
             .collect();
-        let out = py.detach(|| guarded(|| Ok(self.evaluate_parallel(&values, points))))?;
+        let out = py.detach(|| {
+            guarded(|| {
+                evaluate_parallel(&self.tape, &values, points)
+                    .ok_or_else(|| input_error("the inputs do not match the tape"))
+            })
+        })?;
         let bytes: Vec<u8> = out.iter().flat_map(|v| v.to_ne_bytes()).collect();
         Ok(PyBytes::new(py, &bytes))
-    }
-}
-
-impl Tape {
-    /// Output-major values at `m` points, the points cut into one block per core.
-    fn evaluate_parallel(&self, inputs: &[f64], m: usize) -> Vec<f64> {
-        let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
-        let threads = (m / MIN_POINTS_PER_THREAD).clamp(1, cores);
-        let block = m.div_ceil(threads).max(1);
-        let blocks: Vec<(usize, usize)> = (0..m)
-            .step_by(block)
-            .map(|s| (s, (s + block).min(m)))
-            .collect();
-        let results: Vec<Vec<f64>> = std::thread::scope(|scope| {
-            let handles: Vec<_> = blocks
-                .iter()
-                .map(|&(s, e)| scope.spawn(move || self.evaluate_block(inputs, m, s, e)))
-                .collect();
-            handles
-                .into_iter()
-                .map(|h| h.join().unwrap_or_else(|p| std::panic::resume_unwind(p)))
-                .collect()
-        });
-        let mut out = vec![0.0; self.outputs * m];
-        for (&(s, e), block) in blocks.iter().zip(&results) {
-            for k in 0..self.outputs {
-                out[k * m + s..k * m + e].copy_from_slice(&block[k * (e - s)..(k + 1) * (e - s)]);
-            }
-        }
-        out
-    }
-
-    /// The points `s..e` of `m`.
-    fn evaluate_block(&self, inputs: &[f64], m: usize, s: usize, e: usize) -> Vec<f64> {
-        let width = e - s;
-        let mut block = Vec::with_capacity(self.inputs * width);
-        for i in 0..self.inputs {
-            block.extend_from_slice(&inputs[i * m + s..i * m + e]);
-        }
-        let mut out = vec![0.0; self.outputs * width];
-        Evaluator::new(&self.tape).evaluate_batch(&block, &mut out);
-        out
     }
 }

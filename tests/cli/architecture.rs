@@ -216,9 +216,31 @@ fn the_binary_holds_no_parallel_loop_and_no_command_imports_another() {
 }
 
 #[test]
+fn the_python_package_holds_no_parallel_loop() {
+    for file in sources(&root().join("python/src")) {
+        for (line, text) in &code_lines(&file) {
+            assert!(
+                !["rayon", "par_iter", "thread::scope"]
+                    .iter()
+                    .any(|loop_word| text.contains(loop_word)),
+                "{}:{line}: a parallel loop in the Python package (it belongs in a library)",
+                file.display()
+            );
+        }
+    }
+}
+
+#[test]
 fn every_source_file_says_what_it_is() {
     let mut missing = Vec::new();
-    for dir in ["src", "crates", "tests", "benches", "examples"] {
+    for dir in [
+        "src",
+        "crates",
+        "tests",
+        "benches",
+        "examples",
+        "python/src",
+    ] {
         for file in sources(&root().join(dir)) {
             let text = std::fs::read_to_string(&file).unwrap();
             let first = text.lines().find(|l| !l.trim().is_empty()).unwrap_or("");

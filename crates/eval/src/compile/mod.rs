@@ -7,12 +7,14 @@ pub mod codegen;
 mod evaluator;
 mod horner;
 mod names;
+mod parallel;
 mod tape;
 
 use hopf_poly::{BigRational, Poly, VarMap};
 use num_traits::Zero;
 
 pub use evaluator::Evaluator;
+pub use parallel::evaluate_parallel;
 pub use tape::{Constant, Instr, OpCount, Slot, Tape};
 
 use crate::error::{Error, Result};

@@ -1,0 +1,56 @@
+//! A tape evaluated over many points on every core: the points cut into blocks, each block
+//! evaluated by its own [`Evaluator`] in batch form (rayon), the results laid out as one array.
+
+use rayon::prelude::*;
+
+use super::evaluator::Evaluator;
+use super::tape::Tape;
+
+/// Fewest points per block: below this one thread evaluates everything.
+const POINTS_PER_BLOCK: usize = 16_384;
+
+/// The tape's outputs at `points` points, on every core. `inputs` is input-major (`inputs[i *
+/// points + j]` is input `i` at point `j`, so `inputs.len()` must be `tape.inputs.len() *
+/// points`, checked); the result is output-major in the same form. The values are exactly those
+/// of [`Evaluator::evaluate_batch`] on all the points at once.
+///
+/// ```
+/// use hopf_eval::compile::{compile, evaluate_parallel, Output};
+/// use hopf_poly::Poly;
+/// let p = Poly::parse("x^2 + y").unwrap();
+/// let tape = compile(&[Output::poly("f", p)], &["x", "y"], &[]).unwrap();
+/// // x = 1, 2, 3 and y = 10, 20, 30.
+/// let out = evaluate_parallel(&tape, &[1.0, 2.0, 3.0, 10.0, 20.0, 30.0], 3).unwrap();
+/// assert_eq!(out, vec![11.0, 24.0, 39.0]);
+/// ```
+pub fn evaluate_parallel(tape: &Tape, inputs: &[f64], points: usize) -> Option<Vec<f64>> {
+    let n_inputs = tape.inputs.len();
+    if inputs.len() != n_inputs * points {
+        return None;
+    }
+    let n_outputs = Evaluator::new(tape).outputs();
+    let blocks: Vec<(usize, usize)> = (0..points)
+        .step_by(POINTS_PER_BLOCK)
+        .map(|s| (s, (s + POINTS_PER_BLOCK).min(points)))
+        .collect();
+    let results: Vec<Vec<f64>> = blocks
+        .par_iter()
+        .map(|&(s, e)| {
+            let mut block = Vec::with_capacity(n_inputs * (e - s));
+            for i in 0..n_inputs {
+                block.extend_from_slice(&inputs[i * points + s..i * points + e]);
+            }
+            let mut out = vec![0.0; n_outputs * (e - s)];
+            Evaluator::new(tape).evaluate_batch(&block, &mut out);
+            out
+        })
+        .collect();
+    let mut out = vec![0.0; n_outputs * points];
+    for (&(s, e), block) in blocks.iter().zip(&results) {
+        for k in 0..n_outputs {
+            out[k * points + s..k * points + e]
+                .copy_from_slice(&block[k * (e - s)..(k + 1) * (e - s)]);
+        }
+    }
+    Some(out)
+}
