@@ -204,8 +204,9 @@ fn stripped_text(h: &HopfConditions, n: usize, detail: Stripped) -> String {
 }
 
 /// The conditions split for a report: all with their rests, or (`FactorsOnly`) the Hopf
-/// condition's factors alone (what the panel's report needs, in a few percent of
-/// `hopf derive`'s time; the positive conditions' would double its printing time).
+/// condition's factors alone (what the panel's report needs: at N = 7 its printing goes from
+/// 0.07 s to 0.10-0.15 s of a 0.6 s `hopf derive --modes 7 --time`, release build, shared
+/// 2-core machine; splitting every condition with its rest took 0.3-0.5 s).
 pub(crate) fn stripped_conditions(
     h: &HopfConditions,
     detail: Stripped,
