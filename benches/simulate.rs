@@ -1,4 +1,4 @@
-//! Criterion bench `panel_simulate`: one integration of the nonlinear N-mode panel (Dopri5,
+//! Criterion bench `panel_simulate`: one integration of the nonlinear N-mode panel (DOP853,
 //! relative tolerance 1e-10, dense output every 0.002) over tau = 0..2 from beside the flat
 //! state past the flutter point (p2 = 0.1, R_T = 0, p1 = 400: a growing oscillation that
 //! settles on the limit cycle), the unit of work of `hopf lco` and `hopf regions`.

@@ -6,7 +6,7 @@
 //! minors); root finding ([`roots`], [`real_roots`]); the eigenvalue and bialternate baselines
 //! on any family `A0 + mu B` ([`LinearFamily`], [`eigen_scan`], [`eigen_brent`],
 //! [`bialternate`], on the product of [`bialternate_product`]); the first Lyapunov coefficient
-//! ([`HopfNormalForm`], [`HopfKind`]); the one Dopri5 driver ([`dopri5`]); the axis of a
+//! ([`HopfNormalForm`], [`HopfKind`]); the Dopri5 and DOP853 drivers ([`dopri5`], [`dop853`]); the axis of a
 //! two-parameter grid ([`MapAxis`]); and a small Levenberg-Marquardt fit ([`fit`]). It knows no
 //! panel and no model file: named constants such as `pi` are passed in by the caller, and the
 //! panel (`hopf-panel`) and users' models (`hopf-model`) are its clients.
@@ -26,7 +26,7 @@ mod lyapunov;
 pub mod roots;
 
 pub use criterion::{CompiledUnivariate, CriterionSolver};
-pub use dopri5::{dopri5, Trajectory};
+pub use dopri5::{dop853, dopri5, Trajectory};
 pub use eigen::{eigenvalues, numeric_matrix, spectral_abscissa};
 pub use error::{Error, Result};
 pub use grid::MapAxis;

@@ -12,6 +12,58 @@ use crate::error::Result;
 #[derive(Clone, Debug)]
 pub struct CubicForces {
     terms: Vec<Vec<(f64, [usize; 3])>>,
+    /// The same forces as `F_i = scale_i q_i sum_j weight_j q_j^2`, where the terms factor so
+    /// (the membrane force of the panel: `3 pi^4 i^2 q_i sum_j j^2 q_j^2`): `O(N)` a call,
+    /// not `O(N^2)`, in the equations of motion.
+    tension: Option<Tension>,
+}
+
+/// Cubic forces of the form `F_i = scale_i q_i sum_j weight_j q_j^2` (one tension for all
+/// modes).
+#[derive(Clone, Debug, PartialEq)]
+struct Tension {
+    scale: Vec<f64>,
+    weight: Vec<f64>,
+}
+
+impl Tension {
+    /// The factored form of `terms`, if every term of `F_i` is `c q_i q_j^2` with
+    /// `c = scale_i weight_j` to rounding.
+    fn of(terms: &[Vec<(f64, [usize; 3])>]) -> Option<Tension> {
+        let n = terms.len();
+        // c[i][j]: the coefficient of q_i q_j^2 in F_i.
+        let mut c = vec![vec![0.0; n]; n];
+        for (i, list) in terms.iter().enumerate() {
+            for (coefficient, index) in list {
+                let mut sorted = *index;
+                sorted.sort_unstable();
+                let j = match sorted {
+                    [a, b, d] if a == i && b == d => b,
+                    [a, b, d] if d == i && a == b => a,
+                    _ => return None,
+                };
+                c[i][j] += coefficient;
+            }
+        }
+        let pivot = c[0][0];
+        if pivot == 0.0 {
+            return None;
+        }
+        let weight: Vec<f64> = c[0].iter().map(|v| v / pivot).collect();
+        let scale: Vec<f64> = c.iter().map(|row| row[0]).collect();
+        let factors = (0..n).all(|i| {
+            (0..n).all(|j| {
+                let product = scale[i] * weight[j];
+                (c[i][j] - product).abs() <= 1e-13 * c[i][j].abs().max(product.abs())
+            })
+        });
+        factors.then_some(Tension { scale, weight })
+    }
+
+    /// `sum_j weight_j q_j^2`.
+    fn tension(&self, q: &[f64]) -> f64 {
+        self.weight.iter().zip(q).map(|(w, v)| w * v * v).sum()
+    }
 }
 
 impl CubicForces {
@@ -38,7 +90,10 @@ impl CubicForces {
             }
             terms.push(list);
         }
-        Ok(CubicForces { terms })
+        Ok(CubicForces {
+            tension: Tension::of(&terms),
+            terms,
+        })
     }
 
     /// Number of modes.
@@ -69,6 +124,13 @@ impl CubicForces {
 
     /// `out -= F(q)`, without a buffer (the right-hand side of the equations of motion).
     pub fn subtract(&self, q: &[f64], out: &mut [f64]) {
+        if let Some(t) = &self.tension {
+            let s = t.tension(q);
+            for ((o, c), v) in out.iter_mut().zip(&t.scale).zip(q) {
+                *o -= c * v * s;
+            }
+            return;
+        }
         for (o, f) in out.iter_mut().zip(self.forces(q)) {
             *o -= f;
         }
@@ -113,5 +175,37 @@ impl Trilinear for CubicForces {
             out[n + i] = -acc;
         }
         out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The panel's forces factor (`3 pi^4 i^2 q_i sum_j j^2 q_j^2`, docs/conventions.md), and
+    /// the factored form gives the terms' values.
+    #[test]
+    fn the_factored_forces_match_the_terms() {
+        let forces = CubicForces::new(&PanelModel::new(3).unwrap()).unwrap();
+        let pi4 = std::f64::consts::PI.powi(4);
+        let tension = forces.tension.clone().expect("the panel's forces factor");
+        assert!((tension.scale[2] - 27.0 * pi4).abs() < 1e-9 && tension.weight[1] == 4.0);
+        let terms_only = CubicForces {
+            tension: None,
+            ..forces.clone()
+        };
+        let q = [0.3, -0.2, 0.1];
+        let subtracted = |f: &CubicForces| {
+            let mut out = [1.0; 3];
+            f.subtract(&q, &mut out);
+            out
+        };
+        let (factored, terms) = (subtracted(&forces), subtracted(&terms_only));
+        for i in 0..3 {
+            assert!(
+                (factored[i] - terms[i]).abs() < 1e-12 * terms[i].abs(),
+                "mode {i}"
+            );
+        }
     }
 }

@@ -6,7 +6,8 @@
 //! in chunks of 20 reference periods (`2 pi / omega`, `omega` the largest imaginary part of the
 //! flat Jacobian's eigenvalues, at least 1). After each chunk:
 //! - **static**: every state's range over the chunk is below `1e-9 (1 + |mean|)`;
-//! - **periodic**: the Poincare section (the successive maxima of `q1`) closes with some period
+//! - **periodic**: the Poincare section (the successive maxima of `q1`, each located on the cubic
+//!   interpolant of the samples of `q1` and `q1'` about it) closes with some period
 //!   `k <= 4` (`|max_i - max_(i+k)| <= 1e-4` of the range of `q1`) and the range changed by
 //!   less than `1e-4` of itself since the previous chunk; a period `k > 1` only once the same
 //!   `k` has closed in [`CONFIRM_CHUNKS`] consecutive chunks and the spread of the maxima (their
@@ -16,7 +17,9 @@
 //! - otherwise the next chunk; after 200 chunks the motion is **non-periodic** (the section does
 //!   not close).
 //!
-//! Dopri5 runs at relative tolerance `1e-10`, sampled 100 times a reference period.
+//! The range of `q1` is its largest interpolated maximum less its smallest minimum. Dormand and
+//! Prince's 8(5,3) pair (DOP853) runs at relative tolerance `1e-10` ([`SettleRule`]), sampled
+//! 100 times a reference period.
 
 use nalgebra::DVector;
 use rayon::prelude::*;
@@ -92,12 +95,26 @@ impl Onset {
 }
 
 const CHUNK_PERIODS: f64 = 20.0;
-const MAX_CHUNKS: usize = 200;
-/// Samples a reference period (the maxima are refined by parabolas).
+/// How long a run may take to settle, and at what tolerance.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SettleRule {
+    /// The most chunks before the motion is called non-periodic.
+    pub chunks: usize,
+    /// The integrator's relative tolerance.
+    pub tolerance: f64,
+}
+
+impl SettleRule {
+    /// The rule of `hopf lco` and `hopf regions`: 200 chunks at relative tolerance `1e-10`.
+    pub const DEFAULT: SettleRule = SettleRule {
+        chunks: 200,
+        tolerance: 1e-10,
+    };
+}
+/// Samples a reference period (the extrema are refined by cubic interpolation).
 const SAMPLES_PER_PERIOD: f64 = 100.0;
-/// Dopri5's relative tolerance.
-const TOLERANCE: f64 = 1e-10;
-/// The most Dopri5 steps a chunk may take unless told otherwise (a chunk of a settled motion
+
+/// The most integrator steps a chunk may take unless told otherwise (a chunk of a settled motion
 /// needs a few thousand).
 pub const DEFAULT_CHUNK_STEPS: u32 = 1_000_000;
 const CLOSE: f64 = 1e-4;
@@ -147,25 +164,53 @@ fn confirm(period: usize, m: &[(f64, f64)], previous: Option<Candidate>) -> (boo
     (period == 1 || chunks >= CONFIRM_CHUNKS, candidate)
 }
 
-/// The local maxima of `q1` in a sampled run, each refined by the parabola through its three
-/// samples (so that the sampling step blurs neither the section nor the period): its position
+/// The local maxima of `q` in a run sampled every `dt` with its derivative `dq`: each between
+/// two samples where `dq` turns from positive to not positive, located on the cubic Hermite
+/// interpolant of the two samples (`q` and `dq` at both ends: exact to `O(dt^4)`, so that
+/// the sampling step blurs neither the section, nor the range, nor the period): its position
 /// in samples and its value.
-fn maxima(samples: &[f64]) -> Vec<(f64, f64)> {
-    samples
-        .windows(3)
-        .enumerate()
-        .filter(|(_, w)| w[1] > w[0] && w[1] >= w[2])
-        .map(|(i, w)| {
-            let curvature = w[0] - 2.0 * w[1] + w[2];
-            if curvature < 0.0 {
-                let offset = 0.5 * (w[0] - w[2]) / curvature;
-                let peak = w[1] - (w[0] - w[2]).powi(2) / (8.0 * curvature);
-                ((i + 1) as f64 + offset, peak)
-            } else {
-                ((i + 1) as f64, w[1])
-            }
+fn maxima(q: &[f64], dq: &[f64], dt: f64) -> Vec<(f64, f64)> {
+    (0..q.len().saturating_sub(1))
+        .filter(|&i| dq[i] > 0.0 && dq[i + 1] <= 0.0)
+        .map(|i| {
+            let (y0, y1, d0, d1) = (q[i], q[i + 1], dq[i] * dt, dq[i + 1] * dt);
+            // p(s) = y0 + d0 s + b s^2 + c s^3 on s in [0, 1]; p'(s) = d0 + 2 b s + 3 c s^2.
+            let b = 3.0 * (y1 - y0) - 2.0 * d0 - d1;
+            let c = 2.0 * (y0 - y1) + d0 + d1;
+            let s = falling_root(d0, 2.0 * b, 3.0 * c).clamp(0.0, 1.0);
+            (i as f64 + s, y0 + s * (d0 + s * (b + s * c)))
         })
         .collect()
+}
+
+/// The root in `[0, 1]` of `u + v s + w s^2` where it falls through zero (`u > 0 >= u + v + w`).
+fn falling_root(u: f64, v: f64, w: f64) -> f64 {
+    if w.abs() <= 1e-12 * (u.abs() + v.abs()) {
+        return -u / v;
+    }
+    let root = (v * v - 4.0 * w * u).max(0.0).sqrt();
+    // Of the two roots, the one where the quadratic decreases: derivative v + 2 w s < 0.
+    let s = (-v - root) / (2.0 * w);
+    if v + 2.0 * w * s < 0.0 {
+        s
+    } else {
+        (-v + root) / (2.0 * w)
+    }
+}
+
+/// The interpolated range of `q` (largest maximum less smallest minimum, see [`maxima`]), or
+/// the samples' range where `q` has no interior maximum or minimum.
+fn range(q: &[f64], dq: &[f64], dt: f64, peaks: &[(f64, f64)]) -> (f64, f64) {
+    let (lo, hi) = q
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| {
+            (l.min(*v), h.max(*v))
+        });
+    let (neg_q, neg_dq): (Vec<f64>, Vec<f64>) = q.iter().zip(dq).map(|(v, d)| (-v, -d)).unzip();
+    let troughs = maxima(&neg_q, &neg_dq, dt);
+    let hi = peaks.iter().fold(hi, |h, (_, v)| h.max(*v));
+    let lo = troughs.iter().fold(lo, |l, (_, v)| l.min(-*v));
+    (lo, hi)
 }
 
 /// The period `k <= 4` with which the maxima repeat, if any.
@@ -177,14 +222,37 @@ fn section_period(m: &[(f64, f64)], range: f64) -> Option<usize> {
     })
 }
 
-/// Integrates the panel at `p1` from `x0` until its motion settles, each chunk of
-/// `CHUNK_PERIODS` reference periods within `max_chunk_steps` Dopri5 steps
+/// Integrates the panel at `p1` from `x0` until its motion settles by [`SettleRule::DEFAULT`],
+/// each chunk of `CHUNK_PERIODS` reference periods within `max_chunk_steps` integrator steps
 /// (`Err(Integration)` beyond).
 pub fn settle(
     d: &PanelDynamics,
     p1: f64,
     p2: f64,
     r_t: f64,
+    x0: DVector<f64>,
+    max_chunk_steps: u32,
+) -> Result<LcoPoint> {
+    settle_by(SettleRule::DEFAULT, d, (p1, p2, r_t), x0, max_chunk_steps)
+}
+
+/// [`settle`] by `rule` (a longer or tighter run checks the default's answer).
+///
+/// ```
+/// use hopf_panel::dynamics::PanelDynamics;
+/// use hopf_panel::lco::{settle_by, MotionKind, SettleRule};
+/// let d = PanelDynamics::of_modes(2).unwrap();
+/// let mut x0 = nalgebra::DVector::zeros(4);
+/// x0[0] = 1e-3;
+/// let rule = SettleRule { chunks: 50, ..SettleRule::DEFAULT };
+/// // Past the flat flutter point (p1_cr = 274 at p2 = 0.1, R_T = 0): a limit cycle.
+/// let motion = settle_by(rule, &d, (300.0, 0.1, 0.0), x0, 1_000_000).unwrap();
+/// assert_eq!(motion.kind, MotionKind::Periodic);
+/// ```
+pub fn settle_by(
+    rule: SettleRule,
+    d: &PanelDynamics,
+    (p1, p2, r_t): (f64, f64, f64),
     x0: DVector<f64>,
     max_chunk_steps: u32,
 ) -> Result<LcoPoint> {
@@ -206,21 +274,19 @@ pub fn settle(
     let mut x = x0;
     let mut previous_range = f64::NAN;
     let mut candidate: Option<Candidate> = None;
-    for k in 1..=MAX_CHUNKS {
+    for k in 1..=rule.chunks {
         let run = simulate_to(
             &a,
             d.cubic(),
             x.clone(),
             (chunk, dt),
-            TOLERANCE,
+            rule.tolerance,
             max_chunk_steps,
         )?;
         let q1: Vec<f64> = run.states.iter().map(|s| s[0]).collect();
-        let (lo, hi) = q1
-            .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| {
-                (l.min(*v), h.max(*v))
-            });
+        let dq1: Vec<f64> = run.states.iter().map(|s| s[n]).collect();
+        let m = maxima(&q1, &dq1, dt);
+        let (lo, hi) = range(&q1, &dq1, dt, &m);
         let range = hi - lo;
         let mean = q1.iter().sum::<f64>() / q1.len() as f64;
         let peak = run
@@ -249,7 +315,6 @@ pub fn settle(
         if still {
             return Ok(done(MotionKind::Static, None));
         }
-        let m = maxima(&q1);
         let closed = section_period(&m, range);
         if let Some(p) = closed {
             let (settled, seen) = confirm(p, &m, candidate);
@@ -263,7 +328,7 @@ pub fn settle(
         }
         previous_range = range;
         x = run.states.last().cloned().unwrap_or(x);
-        if k == MAX_CHUNKS {
+        if k == rule.chunks {
             return Ok(done(MotionKind::NonPeriodic, None));
         }
     }
@@ -400,6 +465,28 @@ mod tests {
         (0..20)
             .map(|i| (i as f64, if i % 2 == 0 { 1.0 + s } else { 1.0 - s }))
             .collect()
+    }
+
+    /// `cos(t)` sampled 25 times a period: the interpolated maxima sit at `t = 2 pi k` (to 1e-4
+    /// of a period) with value 1 (the samples alone miss it by up to `1 - cos(pi / 25)` = 8e-3),
+    /// and the range is 2.
+    #[test]
+    fn the_extrema_are_located_between_the_samples() {
+        let dt = std::f64::consts::TAU / 25.0;
+        let t: Vec<f64> = (0..90).map(|i| 0.3 + i as f64 * dt).collect();
+        let (q, dq): (Vec<f64>, Vec<f64>) = t.iter().map(|t| (t.cos(), -t.sin())).unzip();
+        let m = maxima(&q, &dq, dt);
+        assert_eq!(m.len(), 3);
+        for (k, (position, value)) in m.iter().enumerate() {
+            let time = 0.3 + position * dt;
+            assert!(
+                (time - std::f64::consts::TAU * (k + 1) as f64).abs() < 5e-4,
+                "{time}"
+            );
+            assert!((value - 1.0).abs() < 1e-5, "{value}");
+        }
+        let (lo, hi) = range(&q, &dq, dt, &m);
+        assert!((hi - lo - 2.0).abs() < 2e-5, "{lo} {hi}");
     }
 
     #[test]

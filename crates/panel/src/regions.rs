@@ -13,6 +13,7 @@
 //!    whose integration fails (too fast to follow within the step budget) is `undecided`.
 
 use std::path::Path;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 use hopf_derive::Algorithm;
 use hopf_eval::compile::{compile, Evaluator, Output, PI};
@@ -170,6 +171,7 @@ impl FlatCriterion {
 }
 
 /// Everything one row of the chart (one `R_T`) needs.
+#[derive(Clone)]
 pub struct RegionRow<'a> {
     /// The panel.
     pub dynamics: &'a PanelDynamics,
@@ -398,27 +400,35 @@ impl Chart {
     }
 }
 
-/// The rows of `spec` that `shard` takes, each row in parallel (a worker per row: the buckled
-/// branch of its `R_T`, then its cells); `progress` is called once per finished row.
+/// The rows of `spec` that `shard` takes: each row's buckled branch in parallel, then every
+/// cell in parallel (a worker per cell: the cells of a row differ in cost by orders of
+/// magnitude, a worker per row left a core idle); `progress` is called once per finished row.
 pub fn chart(spec: &ChartSpec, shard: Shard, progress: &(dyn Fn() + Sync)) -> Result<Chart> {
     let (dynamics, criterion) = chart_parts(spec.modes)?;
     let (x, y) = (&spec.p1, &spec.r_t);
-    let rows = shard
-        .items(y.count)
-        .collect::<Vec<_>>()
+    let indices: Vec<usize> = shard.items(y.count).collect();
+    let rows = indices
+        .par_iter()
+        .map(|&j| RegionRow::new(&dynamics, criterion.clone(), spec.p2, y.value(j), x.hi))
+        .collect::<Result<Vec<_>>>()?;
+    let unfinished: Vec<AtomicUsize> = rows.iter().map(|_| AtomicUsize::new(x.count)).collect();
+    let cells = (0..rows.len() * x.count)
         .into_par_iter()
-        .map(|j| {
-            let mut row = RegionRow::new(&dynamics, criterion.clone(), spec.p2, y.value(j), x.hi)?;
-            let cells = (0..x.count)
-                .map(|i| row.cell(x.value(i)))
-                .collect::<Result<Vec<_>>>()?;
-            progress();
-            Ok((j, cells))
+        .map(|k| {
+            let (row, i) = (k / x.count, k % x.count);
+            let cell = rows[row].clone().cell(x.value(i));
+            if unfinished[row].fetch_sub(1, Ordering::Relaxed) == 1 {
+                progress();
+            }
+            cell
         })
         .collect::<Result<Vec<_>>>()?;
     Ok(Chart {
         spec: spec.clone(),
-        rows,
+        rows: indices
+            .into_iter()
+            .zip(cells.chunks(x.count).map(<[RegionCell]>::to_vec))
+            .collect(),
     })
 }
 

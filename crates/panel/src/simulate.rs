@@ -1,7 +1,7 @@
-//! Time integration of the nonlinear panel (Eq. 10) with `ode_solvers`' Dopri5 (the generic
-//! driver `hopf_eval::dopri5`).
+//! Time integration of the nonlinear panel (Eq. 10) with `ode_solvers`' DOP853 (the generic
+//! driver `hopf_eval::dop853`).
 
-use hopf_eval::dopri5;
+use hopf_eval::dop853;
 use nalgebra::allocator::Allocator;
 use nalgebra::{Const, DMatrix, DVector, DefaultAllocator, Dim, Dyn, OMatrix, OVector};
 use ode_solvers::System;
@@ -56,7 +56,7 @@ pub fn simulate_to(
     rtol: f64,
     max_steps: u32,
 ) -> Result<Trajectory> {
-    // Fixed sizes for every number of modes the solvers take (no heap in Dopri5's stages),
+    // Fixed sizes for every number of modes the solvers take (no heap in the solver's stages),
     // a dynamic one beyond.
     let run = (cubic, x0, (t_end, dt), rtol, max_steps);
     match a.nrows() {
@@ -90,5 +90,5 @@ where
         cubic,
     };
     let x0 = OVector::<f64, D>::from_iterator_generic(m, Const::<1>, x0.iter().copied());
-    dopri5(system, x0, span, rtol, max_steps).map_err(Error::Integration)
+    dop853(system, x0, span, rtol, max_steps).map_err(Error::Integration)
 }

@@ -51,20 +51,22 @@ fn settled_amplitudes_follow_the_normal_form_near_onset() {
 
 /// At small damping a transient that dies out slowly closes a section of period 3 or 4 for a
 /// while (the settling rule once printed 1.181459 = 4 x 0.2954 here); the settled cycles have
-/// period 1. Reference periods: the independent check of the numeric paths (scipy's DOP853 on
-/// the same equations) in the issue "every printed number right": 0.295396 at p1 = 200 and
-/// 0.258517 at p1 = 240 (N = 4, p2 = 0.1, R_T = 20), to the settling rule's 1e-4 (this code,
-/// settled to 1e-6, gives 0.29540131 at p1 = 200: 1.8e-5 from the reference).
+/// period 1. Reference periods: an independent integration of the same equations written afresh
+/// (`benches/charts/lco_period.py`: scipy's DOP853 at rtol 1e-12 over tau = 600, the maxima of
+/// q1 located as events; the last 200 spacings agree to 1e-9): 0.295401316 at p1 = 200 and
+/// 0.258523506 at p1 = 240 (N = 4, p2 = 0.1, R_T = 20). The values of the issue "every printed
+/// number right", 0.295396 and 0.258517, are 2e-5 from these. This code agrees to 5e-8; the
+/// test allows 1e-6.
 #[test]
 fn slowly_settling_cycles_get_their_period_one() {
     let d = PanelDynamics::of_modes(4).unwrap();
     let points = lco_sweep(&d, 0.1, 20.0, &[200.0, 240.0], DEFAULT_CHUNK_STEPS, &|| {}).unwrap();
-    for (point, period) in points.into_iter().zip([0.295396, 0.258517]) {
+    for (point, period) in points.into_iter().zip([0.295401316, 0.258523506]) {
         let point = point.unwrap();
         assert_eq!(point.kind, MotionKind::Periodic, "p1 = {}", point.p1);
         let found = point.period.unwrap();
         assert!(
-            (found - period).abs() < 1e-4 * period,
+            (found - period).abs() < 1e-6 * period,
             "p1 = {}: period {found} vs {period}",
             point.p1
         );
