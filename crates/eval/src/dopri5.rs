@@ -112,7 +112,9 @@ where
 /// let t = std::f64::consts::PI;
 /// let run = dop853(Oscillator, Vector2::new(1.0, 0.0), (t, t / 4.0), 1e-10, 10_000).unwrap();
 /// assert_eq!(run.times.len(), 5);
-/// assert!((run.states[4][0] + 1.0).abs() < 1e-9, "cos(pi) = -1");
+/// for (time, x) in run.times.iter().zip(&run.states) {
+///     assert!((x[0] - time.cos()).abs() < 1e-8, "x = cos t at t = {time}");
+/// }
 /// ```
 pub fn dop853<D: Dim, S: System<f64, OVector<f64, D>>>(
     system: S,
@@ -124,10 +126,12 @@ pub fn dop853<D: Dim, S: System<f64, OVector<f64, D>>>(
 where
     DefaultAllocator: Allocator<D>,
 {
+    // `ode_solvers`' DOP853 interpolates its last step badly (1e-5 off at the end of a
+    // quarter-period step at rtol 1e-10): run one sample past `t_end`, keep the samples to it.
     let mut solver = Dop853::from_param(
         system,
         0.0,
-        t_end,
+        t_end + dt,
         dt,
         x0,
         rtol,
@@ -136,14 +140,18 @@ where
         0.0,
         1.0 / 3.0,
         6.0,
-        t_end,
+        t_end + dt,
         0.0,
         max_steps,
         1000,
         ode_solvers::dop_shared::OutputType::Dense,
     );
     solver.integrate().map_err(|e| describe(&e))?;
-    Ok(trajectory(solver.results().get()))
+    let mut run = trajectory(solver.results().get());
+    let kept = run.times.partition_point(|t| *t <= t_end + 1e-9 * dt);
+    run.times.truncate(kept);
+    run.states.truncate(kept);
+    Ok(run)
 }
 
 /// The solver's samples as a [`Trajectory`].

@@ -55,7 +55,7 @@ fn settled_amplitudes_follow_the_normal_form_near_onset() {
 /// (`benches/charts/lco_period.py`: scipy's DOP853 at rtol 1e-12 over tau = 600, the maxima of
 /// q1 located as events; the last 200 spacings agree to 1e-9): 0.295401316 at p1 = 200 and
 /// 0.258523506 at p1 = 240 (N = 4, p2 = 0.1, R_T = 20). The values of the issue "every printed
-/// number right", 0.295396 and 0.258517, are 2e-5 from these. This code agrees to 5e-8; the
+/// number right", 0.295396 and 0.258517, are 2e-5 from these. This code agrees to 2e-7; the
 /// test allows 1e-6.
 #[test]
 fn slowly_settling_cycles_get_their_period_one() {
