@@ -48,8 +48,9 @@ fn lco_writes_csv_and_svg_and_matches_the_normal_form_near_onset() {
 
 #[test]
 fn a_failed_integration_marks_its_point_undecided_and_the_others_stand() {
-    // p1 = 0 settles (static) within 3000 steps a chunk, the cycle at p1 = 400 needs about
-    // 5000 (measured: undecided at 3500, periodic at 6000).
+    // p1 = 0 settles (static) within 600 steps a chunk, the cycle at p1 = 400 needs about
+    // 1000 (DOP853, measured: p1 = 0 undecided at 300 and static at 500, p1 = 400 undecided at
+    // 800 and periodic at 1200).
     let out = std::env::temp_dir().join(format!("hopf-lco-undecided-{}", std::process::id()));
     let o = out.to_str().unwrap();
     let args = [
@@ -61,7 +62,7 @@ fn a_failed_integration_marks_its_point_undecided_and_the_others_stand() {
         assert_eq!(run.code, code, "{}", run.stderr);
         assert!(run.stderr.contains(says), "{}", run.stderr);
     };
-    with_steps("3000", 0, "1 of 2 p1 values are undecided");
+    with_steps("600", 0, "1 of 2 p1 values are undecided");
     let csv = std::fs::read_to_string(out.join("lco.csv")).unwrap();
     let rows: Vec<&str> = csv.lines().skip(1).collect();
     assert!(rows[0].starts_with("0,static,"), "{csv}");
