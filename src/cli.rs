@@ -68,6 +68,38 @@ pub enum Command {
         after_help = "Examples:\n  hopf model examples/models/brusselator.toml\n  hopf model examples/models/lorenz.toml --hopf r --from 1 --to 100 --format json\n  hopf model examples/models/brusselator.toml --hopf b --set a=1 --simulate\n  hopf model examples/models/selkov.toml --map a=0:0.14:400 --map b=0.05:1.2:400 --out out/selkov\n\nFILE is a TOML model (see examples/models/README.md) or an XPPAUT .ode file (read as\nwritten; its equilibrium comes from Newton's method started at `init`, so maps need a TOML\nmodel). Without --hopf or --map: the exact analysis (Jacobian at the equilibrium,\ncharacteristic polynomial, Hurwitz minors, Liu's conditions); for an XPPAUT file, the\nnumeric equilibrium and its eigenvalues, then the analysis of J(x, p) where f(x, p) = 0."
     )]
     Model(ModelArgs),
+    /// The heated panel's Hopf (flutter) and fold (divergence) curves with their
+    /// codimension-2 points, in the (R_T, p1) plane at one p2 or the (p1, p2) plane at one R_T.
+    #[command(
+        after_help = "Examples:\n  hopf curves --modes 2 --p2 0.1 --rt 0:60 --p1 0:400 --out out/curves\n  hopf curves --modes 3 --rt 10 --p1 0:400 --p2 0.01:2 --format json\n\nOne of --p2 and --rt is a number, the other two options are ranges LO:HI. The panel is\nwritten as a model (states q1..qN, v1..vN) and its exact minors derived under its weighted\nhomogeneity; the curves and points are those of `hopf model FILE --curve` (see\ndocs/guide/models.md). Writes DIR/curve.csv, DIR/points.json and DIR/curve.svg with --out."
+    )]
+    Curves(CurvesArgs),
+}
+
+#[derive(Args, Debug)]
+pub struct CurvesArgs {
+    /// Number of Galerkin modes N.
+    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u32).range(2..=8))]
+    pub modes: u32,
+    /// Aerodynamic damping p2: a number, or LO:HI with --rt a number.
+    #[arg(long, allow_hyphen_values = true)]
+    pub p2: String,
+    /// Aerodynamic pressure p1, LO:HI.
+    #[arg(long, allow_hyphen_values = true)]
+    pub p1: String,
+    /// Thermal load R_T: LO:HI, or a number with --p2 LO:HI.
+    #[arg(long, allow_hyphen_values = true)]
+    pub rt: String,
+    /// Directory for curve.csv, points.json and curve.svg (none written without it).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Output format on stdout.
+    #[arg(long, value_enum, default_value = "text")]
+    pub format: PointFormat,
+    /// Most terms one exact coefficient or minor may have.
+    #[arg(long, default_value_t = 10_000_000,
+          value_parser = clap::value_parser!(u64).range(1..))]
+    pub max_terms: u64,
 }
 
 #[derive(Args, Debug)]

@@ -99,3 +99,31 @@ pub fn write_all(dir: &Path, files: &[(&str, String)]) -> Result<(), String> {
     drop(lock);
     Ok(())
 }
+
+/// The report of a curve diagram (JSON or text), with its files written into `out` if given
+/// (the text then says where).
+pub fn curve_outcome(
+    diagram: &hopf_model::CurveDiagram,
+    name: &str,
+    json: bool,
+    out: Option<&Path>,
+) -> crate::failure::Outcome {
+    use hopf_report::curve::{curve_files, curve_text, points_json};
+    let mut report = if json {
+        points_json(diagram)
+    } else {
+        curve_text(diagram, name)
+    };
+    if let Some(out) = out {
+        let files = curve_files(diagram, name)?;
+        write_all(out, &files).map_err(crate::failure::Failure::input)?;
+        if !json {
+            let paths: Vec<String> = files
+                .iter()
+                .map(|(n, _)| out.join(n).display().to_string())
+                .collect();
+            report += &format!("Wrote {}\n", paths.join(", "));
+        }
+    }
+    Ok(report)
+}

@@ -33,6 +33,7 @@ fn run(command: Command) -> Outcome {
         Command::Model(args) => commands::model::run(&args),
         Command::Lco(args) => commands::lco::run(&args),
         Command::Regions(args) => commands::regions::run(&args),
+        Command::Curves(args) => commands::curves::run(&args),
     }
 }
 

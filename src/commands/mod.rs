@@ -2,6 +2,7 @@
 
 pub mod codegen;
 pub mod converge;
+pub mod curves;
 pub mod derive;
 pub mod flutter;
 pub mod hurwitz;

@@ -13,7 +13,6 @@ use hopf_model::{
     analyse_numeric_equilibrium, find_hopf_points, hopf_curves, map_table, merge_map, CurveRequest,
     Error as ModelError, HopfQuery, MapPlan, MapRecord, MapRequest, Model, MAP_PREFIX,
 };
-use hopf_report::curve::{curve_files, curve_text, points_json};
 use hopf_report::model::{
     analysis_report, analysis_smtlib, dropped_roots, hopf_points_json, hopf_points_text, map_files,
     map_summary, merge_summary, numeric_report, rejected_lines, search_context,
@@ -22,7 +21,7 @@ use hopf_report::model::{
 use crate::cli::{ModelArgs, SymbolicFormat};
 use crate::convert::symbolic_format;
 use crate::failure::{Failure, Outcome};
-use crate::files::write_all;
+use crate::files::{curve_outcome, write_all};
 use crate::inputs::{positive_names, read_model_file, ModelFile};
 use crate::progress::progress_bar;
 use crate::range::shown;
@@ -183,22 +182,12 @@ fn curve(args: &ModelArgs, file: &ModelFile) -> Outcome {
         }
         _ => failure(name, e),
     })?;
-    let mut report = match args.format {
-        SymbolicFormat::Json => points_json(&diagram),
-        _ => curve_text(&diagram, &model.name),
-    };
-    if let Some(out) = &args.out {
-        let files = curve_files(&diagram, &model.name)?;
-        write_all(out, &files).map_err(Failure::input)?;
-        if args.format != SymbolicFormat::Json {
-            let paths: Vec<String> = files
-                .iter()
-                .map(|(n, _)| out.join(n).display().to_string())
-                .collect();
-            report += &format!("Wrote {}\n", paths.join(", "));
-        }
-    }
-    Ok(report)
+    curve_outcome(
+        &diagram,
+        &model.name,
+        args.format == SymbolicFormat::Json,
+        args.out.as_deref(),
+    )
 }
 
 fn map(args: &ModelArgs, file: &ModelFile) -> Outcome {

@@ -12,6 +12,7 @@ mod hurwitz;
 mod lco;
 mod model;
 mod panel;
+mod panel_curves;
 mod paper;
 mod regions;
 mod robustness;

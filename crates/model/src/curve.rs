@@ -463,6 +463,33 @@ fn boundary(
 /// }
 /// ```
 pub fn hopf_curves(model: &Model, request: &CurveRequest) -> Result<CurveDiagram> {
+    hopf_curves_within(model, request, None)
+}
+
+/// [`hopf_curves`] with the exact minors derived under a weighted `homogeneity`
+/// ([`Model::analyse_homogeneous`]): the heated panel's route (`hopf_panel::panel_as_model`).
+/// The weights are the caller's claim about `lambda I - D J` (the panel's are proved by its
+/// derivation's tests); they are not checked here.
+///
+/// ```
+/// use hopf_derive::Homogeneity;
+/// use hopf_model::{hopf_curves_within, CurveRequest, Model};
+/// // x'' + b x' + a x + x^3 = 0: homogeneous with a 2, b 1, lambda 1; Hopf at b = 0, omega^2 = a.
+/// let m = Model::from_toml("[model]\nstates = [\"x\", \"y\"]\nparameters = [\"a\", \"b\"]\n\
+///     [equations]\nx = \"y\"\ny = \"-a*x - b*y - x^3\"\n[equilibrium]\nx = \"0\"\ny = \"0\"\n").unwrap();
+/// let request = CurveRequest { x: "a=1:4", y: "b=-1:1", assignments: &[], max_terms: f64::INFINITY,
+///     axis_place: "the box", assignment_place: "the values" };
+/// let h = Homogeneity::new("b", &[("a", 2), ("b", 1)], 1);
+/// let d = hopf_curves_within(&m, &request, Some(&h)).unwrap();
+/// for p in &d.hopf[0].points {
+///     assert!(p.y.abs() < 1e-9 && (p.omega - p.x.sqrt()).abs() < 1e-6);
+/// }
+/// ```
+pub fn hopf_curves_within(
+    model: &Model,
+    request: &CurveRequest,
+    homogeneity: Option<&hopf_derive::Homogeneity>,
+) -> Result<CurveDiagram> {
     let n = model.states.len();
     if n < 2 {
         return Err(Error::CurveNeedsTwoStates { states: n });
@@ -481,7 +508,10 @@ pub fn hopf_curves(model: &Model, request: &CurveRequest) -> Result<CurveDiagram
     )?;
     values[axes.0] = x.lo;
     values[axes.1] = y.lo;
-    let analysis = model.analyse(request.max_terms)?;
+    let analysis = match homogeneity {
+        Some(rule) => model.analyse_homogeneous(request.max_terms, rule)?,
+        None => model.analyse(request.max_terms)?,
+    };
     let h = &analysis.hurwitz;
     let hopf_polynomial = plane_polynomial(model, &h.minors[n - 2], &values, axes, "Delta_(n-1)")?;
     let fold_polynomial = plane_polynomial(model, &h.coefficients[n], &values, axes, "a_n")?;

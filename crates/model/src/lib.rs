@@ -72,8 +72,8 @@ mod xpp_inline;
 pub use codim2::{ExactLocation, SpecialKind, SpecialPoint, BAUTIN_TOLERANCE};
 pub use compiled::{CompiledModel, ModelForms, ParameterDerivative};
 pub use curve::{
-    hopf_curves, parse_range, CurveDiagram, CurvePoint, CurveRange, CurveRequest, HopfSegment,
-    CURVE_GRID,
+    hopf_curves, hopf_curves_within, parse_range, CurveDiagram, CurvePoint, CurveRange,
+    CurveRequest, HopfSegment, CURVE_GRID,
 };
 pub use error::{AxisProblem, Error, NoEquilibrium, Result};
 pub use formulas::{model_formulas, Formulas, LiuConditions, ModelFormulas, FORMULAS_MAX_TERMS};

@@ -242,21 +242,47 @@ impl Model {
     /// [`Model::analyse`] of the Jacobian `J(x, p)` in the states and parameters
     /// ([`Model::linearise_in_states`]).
     pub fn analyse_in_states(&self, max_terms: f64) -> Result<ModelAnalysis, Error> {
-        self.hurwitz_of(self.linearise_in_states()?, max_terms)
+        self.hurwitz_of(self.linearise_in_states()?, max_terms, None)
     }
 
     /// The linearisation and the Hurwitz analysis of `D J` (coefficients and minors reduced
     /// modulo the relations), within `max_terms` terms per quantity.
     pub fn analyse(&self, max_terms: f64) -> Result<ModelAnalysis, Error> {
-        self.hurwitz_of(self.linearise()?, max_terms)
+        self.hurwitz_of(self.linearise()?, max_terms, None)
+    }
+
+    /// [`Model::analyse`] with the minors derived under a weighted `homogeneity` of
+    /// `lambda I - D J` (one variable set to 1 and restored: the same polynomials, lighter to
+    /// derive), as the heated panel's are.
+    ///
+    /// ```
+    /// use hopf_derive::Homogeneity;
+    /// let m = hopf_model::Model::from_toml("[model]\nstates = [\"x\", \"y\"]\nparameters = [\"a\", \"b\"]\n\
+    ///     [equations]\nx = \"y\"\ny = \"-a*x - b*y\"\n[equilibrium]\nx = \"0\"\ny = \"0\"\n").unwrap();
+    /// let h = Homogeneity::new("b", &[("a", 2), ("b", 1)], 1);
+    /// let a = m.analyse_homogeneous(f64::INFINITY, &h).unwrap();
+    /// assert_eq!(a.hurwitz.coefficients[2].to_plain(), "a");
+    /// ```
+    pub fn analyse_homogeneous(
+        &self,
+        max_terms: f64,
+        homogeneity: &hopf_derive::Homogeneity,
+    ) -> Result<ModelAnalysis, Error> {
+        self.hurwitz_of(self.linearise()?, max_terms, Some(homogeneity))
     }
 
     fn hurwitz_of(
         &self,
         linearisation: Linearisation,
         max_terms: f64,
+        homogeneity: Option<&hopf_derive::Homogeneity>,
     ) -> Result<ModelAnalysis, Error> {
-        let derivation = derive_within(&linearisation.cleared, Algorithm::Auto, None, max_terms)?;
+        let derivation = derive_within(
+            &linearisation.cleared,
+            Algorithm::Auto,
+            homogeneity,
+            max_terms,
+        )?;
         let rules = self.rules();
         let reduce_all = |ps: &[Poly]| -> Result<Vec<Poly>, hopf_derive::Error> {
             ps.iter().map(|p| reduce(p, &rules)).collect()

@@ -19,6 +19,7 @@
 
 #![deny(missing_docs)]
 
+mod as_model;
 pub mod atmosphere;
 mod bounds;
 pub mod buckled;
@@ -45,6 +46,7 @@ pub mod simulate;
 pub mod sweep;
 mod trig;
 
+pub use as_model::{panel_as_model, PanelAsModel};
 pub use bounds::{
     check_p1_values, check_point_values, PointBound, Quantity, MAX_P2, MAX_R_T, MIN_P2,
 };

@@ -1,0 +1,90 @@
+//! `hopf curves`: the heated panel's flutter (Hopf) and divergence (fold) curves with their
+//! codimension-2 points in the (R_T, p1) plane at one p2, or the (p1, p2) plane at one R_T.
+//! The panel is written as a model (`hopf_panel::panel_as_model`) and the work is
+//! `hopf_model::hopf_curves_within`'s, as for `hopf model FILE --curve`; this module reads the
+//! flags, words the errors that concern them, and renders.
+
+use hopf_model::{hopf_curves_within, CurveRequest, Error as ModelError, Model};
+
+use crate::cli::{CurvesArgs, PointFormat};
+use crate::failure::{Failure, Outcome};
+use crate::files::curve_outcome;
+use crate::range::{parse_values, shown};
+
+/// The plane of the diagram: the two axes as `(option, parameter, text)` and the fixed value.
+struct Plane<'a> {
+    axes: [(&'static str, &'static str, &'a str); 2],
+    fixed: (&'static str, f64),
+}
+
+/// Which of `--p2` and `--rt` is the one number.
+fn plane(args: &CurvesArgs) -> Result<Plane<'_>, Failure> {
+    let is_range = |text: &str| text.contains(':');
+    let fixed = |option: &str, text: &str| -> Result<f64, Failure> {
+        match parse_values(option, text).map_err(Failure::Input)?[..] {
+            [v] => Ok(v),
+            _ => Err(Failure::input(format!(
+                "{option} {:?}: the fixed parameter is one number",
+                shown(text)
+            ))),
+        }
+    };
+    if !is_range(&args.p1) {
+        return Err(Failure::input(format!(
+            "--p1 {:?}: p1 is an axis of both planes; give a range LO:HI, e.g. 0:400",
+            shown(&args.p1)
+        )));
+    }
+    let p1 = ("--p1", "p1", args.p1.as_str());
+    match (is_range(&args.rt), is_range(&args.p2)) {
+        (true, false) => Ok(Plane {
+            axes: [("--rt", "R_T", args.rt.as_str()), p1],
+            fixed: ("p2", fixed("--p2", &args.p2)?),
+        }),
+        (false, true) => Ok(Plane {
+            axes: [p1, ("--p2", "p2", args.p2.as_str())],
+            fixed: ("R_T", fixed("--rt", &args.rt)?),
+        }),
+        _ => Err(Failure::input(format!(
+            "--p2 {:?} --rt {:?}: exactly one of them is a number (the fixed parameter) and the other a range LO:HI",
+            shown(&args.p2),
+            shown(&args.rt)
+        ))),
+    }
+}
+
+/// Runs the subcommand.
+pub fn run(args: &CurvesArgs) -> Outcome {
+    let plane = plane(args)?;
+    let panel = hopf_panel::panel_as_model(args.modes as usize)?;
+    let model = Model::from_toml(&panel.toml)
+        .map_err(|e| Failure::from_error("the panel as a model", &e))?;
+    let [x, y] = plane.axes.map(|(_, name, text)| format!("{name}={text}"));
+    let assignments = [format!("{}={}", plane.fixed.0, plane.fixed.1)];
+    let request = CurveRequest {
+        x: &x,
+        y: &y,
+        assignments: &assignments,
+        max_terms: args.max_terms as f64,
+        axis_place: "the panel's parameters",
+        assignment_place: "the panel's parameters",
+    };
+    let diagram =
+        hopf_curves_within(&model, &request, Some(&panel.homogeneity)).map_err(|e| match &e {
+            ModelError::BadBox { text, .. } => {
+                let (option, _, typed) = plane
+                    .axes
+                    .into_iter()
+                    .find(|(_, name, t)| *text == format!("{name}={t}"))
+                    .unwrap_or(plane.axes[0]);
+                Failure::input(format!("{option} {:?}: {e}", shown(typed)))
+            }
+            _ => Failure::from_budgeted_error(&model.name, &e),
+        })?;
+    curve_outcome(
+        &diagram,
+        &model.name,
+        args.format == PointFormat::Json,
+        args.out.as_deref(),
+    )
+}
