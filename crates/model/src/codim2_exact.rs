@@ -59,7 +59,7 @@ struct AlgebraicPoint {
 
 impl AlgebraicPoint {
     fn value(&self) -> [f64; 2] {
-        [root_value(&self.x), root_value(&self.y)]
+        [self.x.to_f64(), self.y.to_f64()]
     }
 
     /// Whether `f` vanishes here, exactly.
@@ -79,7 +79,7 @@ impl AlgebraicPoint {
             .expect("a finite width");
         x.refine(&scale);
         let (lo, hi) = x.interval();
-        let polynomial = match (rational_root(&self.x), &self.with_pi) {
+        let polynomial = match (self.x.exact().cloned(), &self.with_pi) {
             (Some(r), _) => UniPoly::new(vec![-r, BigRational::from_integer(1.into())])
                 .primitive()
                 .to_poly(&VarMap::new(&[name]), 0)
@@ -96,22 +96,6 @@ impl AlgebraicPoint {
             interval: (lo.to_string(), hi.to_string()),
         }
     }
-}
-
-/// The root where it is a rational found as one: given as such, or `0` where its interval
-/// holds `0` and its polynomial vanishes there.
-fn rational_root(r: &RealRoot) -> Option<BigRational> {
-    if let Some(x) = r.exact() {
-        return Some(x.clone());
-    }
-    let zero = BigRational::from_integer(0.into());
-    let (lo, hi) = r.interval();
-    (*lo <= zero && zero <= *hi && r.polynomial().eval(&zero) == zero).then_some(zero)
-}
-
-/// The root as an `f64`: exactly where it is a known rational, the nearest `f64` otherwise.
-fn root_value(r: &RealRoot) -> f64 {
-    rational_root(r).map_or_else(|| r.to_f64(), |x| hopf_poly::rational_to_f64(&x))
 }
 
 fn rational(v: f64) -> BigRational {
@@ -236,7 +220,7 @@ fn edge_notes(p: &Poly, map: &BoxMap) -> Result<Vec<String>> {
                     notes.push(format!(
                         "the Hopf curve touches the edge {edge_name} of the box at {} = {} without crossing it",
                         names[free],
-                        hopf_eval::format_number(root_value(&root))
+                        hopf_eval::format_number(root.to_f64())
                     ));
                 }
             }

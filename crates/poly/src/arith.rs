@@ -193,21 +193,13 @@ pub(crate) fn estimated_power_work_of(p: &Poly, e: u32) -> f64 {
 /// about 150 times more (gcds; `(x + 1/2)^1000` takes 9.8 s against 0.3 s for `(1 + x)^2000`).
 fn estimated_power_work(p: &Poly, e: u32) -> (f64, f64, f64) {
     let terms = estimated_power_terms(p, e);
-    let norm: f64 = p
-        .coefficients()
-        .iter()
-        .map(|c| {
-            crate::transform::rational_to_f64(c)
-                .abs()
-                .max(f64::MIN_POSITIVE)
-        })
-        .sum();
+    let log_norm = log2_abs_sum(p.coefficients());
     let denominators: f64 = p
         .coefficients()
         .iter()
         .map(|c| c.denom().bits().saturating_sub(1) as f64)
         .sum();
-    let bits = f64::from(e) * (norm.log2().max(1.0) + denominators) + 64.0;
+    let bits = f64::from(e) * (log_norm.max(1.0) + denominators) + 64.0;
     let rational = if denominators > 0.0 { 150.0 } else { 1.0 };
     let words = bits / 128.0;
     (
@@ -215,6 +207,24 @@ fn estimated_power_work(p: &Poly, e: u32) -> (f64, f64, f64) {
         terms,
         bits,
     )
+}
+
+/// `log2(sum |c|)` in logarithms, finite for coefficients beyond the range of `f64` (each
+/// `|c|` from its bit lengths where it does not fit, floored at `f64::MIN_POSITIVE`).
+fn log2_abs_sum(coefficients: &[BigRational]) -> f64 {
+    let logs: Vec<f64> = coefficients
+        .iter()
+        .map(|c| {
+            let v = crate::transform::rational_to_f64(c).abs();
+            if v.is_finite() {
+                v.max(f64::MIN_POSITIVE).log2()
+            } else {
+                c.numer().bits() as f64 - c.denom().bits() as f64
+            }
+        })
+        .collect();
+    let top = logs.iter().copied().fold(f64::MIN, f64::max);
+    top + logs.iter().map(|l| (l - top).exp2()).sum::<f64>().log2()
 }
 
 fn estimated_power_terms(p: &Poly, e: u32) -> f64 {

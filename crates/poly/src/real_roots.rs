@@ -100,6 +100,11 @@ impl RealRoot {
     /// round to the same `f64`, which is then the correctly rounded root. A root that sits on
     /// a rounding boundary to within `2^-80` of its size gets its interval's midpoint instead.
     pub fn to_f64(&self) -> f64 {
+        let zero = BigRational::zero();
+        if self.lo <= zero && zero <= self.hi && self.polynomial.eval(&zero).is_zero() {
+            // A root at 0 whose interval did not collapse would bisect towards a subnormal.
+            return 0.0;
+        }
         let mut r = self.clone();
         loop {
             let (lo, hi) = (rational_to_f64(&r.lo), rational_to_f64(&r.hi));

@@ -275,3 +275,28 @@ fn resultant_edge_cases() {
     );
     assert!(p("x").gcd(&p("0")).unwrap() == p("x") && p("0").gcd(&p("0")).unwrap().is_zero());
 }
+
+#[test]
+fn a_root_at_zero_is_exactly_zero() {
+    // Roots at 0 found on a box's end, inside a box across 0, and beside a cluster of roots
+    // near 0: each is 0.0 exactly, not a subnormal.
+    let cases = [
+        ("x^3 - x", "-2", "2"),
+        ("x^2 - x", "0", "1"),
+        ("x^2 + x", "-1", "0"),
+        ("x^3 - 1/1000000000000*x", "-1", "1"),
+        ("x*(x^2 - 2)*(3*x - 1)", "-3/7", "5/11"),
+    ];
+    for (text, lo, hi) in cases {
+        let p = UniPoly::parse(text, "x").unwrap();
+        let lo: BigRational = lo.parse().unwrap();
+        let hi: BigRational = hi.parse().unwrap();
+        let zeros: Vec<f64> = p
+            .real_roots_in(&lo, &hi)
+            .iter()
+            .map(|r| r.to_f64())
+            .filter(|v| v.abs() < 1e-100)
+            .collect();
+        assert_eq!(zeros, [0.0], "{text}");
+    }
+}

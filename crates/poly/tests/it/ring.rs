@@ -151,6 +151,18 @@ fn huge_powers_are_refused_up_front() {
 }
 
 #[test]
+fn coefficients_beyond_f64_do_not_make_a_small_power_too_large() {
+    // (c x + c)^2 = c^2 (x^2 + 2 x + 1) with c = 10^400 (above f64's 1.8e308): three terms.
+    let c = p("10^400");
+    let square = p("10^400*x + 10^400").pow(2).unwrap();
+    assert_eq!(square, &(&c * &c) * &p("x^2 + 2*x + 1"));
+    assert!(matches!(
+        p("10^400*x + 10^400*y + 1").pow(1000),
+        Err(Error::TooLarge(_))
+    ));
+}
+
+#[test]
 fn division_by_zero_is_an_error() {
     assert_eq!(p("x").div_exact(&p("0")), Err(Error::DivisionByZero));
     assert_eq!(
