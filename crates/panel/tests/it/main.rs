@@ -2,6 +2,7 @@
 
 mod atmosphere;
 mod buckled;
+mod codim2;
 mod compiled_formulas;
 mod config;
 mod flutter;
