@@ -125,6 +125,9 @@ pub struct RegionsArgs {
     /// Merge the shards in --out into regions.csv and regions.svg.
     #[arg(long, conflicts_with_all = ["p2", "p1", "rt"])]
     pub merge: bool,
+    /// Draw `hopf curves`' Hopf curves and codimension-2 points of the same box over the cells.
+    #[arg(long, conflicts_with_all = ["merge", "shard"])]
+    pub curves: bool,
 }
 
 #[derive(Args, Debug)]

@@ -9,6 +9,7 @@ mod files;
 mod inputs;
 mod output;
 mod panel_config;
+mod panel_curves;
 mod progress;
 mod range;
 mod shard;

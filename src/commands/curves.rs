@@ -4,11 +4,12 @@
 //! `hopf_model::hopf_curves_within`'s, as for `hopf model FILE --curve`; this module reads the
 //! flags, words the errors that concern them, and renders.
 
-use hopf_model::{hopf_curves_within, CurveRequest, Error as ModelError, Model};
+use hopf_model::{CurveRequest, Error as ModelError};
 
 use crate::cli::{CurvesArgs, PointFormat};
 use crate::failure::{Failure, Outcome};
 use crate::files::curve_outcome;
+use crate::panel_curves::panel_diagram;
 use crate::range::{parse_values, shown};
 
 /// The plane of the diagram: the two axes as `(option, parameter, text)` and the fixed value.
@@ -56,9 +57,6 @@ fn plane(args: &CurvesArgs) -> Result<Plane<'_>, Failure> {
 /// Runs the subcommand.
 pub fn run(args: &CurvesArgs) -> Outcome {
     let plane = plane(args)?;
-    let panel = hopf_panel::panel_as_model(args.modes as usize)?;
-    let model = Model::from_toml(&panel.toml)
-        .map_err(|e| Failure::from_error("the panel as a model", &e))?;
     let [x, y] = plane.axes.map(|(_, name, text)| format!("{name}={text}"));
     let assignments = [format!("{}={}", plane.fixed.0, plane.fixed.1)];
     let request = CurveRequest {
@@ -69,21 +67,20 @@ pub fn run(args: &CurvesArgs) -> Outcome {
         axis_place: "the panel's parameters",
         assignment_place: "the panel's parameters",
     };
-    let diagram =
-        hopf_curves_within(&model, &request, Some(&panel.homogeneity)).map_err(|e| match &e {
-            ModelError::BadBox { text, .. } => {
-                let (option, _, typed) = plane
-                    .axes
-                    .into_iter()
-                    .find(|(_, name, t)| *text == format!("{name}={t}"))
-                    .unwrap_or(plane.axes[0]);
-                Failure::input(format!("{option} {:?}: {e}", shown(typed)))
-            }
-            _ => Failure::from_budgeted_error(&model.name, &e),
-        })?;
+    let diagram = panel_diagram(args.modes as usize, &request, |e, name| match &e {
+        ModelError::BadBox { text, .. } => {
+            let (option, _, typed) = plane
+                .axes
+                .into_iter()
+                .find(|(_, axis, t)| *text == format!("{axis}={t}"))
+                .unwrap_or(plane.axes[0]);
+            Failure::input(format!("{option} {:?}: {e}", shown(typed)))
+        }
+        _ => Failure::from_budgeted_error(name, &e),
+    })?;
     curve_outcome(
         &diagram,
-        &model.name,
+        &format!("heated panel, {} modes", args.modes),
         args.format == PointFormat::Json,
         args.out.as_deref(),
     )

@@ -12,6 +12,7 @@ use crate::cli::RegionsArgs;
 use crate::failure::{Failure, Outcome};
 use crate::files::write_all;
 use crate::inputs::validate_values;
+use crate::panel_curves::panel_diagram;
 use crate::progress::progress_bar;
 use crate::range::parse_values;
 use crate::shard::{job_failure, parse_shard};
@@ -27,6 +28,26 @@ fn axis(option: &str, text: &str) -> Result<MapAxis, Failure> {
         lo: values[0],
         hi: values[values.len() - 1],
         count: values.len(),
+    })
+}
+
+/// `hopf curves`' diagram of the chart's box (R_T, p1) at its p2.
+fn curves_of(modes: usize, spec: &ChartSpec) -> Result<hopf_model::CurveDiagram, Failure> {
+    let (x, y) = (
+        format!("R_T={}:{}", spec.r_t.lo, spec.r_t.hi),
+        format!("p1={}:{}", spec.p1.lo, spec.p1.hi),
+    );
+    let assignments = [format!("p2={}", spec.p2)];
+    let request = hopf_model::CurveRequest {
+        x: &x,
+        y: &y,
+        assignments: &assignments,
+        max_terms: 1e7,
+        axis_place: "the chart's box",
+        assignment_place: "the chart's p2",
+    };
+    panel_diagram(modes, &request, |e, name| {
+        Failure::from_error(&format!("--curves ({name})"), &e)
     })
 }
 
@@ -68,7 +89,12 @@ pub fn run(args: &RegionsArgs) -> Outcome {
     let result = result.map_err(|e| Failure::NoResult(e.to_string()))?;
     let csv = table(&result, shard.index == 1);
     if shard == Shard::WHOLE {
-        let svg = svg(&result)?;
+        let diagram = if args.curves {
+            Some(curves_of(args.modes as usize, &spec)?)
+        } else {
+            None
+        };
+        let svg = svg(&result, diagram.as_ref())?;
         write_all(&args.out, &[(FILES[0], csv), (FILES[1], svg)]).map_err(Failure::input)?;
         return Ok(summary(&result, &args.out, &FILES));
     }
@@ -85,7 +111,7 @@ fn run_merge(dir: &Path) -> Outcome {
         other => Failure::input(other),
     })?;
     let csv = table(&chart, true);
-    let svg = svg(&chart)?;
+    let svg = svg(&chart, None)?;
     write_all(dir, &[(FILES[0], csv), (FILES[1], svg)]).map_err(Failure::input)?;
     Ok(merge_summary(shards, &chart, dir, &FILES))
 }

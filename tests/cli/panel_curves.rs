@@ -168,3 +168,31 @@ fn bad_curves_flags_are_refused_in_one_line() {
         assert!(run.stderr.contains(flags[0]), "{}", run.stderr);
     }
 }
+
+#[test]
+fn regions_draw_the_codimension_two_points_with_curves() {
+    let out = scratch_dir("regions");
+    let o = out.to_str().unwrap();
+    let base = [
+        "regions", "--modes", "2", "--p2", "0.1", "--p1", "0:250:3", "--rt", "0:40:3", "--out", o,
+    ];
+    let plain = hopf(&base);
+    assert_eq!(plain.code, 0, "{}", plain.stderr);
+    let without = std::fs::read_to_string(out.join("regions.svg")).unwrap();
+    std::fs::remove_dir_all(&out).ok();
+    let mut args = base.to_vec();
+    args.push("--curves");
+    let run = hopf(&args);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let with = std::fs::read_to_string(out.join("regions.svg")).unwrap();
+    // The BT point of the box (R_T = 17 pi^2 / 5 < 40, p1 = 9 pi^4 / 10 < 250) is labelled.
+    assert!(with.contains("\nBT\n") && !without.contains("\nBT\n"));
+    assert!(with.contains("codimension-2") && !without.contains("codimension-2"));
+    let refused = hopf(&[
+        "regions", "--p2", "0.1", "--p1", "0:1:2", "--rt", "0:1:2", "--out", o, "--curves",
+        "--shard", "1/2",
+    ]);
+    assert_eq!(refused.code, 2, "{}", refused.stderr);
+    assert!(refused.stderr.contains("--shard"), "{}", refused.stderr);
+    std::fs::remove_dir_all(&out).ok();
+}

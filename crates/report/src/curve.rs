@@ -10,7 +10,7 @@ use plotters::prelude::*;
 use serde::Serialize;
 
 use crate::palette::{FOLD_CURVE, HOPF_CURVE, SERIES, TEXT, UNDECIDED};
-use crate::plot::{framed_svg, plot_error, svg_text, Swatch};
+use crate::plot::{draw_labelled_points, framed_svg, plot_error, svg_text, Swatch};
 use crate::{to_json_text, Result};
 
 /// The exact description of a point in `points.json`.
@@ -160,19 +160,12 @@ pub fn curve_svg(d: &CurveDiagram, model_name: &str) -> Result<String> {
                     .map_err(plot_error)?;
             }
         }
-        let style = ("sans-serif", 14).into_font().color(&TEXT);
-        for p in &d.points {
-            chart
-                .draw_series(std::iter::once(Circle::new((p.x, p.y), 5, TEXT.filled())))
-                .map_err(plot_error)?;
-            chart
-                .draw_series(std::iter::once(Text::new(
-                    p.kind.name(),
-                    (p.x, p.y),
-                    style.clone(),
-                )))
-                .map_err(plot_error)?;
-        }
+        let points: Vec<((f64, f64), &str)> = d
+            .points
+            .iter()
+            .map(|p| ((p.x, p.y), p.kind.name()))
+            .collect();
+        draw_labelled_points(chart, &points)?;
         Ok(vec![
             (
                 "Hopf curve, supercritical (l1 < 0); thick where the other roots are stable".into(),

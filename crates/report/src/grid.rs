@@ -8,7 +8,7 @@ use hopf_model::{MapPoint, PointStatus, StabilityMap};
 use plotters::prelude::*;
 
 use crate::palette::{FOLD_CURVE, HOPF_CURVE, NO_EQUILIBRIUM, STABILITY_RAMP, UNDECIDED};
-use crate::plot::{framed_svg, plot_error, svg_text, Swatch};
+use crate::plot::{draw_labelled_points, framed_svg, plot_error, svg_text, Swatch};
 use crate::Result;
 
 /// Most blocks drawn along an axis.
@@ -30,6 +30,8 @@ pub struct Grid<'a> {
     pub colour: &'a dyn Fn(usize, usize) -> RGBColor,
     /// Polylines in data coordinates, each with its colour.
     pub lines: Vec<(Vec<(f64, f64)>, RGBColor)>,
+    /// Labelled points on top (the codimension-2 points).
+    pub points: Vec<((f64, f64), &'a str)>,
     /// The legend entries.
     pub legend: Vec<(String, Swatch)>,
 }
@@ -74,6 +76,7 @@ pub fn grid_svg(grid: &Grid) -> Result<String> {
                 )))
                 .map_err(plot_error)?;
         }
+        draw_labelled_points(chart, &grid.points)?;
         Ok(grid.legend.clone())
     })
 }
@@ -155,6 +158,7 @@ pub fn map_svg(map: &StabilityMap, title: &str, x_name: &str, y_name: &str) -> R
         y: &map.y,
         colour: &colour_of,
         lines,
+        points: Vec::new(),
         legend,
     })
 }

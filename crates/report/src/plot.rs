@@ -171,6 +171,27 @@ pub fn framed_svg(
     Ok(svg)
 }
 
+/// Labelled points (a dot and its name) drawn on `chart`, e.g. the codimension-2 points.
+pub fn draw_labelled_points(
+    chart: &mut Chart<'_, '_>,
+    points: &[((f64, f64), &str)],
+) -> Result<()> {
+    let style = ("sans-serif", 14).into_font().color(&palette::TEXT);
+    for (at, name) in points {
+        chart
+            .draw_series(std::iter::once(Circle::new(*at, 5, palette::TEXT.filled())))
+            .map_err(plot_error)?;
+        chart
+            .draw_series(std::iter::once(Text::new(
+                name.to_string(),
+                *at,
+                style.clone(),
+            )))
+            .map_err(plot_error)?;
+    }
+    Ok(())
+}
+
 /// Renders the plot to an SVG string.
 pub fn line_plot_svg(plot: &Plot) -> Result<String> {
     let ((x0, x1), (y0, y1)) = bounds(plot).ok_or(Error::NothingToPlot)?;

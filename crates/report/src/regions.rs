@@ -5,6 +5,7 @@
 use std::path::Path;
 
 use hopf_eval::format_number;
+use hopf_model::CurveDiagram;
 use hopf_panel::regions::{flat_curves, Chart, Region};
 use plotters::style::{Color, RGBColor};
 
@@ -48,8 +49,10 @@ pub fn summary(chart: &Chart, dir: &Path, files: &[&str]) -> String {
     format!("{}\nWrote {}\n", parts.join(", "), written.join(" and "))
 }
 
-/// The SVG: cells shaded by region, the flat panel's Hopf curve and divergence line on top.
-pub fn svg(chart: &Chart) -> Result<String> {
+/// The SVG: cells shaded by region, the flat panel's Hopf curve and divergence line on top,
+/// and, given the (R_T, p1) `curves` of the same box (`hopf_model::hopf_curves_within` on the
+/// panel), their Hopf segments with other roots unstable and their codimension-2 points.
+pub fn svg(chart: &Chart, diagram: Option<&CurveDiagram>) -> Result<String> {
     let spec = &chart.spec;
     let mut rows: Vec<Option<&Vec<_>>> = vec![None; spec.r_t.count];
     for (j, row) in &chart.rows {
@@ -70,6 +73,29 @@ pub fn svg(chart: &Chart) -> Result<String> {
         "divergence line det A = 0 below p1_cr (p1_div)".into(),
         Swatch::Line(palette::FOLD_CURVE),
     ));
+    let mut lines = vec![
+        (curves.hopf, palette::HOPF_CURVE),
+        (curves.divergence, palette::FOLD_CURVE),
+    ];
+    let mut points = Vec::new();
+    if let Some(d) = diagram {
+        // The diagram's axes are (R_T, p1); the chart's are (p1, R_T).
+        for s in d.hopf.iter().filter(|s| s.unstable_roots > 0) {
+            lines.push((
+                s.points.iter().map(|p| (p.y, p.x)).collect(),
+                palette::SERIES[1],
+            ));
+        }
+        points.extend(d.points.iter().map(|p| ((p.y, p.x), p.kind.name())));
+        legend.push((
+            "Hopf curves with other roots unstable (hopf curves)".into(),
+            Swatch::Line(palette::SERIES[1]),
+        ));
+        legend.push((
+            "BT, ZH, HH, GH: codimension-2 points (hopf curves)".into(),
+            Swatch::Line(palette::TEXT),
+        ));
+    }
     let title = format!(
         "Heated panel, {} modes, p2 = {}: stability chart",
         spec.modes,
@@ -82,10 +108,8 @@ pub fn svg(chart: &Chart) -> Result<String> {
         x: &spec.p1,
         y: &spec.r_t,
         colour: &colour,
-        lines: vec![
-            (curves.hopf, palette::HOPF_CURVE),
-            (curves.divergence, palette::FOLD_CURVE),
-        ],
+        lines,
+        points,
         legend,
     })
 }
