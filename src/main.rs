@@ -9,6 +9,7 @@ mod files;
 mod inputs;
 mod output;
 mod panel_config;
+mod panel_curves;
 mod progress;
 mod range;
 mod shard;
@@ -33,6 +34,7 @@ fn run(command: Command) -> Outcome {
         Command::Model(args) => commands::model::run(&args),
         Command::Lco(args) => commands::lco::run(&args),
         Command::Regions(args) => commands::regions::run(&args),
+        Command::Curves(args) => commands::curves::run(&args),
     }
 }
 
