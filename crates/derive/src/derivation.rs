@@ -11,6 +11,7 @@ use crate::budget::{
 };
 use crate::charpoly::characteristic_coefficients;
 use crate::error::{Error, Result};
+use crate::grading::{detect_homogeneity, grading_pays};
 use crate::homogeneity::Homogeneity;
 use crate::hopf::{hopf_conditions, hopf_conditions_with, HopfConditions};
 use crate::hurwitz::hurwitz_minors;
@@ -22,7 +23,8 @@ use hopf_poly::Poly;
 pub enum Algorithm {
     /// The faster route for the input by a cost model over the minors' term bounds: Bareiss
     /// for small matrices and few terms, modular for the rest of size 3 or more with
-    /// variables (Bareiss also where the modular grid would be too large).
+    /// variables (Bareiss also where the modular grid would be too large). Without a given
+    /// [`Homogeneity`], one is detected ([`crate::detect_homogeneity`]) and used when it is found.
     #[default]
     Auto,
     /// Berkowitz and one fraction-free Bareiss pass over Q[variables].
@@ -150,6 +152,11 @@ pub fn derive_within(
     max_terms: f64,
 ) -> Result<Derivation> {
     let mut laps = Laps::start();
+    let detected = match (homogeneity, algorithm) {
+        (None, Algorithm::Auto) if grading_pays(a) => detect_homogeneity(a),
+        _ => None,
+    };
+    let homogeneity = homogeneity.or(detected.as_ref());
     let light = match homogeneity {
         Some(h) => a.try_map(|p| h.dehomogenise(p))?,
         None => a.clone(),

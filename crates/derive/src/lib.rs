@@ -22,6 +22,7 @@ mod budget;
 mod charpoly;
 mod derivation;
 mod error;
+mod grading;
 mod homogeneity;
 mod hopf;
 mod hurwitz;
@@ -38,6 +39,7 @@ pub use budget::{
 pub use charpoly::{characteristic_coefficients, LAMBDA};
 pub use derivation::{derive, derive_within, Algorithm, Derivation};
 pub use error::{Error, Result};
+pub use grading::detect_homogeneity;
 pub use homogeneity::Homogeneity;
 pub use hopf::{
     hopf_conditions, liu_quantities, omega_squared_quantities, HopfConditions, Quantity,
