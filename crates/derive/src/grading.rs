@@ -19,6 +19,10 @@ const MAX_WEIGHT: u32 = 1000;
 /// At most this many small integer combinations of a basis of the gradings are tried.
 const MAX_CANDIDATES: usize = 4096;
 
+/// The largest coefficient of a basis vector in a combination tried (the basis is in reduced
+/// echelon form, so these are the weights at its pivots, up to a common factor).
+const MAX_COEFFICIENT: usize = 3;
+
 /// The smallest matrix for which grading pays: below it the derivation itself takes
 /// microseconds, no more than the detection.
 const MIN_GRADED_SIZE: usize = 3;
@@ -191,8 +195,8 @@ fn best_grading(basis: &[Vec<BigRational>], degree_bounds: &[u32]) -> Option<Gra
     if d == 0 {
         return None;
     }
-    let radius = (1..)
-        .take_while(|k: &usize| {
+    let radius = (1..=MAX_COEFFICIENT)
+        .take_while(|&k| {
             (2 * k + 1)
                 .checked_pow(d as u32)
                 .is_some_and(|c| c <= MAX_CANDIDATES)
