@@ -79,22 +79,8 @@ pub fn parse_range(model: &Model, text: &str, place: &str) -> Result<CurveRange>
     })
 }
 
-/// What a curve diagram is asked for, as the caller received it.
-#[derive(Clone, Copy, Debug)]
-pub struct CurveRequest<'a> {
-    /// The first axis, `NAME=LO:HI`.
-    pub x: &'a str,
-    /// The second axis.
-    pub y: &'a str,
-    /// `name=value` assignments of the other parameters (over the model's defaults).
-    pub assignments: &'a [String],
-    /// The term budget of the exact analysis.
-    pub max_terms: f64,
-    /// Where the axes come from, for the error that names an unknown parameter.
-    pub axis_place: &'a str,
-    /// Where the assignments come from, likewise.
-    pub assignment_place: &'a str,
-}
+/// What a curve diagram is asked for (its axes `NAME=LO:HI`).
+pub type CurveRequest<'a> = crate::map_plan::PlaneRequest<'a>;
 
 /// One point of a Hopf segment.
 #[derive(Clone, Copy, Debug, PartialEq)]

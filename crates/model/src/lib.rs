@@ -89,7 +89,7 @@ pub use map::{
 };
 pub use map_job::{map_table, merge_map, AxisRecord, MapRecord, MergedMap, MAP_PREFIX};
 pub use map_plan::{
-    parse_axis, MapPlan, MapRequest, MAX_AXIS_POINTS, MAX_MAP_POINTS, MIN_AXIS_POINTS,
+    parse_axis, MapPlan, MapRequest, PlaneRequest, MAX_AXIS_POINTS, MAX_MAP_POINTS, MIN_AXIS_POINTS,
 };
 pub use model::{Equilibrium, Model, ModelFormat, RootSymbol, PI_NAME};
 pub use numeric_equilibrium::{

@@ -84,12 +84,13 @@ pub(crate) fn parse_ends(lo: &str, hi: &str) -> Result<(f64, f64), AxisProblem> 
     Ok((lo, hi))
 }
 
-/// What a map is asked for, as the caller received it.
+/// What a map or a curve diagram is asked for in the plane of two parameters, as the caller
+/// received it.
 #[derive(Clone, Copy, Debug)]
-pub struct MapRequest<'a> {
-    /// The x axis, `NAME=LO:HI:N`.
+pub struct PlaneRequest<'a> {
+    /// The first axis: `NAME=LO:HI:N` for a map, `NAME=LO:HI` for curves.
     pub x: &'a str,
-    /// The y axis.
+    /// The second axis, likewise.
     pub y: &'a str,
     /// `name=value` assignments of the other parameters (over the model's defaults).
     pub assignments: &'a [String],
@@ -100,6 +101,9 @@ pub struct MapRequest<'a> {
     /// Where the assignments come from, likewise.
     pub assignment_place: &'a str,
 }
+
+/// What a map is asked for (its axes `NAME=LO:HI:N`).
+pub type MapRequest<'a> = PlaneRequest<'a>;
 
 /// A checked map, ready to compute: its axes, the other parameters' values and the compiled
 /// evaluator.
