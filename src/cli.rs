@@ -53,7 +53,7 @@ pub enum Command {
     /// Limit cycles of the nonlinear N-mode panel past the flutter point: each p1 integrated
     /// until settled, its amplitude, peak deflection, period and kind of motion.
     #[command(
-        after_help = "Example:\n  hopf lco --modes 4 --p2 1.25624 --rt 7.0761 --p1 200:400:41 --out out/lco\n\nSettling rule: chunks of 20 periods of the flutter mode; static when nothing moves,\nperiodic when the Poincare section (maxima of q1) closes with period k <= 4 and the range\nholds to 1e-4, non-periodic after 200 chunks. Near onset (p1_cr < p1 <= 1.1 p1_cr) the\nnormal form's q1 amplitude is printed beside the simulated one."
+        after_help = "Example:\n  hopf lco --modes 4 --p2 1.25624 --rt 7.0761 --p1 200:400:41 --out out/lco\n\nSettling rule: chunks of 20 periods of the flutter mode; static when nothing moves,\nperiodic when the Poincare section (maxima of q1) closes with period k <= 4 and the range\nholds to 1e-4 (then integrated on until it holds to 1e-8, for the amplitude), non-periodic\nafter 200 chunks. Near onset (p1_cr < p1 <= 1.1 p1_cr) the\nnormal form's q1 amplitude is printed beside the simulated one."
     )]
     Lco(LcoArgs),
     /// The stability chart of the heated panel in the (p1, R_T) plane: flat and stable,
@@ -78,8 +78,8 @@ pub enum Command {
 
 #[derive(Args, Debug)]
 pub struct CurvesArgs {
-    /// Number of Galerkin modes N.
-    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u32).range(2..=8))]
+    /// Number of Galerkin modes N, 2 to 6 (at 7 and 8 the f64 tracer loses the Hopf curve).
+    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u32).range(2..=6))]
     pub modes: u32,
     /// Aerodynamic damping p2: a number, or LO:HI with --rt a number.
     #[arg(long, allow_hyphen_values = true)]

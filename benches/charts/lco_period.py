@@ -6,7 +6,9 @@ K_ij = p1 2ij (1 - (-1)^(i+j)) / (i^2 - j^2) (i != j), F_i = 3 pi^4 i^2 q_i sum_
 The run starts from q1 = 1e-3 (the flat state displaced), integrates to --t-end at --rtol, and
 locates every maximum of q1 as an event (q1' = 0, falling) to the solver's precision. Over the
 last --window maxima it prints the period (mean spacing of the maxima), the spread of their
-values (a period-1 cycle has none) and half the range of q1 (max less min over the window).
+values (a period-1 cycle has none) and half the range of q1: its largest maximum less its
+smallest minimum over the window, both located as events (a sampled range reads low: on 200
+samples a period the extrema are missed by up to 1.2e-4 of the amplitude).
 
     python3 -m venv /tmp/venv && /tmp/venv/bin/pip install scipy
     /tmp/venv/bin/python benches/charts/lco_period.py --modes 4 --p2 0.1 --rt 20 --p1 200
@@ -54,17 +56,21 @@ def main():
         return x[n]
 
     maximum.direction = -1
+
+    def minimum(_t, x):
+        return x[n]
+
+    minimum.direction = 1
     x0 = np.zeros(2 * n)
     x0[0] = 1e-3
     run = solve_ivp(f, (0.0, args.t_end), x0, method="DOP853", rtol=args.rtol,
-                    atol=args.rtol * 1e-2, events=maximum, dense_output=True)
+                    atol=args.rtol * 1e-2, events=[maximum, minimum])
     times = run.t_events[0][-args.window:]
     peaks = run.y_events[0][-args.window:, 0]
-    t = np.linspace(times[0], times[-1], 200 * len(times))
-    q1 = run.sol(t)[0]
+    troughs = run.y_events[1][-args.window:, 0]
     print(f"p1 = {args.p1}: period {np.mean(np.diff(times)):.9f} "
           f"(spacings {np.min(np.diff(times)):.9f}..{np.max(np.diff(times)):.9f}), "
-          f"maxima spread {np.ptp(peaks):.3e}, half range {np.ptp(q1) / 2:.9f}, "
+          f"maxima spread {np.ptp(peaks):.3e}, half range {(np.max(peaks) - np.min(troughs)) / 2:.9f}, "
           f"maxima {len(run.t_events[0])}, status {run.status}")
 
 

@@ -155,8 +155,10 @@ fn bad_curves_flags_are_refused_in_one_line() {
         assert_input_error(&hopf(&args), needle);
     }
     // clap's own refusals (exit 2, the flag named).
-    let clap_cases: [&[&str]; 3] = [
+    // 7 and 8 modes: the f64 tracer loses the Hopf curve there (docs/panel-beyond-hopf.md).
+    let clap_cases: [&[&str]; 4] = [
         &["--modes", "9"],
+        &["--modes", "7"],
         &["--format", "latex"],
         &["--max-terms", "0"],
     ];

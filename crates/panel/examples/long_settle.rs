@@ -36,6 +36,7 @@ fn main() {
     let rule = SettleRule {
         chunks: 2000,
         tolerance: 1e-12,
+        ..SettleRule::DEFAULT
     };
     let runs: Vec<String> = cells
         .par_iter()

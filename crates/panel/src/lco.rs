@@ -17,6 +17,10 @@
 //! - otherwise the next chunk; after 200 chunks the motion is **non-periodic** (the section does
 //!   not close).
 //!
+//! `hopf lco` ([`SettleRule::CYCLES`]) then goes on integrating a periodic motion until its
+//! range holds to [`POLISHED`] a chunk, for its amplitude; `hopf regions` ([`SettleRule::DEFAULT`])
+//! does not.
+//!
 //! The range of `q1` is its largest interpolated maximum less its smallest minimum. Dormand and
 //! Prince's 8(5,3) pair (DOP853) runs at relative tolerance `1e-10` ([`SettleRule`]), sampled
 //! 100 times a reference period.
@@ -102,15 +106,33 @@ pub struct SettleRule {
     pub chunks: usize,
     /// The integrator's relative tolerance.
     pub tolerance: f64,
+    /// Once a motion is called periodic, at most this many further chunks in which its range
+    /// settles to [`POLISHED`] of itself (the kind and the period stay those decided; only the
+    /// amplitude, the peak and the mean are taken from the last chunk).
+    pub polish: usize,
 }
 
 impl SettleRule {
-    /// The rule of `hopf lco` and `hopf regions`: 200 chunks at relative tolerance `1e-10`.
+    /// The rule of `hopf regions`: 200 chunks at relative tolerance `1e-10`, the amplitude as
+    /// the range holds to `1e-4` a chunk.
     pub const DEFAULT: SettleRule = SettleRule {
         chunks: 200,
         tolerance: 1e-10,
+        polish: 0,
+    };
+
+    /// The rule of `hopf lco`: [`SettleRule::DEFAULT`], then up to 200 chunks more for a cycle's
+    /// range to hold to [`POLISHED`] of itself (a cycle that still shrinks by `1e-4` a chunk is
+    /// about `1e-4` above its limit).
+    pub const CYCLES: SettleRule = SettleRule {
+        polish: 200,
+        ..SettleRule::DEFAULT
     };
 }
+
+/// How little a settled cycle's range may change from one chunk to the next, relative to
+/// itself, once polished.
+pub const POLISHED: f64 = 1e-8;
 /// Samples a reference period (the extrema are refined by cubic interpolation).
 const SAMPLES_PER_PERIOD: f64 = 100.0;
 
@@ -274,7 +296,9 @@ pub fn settle_by(
     let mut x = x0;
     let mut previous_range = f64::NAN;
     let mut candidate: Option<Candidate> = None;
-    for k in 1..=rule.chunks {
+    // The period of the cycle once the motion is called periodic, and the chunks left to polish.
+    let mut accepted: Option<(usize, usize)> = None;
+    for k in 1..=rule.chunks + rule.polish {
         let run = simulate_to(
             &a,
             d.cubic(),
@@ -312,23 +336,39 @@ pub fn settle_by(
             mean_q1: mean,
             time: k as f64 * chunk,
         };
-        if still {
-            return Ok(done(MotionKind::Static, None));
-        }
-        let closed = section_period(&m, range);
-        if let Some(p) = closed {
-            let (settled, seen) = confirm(p, &m, candidate);
-            candidate = Some(seen);
-            if settled && (range - previous_range).abs() <= CLOSE * range {
-                let spacing = (m[m.len() - 1].0 - m[0].0) * dt / (m.len() - 1) as f64;
-                return Ok(done(MotionKind::Periodic, Some(p as f64 * spacing)));
+        let change = (range - previous_range).abs();
+        let periodic = |p: usize| {
+            let spacing = (m[m.len() - 1].0 - m[0].0) * dt / (m.len() - 1) as f64;
+            done(MotionKind::Periodic, Some(p as f64 * spacing))
+        };
+        match accepted {
+            Some((p, left)) => {
+                if left == 0 || change <= POLISHED * range {
+                    return Ok(periodic(p));
+                }
+                accepted = Some((p, left - 1));
             }
-        } else {
-            candidate = None;
+            None => {
+                if still {
+                    return Ok(done(MotionKind::Static, None));
+                }
+                if let Some(p) = section_period(&m, range) {
+                    let (settled, seen) = confirm(p, &m, candidate);
+                    candidate = Some(seen);
+                    if settled && change <= CLOSE * range {
+                        if rule.polish == 0 {
+                            return Ok(periodic(p));
+                        }
+                        accepted = Some((p, rule.polish - 1));
+                    }
+                } else {
+                    candidate = None;
+                }
+            }
         }
         previous_range = range;
         x = run.states.last().cloned().unwrap_or(x);
-        if k == rule.chunks {
+        if k == rule.chunks && accepted.is_none() {
             return Ok(done(MotionKind::NonPeriodic, None));
         }
     }
@@ -371,7 +411,7 @@ pub fn lco_sweep(
                 }
             }
             x0[0] += 1e-3;
-            let point = settle(d, p1, p2, r_t, x0, max_chunk_steps);
+            let point = settle_by(SettleRule::CYCLES, d, (p1, p2, r_t), x0, max_chunk_steps);
             progress();
             Ok(point)
         })

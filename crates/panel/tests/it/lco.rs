@@ -56,13 +56,23 @@ fn settled_amplitudes_follow_the_normal_form_near_onset() {
 /// q1 located as events; the last 200 spacings agree to 1e-9): 0.295401316 at p1 = 200 and
 /// 0.258523506 at p1 = 240 (N = 4, p2 = 0.1, R_T = 20). The values of the issue "every printed
 /// number right", 0.295396 and 0.258517, are 2e-5 from these. This code agrees to 2e-7; the
-/// test allows 1e-6.
+/// test allows 1e-6. Reference amplitudes (half the range of q1, its extrema located as events
+/// too, the same run; the same to 9 digits over tau = 1200): 0.117853284 and 0.253011472. The
+/// rule of `hopf lco` polishes a cycle's range to 1e-8 a chunk; the test allows 1e-6 (the rule
+/// without polishing read 0.1178690 at p1 = 200, 1.3e-4 high).
 #[test]
-fn slowly_settling_cycles_get_their_period_one() {
+fn slowly_settling_cycles_get_their_period_one_and_their_amplitude() {
     let d = PanelDynamics::of_modes(4).unwrap();
     let points = lco_sweep(&d, 0.1, 20.0, &[200.0, 240.0], DEFAULT_CHUNK_STEPS, &|| {}).unwrap();
-    for (point, period) in points.into_iter().zip([0.295401316, 0.258523506]) {
+    let references = [(0.295401316, 0.117853284), (0.258523506, 0.253011472)];
+    for (point, (period, amplitude)) in points.into_iter().zip(references) {
         let point = point.unwrap();
+        assert!(
+            (point.amplitude - amplitude).abs() < 1e-6 * amplitude,
+            "p1 = {}: amplitude {} vs {amplitude}",
+            point.p1,
+            point.amplitude
+        );
         assert_eq!(point.kind, MotionKind::Periodic, "p1 = {}", point.p1);
         let found = point.period.unwrap();
         assert!(
