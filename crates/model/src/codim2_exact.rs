@@ -177,6 +177,17 @@ struct Edge<'a> {
     range: &'a crate::curve::CurveRange,
 }
 
+/// `p` restricted to each of the box's edges (its fixed variable set to the edge's value).
+fn restrictions<'a>(p: &Poly, map: &'a BoxMap) -> Result<Vec<(Edge<'a>, Poly)>> {
+    edges(map)
+        .into_iter()
+        .map(|edge| {
+            let on_edge = p.substitute(edge.fixed, &p.constant(rational(edge.at)))?;
+            Ok((edge, on_edge))
+        })
+        .collect()
+}
+
 /// The box's four edges.
 fn edges(map: &BoxMap) -> [Edge<'_>; 4] {
     let edge = |fixed: usize, at: f64| Edge {
@@ -198,15 +209,17 @@ fn edges(map: &BoxMap) -> [Edge<'_>; 4] {
 fn edge_notes(p: &Poly, map: &BoxMap) -> Result<Vec<String>> {
     let names = p.vars().names().to_vec();
     let mut notes = Vec::new();
-    for Edge {
-        fixed,
-        free,
-        at,
-        range,
-    } in edges(map)
+    for (
+        Edge {
+            fixed,
+            free,
+            at,
+            range,
+        },
+        on_edge,
+    ) in restrictions(p, map)?
     {
         {
-            let on_edge = p.substitute(fixed, &p.constant(rational(at)))?;
             let edge_name = format!("{} = {}", names[fixed], hopf_eval::format_number(at));
             if on_edge.is_zero() {
                 notes.push(format!(
@@ -298,15 +311,8 @@ pub(crate) fn special_points(
 /// Whether `f` vanishes somewhere in the box, exactly: on an edge (a real root of its
 /// restriction there), or inside (then its curve has an X-extremal point or is a vertical line).
 fn vanishes_in_box(f: &Poly, map: &BoxMap) -> Result<bool> {
-    for Edge {
-        fixed,
-        free,
-        at,
-        range,
-    } in edges(map)
-    {
+    for (Edge { free, range, .. }, on_edge) in restrictions(f, map)? {
         {
-            let on_edge = f.substitute(fixed, &f.constant(rational(at)))?;
             if on_edge.is_zero() || !roots_in(&on_edge, free, range.lo, range.hi)?.is_empty() {
                 return Ok(true);
             }
