@@ -1,6 +1,6 @@
 """The result of an exact Hurwitz analysis (``hopf.hurwitz``, ``Model.analysis``,
-``hopf.panel.derive``): SymPy expressions made on first use, LaTeX and Markdown for
-notebooks, terms as dicts or python-flint polynomials."""
+``hopf.panel.derive``): SymPy expressions made on first use, the text report, LaTeX and
+Markdown for notebooks rendered on first use, terms as dicts or python-flint polynomials."""
 
 from __future__ import annotations
 
@@ -45,7 +45,16 @@ class Analysis:
         self.route: str = native["route"]
 
     def __str__(self) -> str:
-        return str(self._native["text"])
+        return self._text
+
+    @cached_property
+    def _text(self) -> str:
+        rendering = self._native.get("rendering")
+        return str(self._native["text"]) if rendering is None else rendering.text()
+
+    @cached_property
+    def _latex(self) -> Tuple[List[str], List[str], Optional[Tuple[str, str]]]:
+        return self._native["rendering"].latex()
 
     def __repr__(self) -> str:
         n = len(self._native["charpoly"]) - 1
@@ -90,13 +99,13 @@ class Analysis:
         native = self._native.get("hopf")
         if native is None:
             return None
-        (zero, _), positive, omega = native
+        zero, positive, omega = native
         omega_squared = None
         if omega is not None:
             omega_squared = self._expr(omega[0]) / self._expr(omega[1])
         return HopfConditions(
             zero=self._expr(zero),
-            positive={label: self._expr(t) for label, t, _ in positive},
+            positive={label: self._expr(t) for label, t in positive},
             omega_squared=omega_squared,
         )
 
@@ -129,11 +138,11 @@ class Analysis:
         return named[name]
 
     def _latex_lines(self) -> List[Tuple[str, str]]:
-        lines = [(f"a_{{{k}}}", t) for k, t in enumerate(self._native["charpoly_latex"])]
-        lines += [(f"\\Delta_{{{k + 1}}}", t) for k, t in enumerate(self._native["minors_latex"])]
-        hopf = self._native.get("hopf")
-        if hopf is not None and hopf[2] is not None:
-            _, _, num, den = hopf[2]
+        charpoly, minors, omega = self._latex
+        lines = [(f"a_{{{k}}}", t) for k, t in enumerate(charpoly)]
+        lines += [(f"\\Delta_{{{k + 1}}}", t) for k, t in enumerate(minors)]
+        if omega is not None:
+            num, den = omega
             lines.append(("\\omega^2", num if den == "1" else f"\\frac{{{num}}}{{{den}}}"))
         return lines
 
@@ -148,7 +157,7 @@ class Analysis:
         hopf = self._native.get("hopf")
         conditions = ""
         if hopf is not None:
-            labels = ", ".join(label for label, _, _ in hopf[1])
+            labels = ", ".join(label for label, _ in hopf[1])
             conditions = f"\n\nHopf (Liu): $\\Delta_{{{n - 1}}} = 0$ with {labels} > 0."
         return head + body + conditions
 

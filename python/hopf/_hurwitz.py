@@ -6,6 +6,9 @@ from __future__ import annotations
 import os
 from typing import Any, Mapping, Optional, Sequence, Tuple, Union
 
+from sympy import Basic
+from sympy.printing.str import StrPrinter
+
 from . import _native
 from ._analysis import Analysis
 from ._errors import InputError, read_input
@@ -17,8 +20,13 @@ MatrixLike = Union[Any, Sequence[Sequence[Any]], str, "os.PathLike[str]"]
 IN_MEMORY = "<matrix>"
 
 
+#: SymPy's ``str()`` without sorting each sum's terms (ten times faster; the order does not
+#: matter to the parser).
+_UNSORTED = StrPrinter({"order": "none"})
+
+
 def _entry_text(entry: Any) -> str:
-    text = str(entry)
+    text = _UNSORTED.doprint(entry) if isinstance(entry, Basic) else str(entry)
     if "," in text or "\n" in text:
         raise InputError(
             f"{IN_MEMORY}: the entry {text!r} is not allowed: an entry is a polynomial "

@@ -1,6 +1,6 @@
 //! `hopf.hurwitz`: what `hopf hurwitz FILE` does (`PolyMatrix::parse_text`, then
 //! `hopf_derive::derive_within`, then `hopf_report::hurwitz::matrix_report`), with the
-//! polynomials handed back as terms for SymPy and python-flint.
+//! polynomials handed back as terms for SymPy and python-flint (the report rendered on request).
 
 use hopf_derive::{
     characteristic_coefficients, derive_within, Algorithm, Homogeneity, HurwitzAnalysis, LAMBDA,
@@ -15,6 +15,7 @@ use pyo3::types::{PyDict, PyTuple};
 
 use crate::boundary::{guarded, input_error, of_kind};
 use crate::long_call::run_long;
+use crate::rendering::{Rendering, Report};
 
 /// A polynomial's terms: `(numerator, denominator, exponents)` per term, exponents in the
 /// order of the analysis's variables.
@@ -59,50 +60,64 @@ fn read_matrix(text: &str, name: &str) -> PyResult<PolyMatrix> {
     Ok(matrix)
 }
 
-/// The analysis as a dict of terms, LaTeX and the CLI's text report.
+/// The analysis of `report` as a dict of terms, with its text and LaTeX behind a
+/// [`Rendering`] (made only when Python asks).
 pub fn analysis_dict<'py>(
     py: Python<'py>,
-    analysis: &HurwitzAnalysis,
+    report: impl Report + 'static,
     variables: &[String],
-    text: String,
 ) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
+    let analysis = report.hurwitz();
     let polys = |ps: &[Poly]| -> Vec<Terms> { ps.iter().map(terms).collect() };
-    let latex = |ps: &[Poly]| -> Vec<String> { ps.iter().map(Poly::to_latex).collect() };
     d.set_item("variables", variables.to_vec())?;
     d.set_item("charpoly", polys(&analysis.coefficients))?;
     d.set_item("minors", polys(&analysis.minors))?;
-    d.set_item("charpoly_latex", latex(&analysis.coefficients))?;
-    d.set_item("minors_latex", latex(&analysis.minors))?;
     d.set_item("route", analysis.route.name())?;
-    d.set_item("text", text)?;
     if let Some(h) = &analysis.hopf {
-        let positive: Vec<(String, Terms, String)> = h
+        let positive: Vec<(String, Terms)> = h
             .positive
             .iter()
-            .map(|(label, p)| (label.clone(), terms(p), p.to_latex()))
+            .map(|(label, p)| (label.clone(), terms(p)))
             .collect();
-        let omega = h.omega_squared.as_ref().map(|w| {
-            (
-                terms(w.numerator()),
-                terms(w.denominator()),
-                w.numerator().to_latex(),
-                w.denominator().to_latex(),
-            )
-        });
+        let omega = h
+            .omega_squared
+            .as_ref()
+            .map(|w| (terms(w.numerator()), terms(w.denominator())));
         let hopf = PyTuple::new(
             py,
             [
-                (terms(&h.zero), h.zero.to_latex())
-                    .into_pyobject(py)?
-                    .into_any(),
+                terms(&h.zero).into_pyobject(py)?.into_any(),
                 positive.into_pyobject(py)?.into_any(),
                 omega.into_pyobject(py)?.into_any(),
             ],
         )?;
         d.set_item("hopf", hopf)?;
     }
+    d.set_item("rendering", Rendering::new(report))?;
     Ok(d)
+}
+
+/// A matrix's analysis and what `hopf hurwitz FILE` names it and its variables.
+struct MatrixReport {
+    analysis: HurwitzAnalysis,
+    variables: Vec<String>,
+    name: String,
+}
+
+impl Report for MatrixReport {
+    fn hurwitz(&self) -> &HurwitzAnalysis {
+        &self.analysis
+    }
+
+    fn text(&self) -> String {
+        matrix_report(
+            &self.analysis,
+            &self.variables,
+            &self.name,
+            SymbolicFormat::Text,
+        )
+    }
 }
 
 /// A weighted-homogeneity rule: the variable set to 1, every variable's weight, lambda's.
@@ -126,7 +141,7 @@ pub fn hurwitz_text<'py>(
         let weights: Vec<(&str, u32)> = weights.iter().map(|(n, w)| (n.as_str(), *w)).collect();
         Homogeneity::new(&eliminated, &weights, lambda)
     });
-    let (analysis, variables, report) = run_long(py, 0, None, move |_| {
+    let report = run_long(py, 0, None, move |_| {
         guarded(|| {
             let matrix = read_matrix(&text, &name)?;
             let derivation = derive_within(&matrix, algorithm, homogeneity.as_ref(), max_terms)
@@ -134,13 +149,15 @@ pub fn hurwitz_text<'py>(
             if homogeneity.is_some() {
                 check_homogeneous(&matrix, &derivation.coefficients, &name)?;
             }
-            let analysis = HurwitzAnalysis::from(derivation);
-            let variables = matrix.vars().names().to_vec();
-            let report = matrix_report(&analysis, &variables, &name, SymbolicFormat::Text);
-            Ok((analysis, variables, report))
+            Ok(MatrixReport {
+                analysis: HurwitzAnalysis::from(derivation),
+                variables: matrix.vars().names().to_vec(),
+                name,
+            })
         })
     })?;
-    analysis_dict(py, &analysis, &variables, report)
+    let variables = report.variables.clone();
+    analysis_dict(py, report, &variables)
 }
 
 /// Refuses a derivation under weights that `lambda I - A` is not homogeneous under: then the

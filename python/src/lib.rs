@@ -1,6 +1,6 @@
 //! `hopf._native`: the Rust half of the Python package. Each function makes the library call
 //! that the matching CLI command makes and hands back plain data (terms, numbers, the
-//! renderers' text); `hopf/__init__.py` turns that into SymPy, numpy and dataclasses.
+//! renderers' text, on request); `hopf/__init__.py` turns that into SymPy, numpy and dataclasses.
 
 mod boundary;
 mod hurwitz;
@@ -9,6 +9,7 @@ mod long_call;
 mod model;
 mod panel;
 mod paper;
+mod rendering;
 
 use pyo3::prelude::*;
 
@@ -23,6 +24,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(lambdify::compile_tape, m)?)?;
     m.add_class::<lambdify::Tape>()?;
     m.add_class::<model::NativeModel>()?;
+    m.add_class::<rendering::Rendering>()?;
     m.add_function(wrap_pyfunction!(model::merge_map_files, m)?)?;
     m.add_function(wrap_pyfunction!(panel::panel_derive, m)?)?;
     m.add_function(wrap_pyfunction!(panel::panel_flutter, m)?)?;

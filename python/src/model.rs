@@ -5,13 +5,14 @@
 use std::path::PathBuf;
 use std::sync::Arc;
 
+use hopf_derive::HurwitzAnalysis;
 use hopf_eval::compile::codegen::{generate, Language};
 use hopf_eval::format_number;
 use hopf_jobs::{shard_files, Shard};
 use hopf_model::{
     analyse_numeric_equilibrium, find_hopf_points, map_table, merge_map, model_formulas, Formulas,
-    HopfQuery, MapPlan, MapRecord, MapRequest, Model, ModelFormat, PointStatus, StabilityMap,
-    MAP_PREFIX,
+    HopfQuery, MapPlan, MapRecord, MapRequest, Model, ModelAnalysis, ModelFormat, PointStatus,
+    StabilityMap, MAP_PREFIX,
 };
 use hopf_poly::shown;
 use hopf_report::model::{
@@ -25,12 +26,35 @@ use pyo3::types::PyDict;
 use crate::boundary::{guarded, input_error, no_result, of_kind};
 use crate::hurwitz::analysis_dict;
 use crate::long_call::run_long;
+use crate::rendering::Report;
 
 /// A model as read: the name it is shown by, its text and the checked model.
 struct ModelFile {
     name: String,
     text: String,
     model: Model,
+}
+
+/// A model's exact analysis, for `hopf model FILE`'s report.
+struct ModelReport {
+    file: Arc<ModelFile>,
+    analysis: ModelAnalysis,
+}
+
+impl Report for ModelReport {
+    fn hurwitz(&self) -> &HurwitzAnalysis {
+        &self.analysis.hurwitz
+    }
+
+    fn text(&self) -> String {
+        let file = &self.file;
+        analysis_report(
+            &file.name,
+            &file.model,
+            &self.analysis,
+            SymbolicFormat::Text,
+        )
+    }
 }
 
 /// A model's name, states, parameters and `[values]`.
@@ -195,8 +219,8 @@ impl NativeModel {
     /// The exact analysis at the equilibrium (`hopf model FILE`); for a numeric equilibrium only
     /// the report's text.
     fn analysis<'py>(&self, py: Python<'py>, max_terms: f64) -> PyResult<Bound<'py, PyDict>> {
-        let file = self.file.clone();
-        let (analysis, text) = run_long(py, 0, None, move |_| {
+        let file = Arc::clone(&self.file);
+        let analysis = run_long(py, 0, None, move |_| {
             guarded(|| {
                 let (name, model) = (&file.name, &file.model);
                 if model.exact_equilibrium().is_err() {
@@ -204,20 +228,29 @@ impl NativeModel {
                         .map_err(|e| failure(name, &e))?;
                     let pointer = "Hopf points along a parameter: Model.hopf_points(NAME).";
                     let text = numeric_report(name, model, &found, pointer, SymbolicFormat::Text);
-                    return Ok((None, text));
+                    return Ok(Err(text));
                 }
                 let analysis = model.analyse(max_terms).map_err(|e| failure(name, &e))?;
-                let text = analysis_report(name, model, &analysis, SymbolicFormat::Text);
-                Ok((Some(analysis), text))
+                Ok(Ok(ModelReport { file, analysis }))
             })
         })?;
-        let Some(analysis) = analysis else {
-            let d = PyDict::new(py);
-            d.set_item("text", text)?;
-            return Ok(d);
-        };
-        let variables = analysis.linearisation.cleared.vars().names().to_vec();
-        analysis_dict(py, &analysis.hurwitz, &variables, text)
+        match analysis {
+            Ok(report) => {
+                let variables = report
+                    .analysis
+                    .linearisation
+                    .cleared
+                    .vars()
+                    .names()
+                    .to_vec();
+                analysis_dict(py, report, &variables)
+            }
+            Err(text) => {
+                let d = PyDict::new(py);
+                d.set_item("text", text)?;
+                Ok(d)
+            }
+        }
     }
 
     /// Every Hopf point along `parameter` (`hopf model FILE --hopf NAME`) as the JSON document.

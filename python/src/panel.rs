@@ -4,6 +4,7 @@
 
 use std::path::PathBuf;
 
+use hopf_derive::HurwitzAnalysis;
 use hopf_eval::MapAxis;
 use hopf_jobs::{shard_files, Shard};
 use hopf_panel::config::{Analysis, ConfigTable};
@@ -21,6 +22,7 @@ use pyo3::types::PyDict;
 use crate::boundary::{guarded, input_error, no_result, of_kind};
 use crate::hurwitz::{algorithm, analysis_dict};
 use crate::long_call::run_long;
+use crate::rendering::Report;
 
 /// A panel error by its kind.
 fn failure(e: hopf_panel::Error) -> PyErr {
@@ -54,10 +56,28 @@ pub fn panel_derive<'py>(
     let derived = run_long(py, 0, None, move |_| {
         guarded(|| analyse_panel(modes, algorithm).map_err(failure))
     })?;
-    let a = &derived.analysis;
-    let variables = a.coefficients[0].vars().names().to_vec();
-    let text = panel_report(a, modes, SymbolicFormat::Text);
-    analysis_dict(py, a, &variables, text)
+    let variables = derived.analysis.coefficients[0].vars().names().to_vec();
+    let report = PanelReport {
+        analysis: derived.analysis,
+        modes,
+    };
+    analysis_dict(py, report, &variables)
+}
+
+/// The panel's analysis and its number of modes, for `hopf derive`'s report.
+struct PanelReport {
+    analysis: HurwitzAnalysis,
+    modes: usize,
+}
+
+impl Report for PanelReport {
+    fn hurwitz(&self) -> &HurwitzAnalysis {
+        &self.analysis
+    }
+
+    fn text(&self) -> String {
+        panel_report(&self.analysis, self.modes, SymbolicFormat::Text)
+    }
 }
 
 /// `hopf flutter --p2 .. --rt ..`: one point's JSON report (`point` true, one value each), or

@@ -184,6 +184,37 @@ def test_expressions_from_terms_are_sympys_canonical_ones(seed):
     assert _poly.to_sympy([(-1, 1, (1,)), (5, 1, (0,))], [x]).args == (5 - x).args
 
 
+@pytest.mark.parametrize("seed", range(4))
+def test_sort_keys_order_expressions_as_sympys_compare_does(seed):
+    from sympy.core.add import _addsort
+
+    from hopf import _poly
+
+    rng = random.Random(seed)
+    gens = list(sympy.symbols("x y zeta R_T p1 p10")) + [sympy.pi]
+
+    def monomial():
+        factors = [g ** rng.randint(1, 4) for g in rng.sample(gens, rng.randint(1, 4))]
+        c = sympy.Rational(rng.choice([-7, -1, 1, 2, 3, 10**30]), rng.choice([1, 1, 2, 9]))
+        return sympy.Mul(c, *factors)
+
+    exprs = list({monomial() for _ in range(60)}) + gens + [g**2 for g in gens] + [sympy.sin(gens[0])]
+    rng.shuffle(exprs)
+    ours, theirs = list(exprs), list(exprs)
+    _poly._sort_args(ours, {})
+    _addsort(theirs)
+    assert ours == theirs
+
+
+def test_panel_expressions_from_terms_are_sympys_canonical_ones():
+    from hopf import _poly
+
+    h = hopf.panel.derive(3)
+    for terms in h._native["charpoly"] + h._native["minors"]:
+        ours, theirs = _poly.to_sympy(terms, h.variables), _poly.to_sympy_canonical(terms, h.variables)
+        assert ours.args == theirs.args and hash(ours) == hash(theirs)
+
+
 PANEL_WEIGHTS = ("pi", {"pi": 1, "p1": 4, "p2": 2, "R_T": 2}, 2)
 
 
