@@ -4,7 +4,7 @@
 For the 6x6, 8x8 and 10x10 panel Jacobians (3, 4 and 5 modes) and a random 6x6
 matrix it times the exact route to ``Delta_(n-1)`` (the Hopf condition):
 
-* ``hopf.hurwitz(sympy.Matrix)``: every coefficient and minor, plus the conversion of
+* ``hopf.hurwitz(sympy.Matrix)`` (best of 3, as SymPy's ``DomainMatrix`` route): every coefficient and minor, plus the conversion of
   ``Delta_(n-1)`` to a SymPy expression (built from terms; its share is printed), then of every
   quantity; for the panel also with the panel's weighted homogeneity (``homogeneity=``, the rule
   ``hopf derive`` uses);
@@ -99,6 +99,11 @@ def hopf_route(a, homogeneity=None):
     start = time.perf_counter()
     h.coefficients, h.minors  # noqa: B018 - the conversion of the rest
     return core, conversion, time.perf_counter() - start + conversion, h
+
+
+def best_hopf_route(a, homogeneity=None, repeats=3):
+    """:func:`hopf_route` of the run with the least ``core + conversion`` among ``repeats``."""
+    return min((hopf_route(a, homogeneity) for _ in range(repeats)), key=lambda r: r[0] + r[1])
 
 
 def domain_route(a):
@@ -207,15 +212,16 @@ def main():
              ("panel 10x10 (5 modes)", panel_matrix(5)), ("random 6x6", random_matrix(6))]
     rows, lam_rows = [], []
     for name, a in cases:
-        core, conversion, every, h = hopf_route(a)
+        core, conversion, every, h = best_hopf_route(a)
         weighted = None
         if name.startswith("panel"):
-            w_core, w_conversion, _, _ = hopf_route(a, PANEL_WEIGHTS)
+            w_core, w_conversion, _, _ = best_hopf_route(a, PANEL_WEIGHTS)
             weighted = w_core + w_conversion
         total = core + conversion
         point = check_point(h, rng)
         ours = value_of_terms(h.terms(f"Delta_{a.rows - 1}"), point)
-        t_domain, d = within(10 * args.limit, lambda: domain_route(a))
+        _, timed = within(30 * args.limit, lambda: best(lambda: domain_route(a)))
+        t_domain, d = timed if timed is not None else (None, None)
         assert d is None or sympy_value(d, h, point) == ours, "DomainMatrix disagrees"
         t_matrix, m = within(args.limit, lambda: matrix_route(a))
         assert m is None or sympy_value(m, h, point) == ours, "Matrix route disagrees"

@@ -54,7 +54,17 @@ class Analysis:
 
     @cached_property
     def _latex(self) -> Tuple[List[str], List[str], Optional[Tuple[str, str]]]:
-        return self._native["rendering"].latex()
+        rendering = self._native.get("rendering")
+        return self._native["latex"] if rendering is None else rendering.latex()
+
+    def __getstate__(self) -> Dict[str, Any]:
+        """Pickling: the native renderer is replaced by what it renders."""
+        state = dict(self.__dict__)
+        native = dict(self._native)
+        if native.pop("rendering", None) is not None:
+            native["text"], native["latex"] = self._text, self._latex
+        state["_native"] = native
+        return state
 
     def __repr__(self) -> str:
         n = len(self._native["charpoly"]) - 1

@@ -28,12 +28,18 @@ use crate::hurwitz::analysis_dict;
 use crate::long_call::run_long;
 use crate::rendering::Report;
 
-/// A model as read: the name it is shown by, its text and the checked model.
+/// A model as read: the name it is shown by, its text, its format's name and the checked
+/// model.
 struct ModelFile {
     name: String,
     text: String,
+    format: &'static str,
     model: Model,
 }
+
+/// The names of the model formats, as `format=` takes them.
+const TOML: &str = "toml";
+const XPP: &str = "xpp";
 
 /// A model's exact analysis, for `hopf model FILE`'s report.
 struct ModelReport {
@@ -186,8 +192,8 @@ impl NativeModel {
     ) -> PyResult<NativeModel> {
         let format = match format {
             None => ModelFormat::of_path(std::path::Path::new(&name)),
-            Some("toml") => ModelFormat::Toml,
-            Some("xpp") => ModelFormat::Xpp,
+            Some(TOML) => ModelFormat::Toml,
+            Some(XPP) => ModelFormat::Xpp,
             Some(other) => {
                 return Err(input_error(format!(
                     "format = {other:?} is not allowed: use \"toml\" or \"xpp\""
@@ -197,12 +203,32 @@ impl NativeModel {
         let file = run_long(py, 0, None, move |_| {
             guarded(|| {
                 let model = Model::read(&text, format).map_err(|e| failure(&name, &e))?;
-                Ok(ModelFile { name, text, model })
+                let format = match format {
+                    ModelFormat::Toml => TOML,
+                    ModelFormat::Xpp => XPP,
+                };
+                Ok(ModelFile {
+                    name,
+                    text,
+                    format,
+                    model,
+                })
             })
         })?;
         Ok(NativeModel {
             file: Arc::new(file),
         })
+    }
+
+    /// Pickling (`multiprocessing`, Dask): the model is read again from its text, name and
+    /// format.
+    fn __reduce__<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyAny>, (String, String, &'static str))> {
+        let read = py.get_type::<NativeModel>().getattr("read")?;
+        let f = &self.file;
+        Ok((read, (f.text.clone(), f.name.clone(), f.format)))
     }
 
     /// The model's name, states, parameters and `[values]`.

@@ -188,3 +188,20 @@ def test_progress_reaches_the_total_and_exceptions_pickle(root):
     except hopf.InputError as e:
         again = pickle.loads(pickle.dumps(e))
         assert type(again) is hopf.InputError and str(again) == str(e)
+
+
+def test_models_and_analyses_pickle(root):
+    import pickle
+
+    for m in (hopf.Model.from_file(root / BRUSSELATOR), hopf.Model.from_file(root / "examples/models/brusselator.ode")):
+        again = pickle.loads(pickle.dumps(m))
+        assert (again.name, again.states, again.parameters, again.values) == (m.name, m.states, m.parameters, m.values)
+        assert again.hopf_points("b", values={"a": 1}, range=(0.5, 4)) == m.hopf_points("b", values={"a": 1}, range=(0.5, 4))
+    lorenz = lorenz_from_sympy()
+    assert str(pickle.loads(pickle.dumps(lorenz)).analysis()) == str(lorenz.analysis())
+    a = hopf.Model.from_file(root / BRUSSELATOR).analysis()
+    again = pickle.loads(pickle.dumps(a))
+    assert str(again) == str(a) and again._repr_latex_() == a._repr_latex_() and again.minors == a.minors
+    h = hopf.hurwitz([["0", "1"], ["-k", "mu"]])
+    h.minors  # noqa: B018 - converted before pickling as well as after
+    assert str(pickle.loads(pickle.dumps(h))) == str(h)
