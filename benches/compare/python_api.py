@@ -17,6 +17,9 @@ matrix it times the exact route to ``Delta_(n-1)`` (the Hopf condition):
 and then ``hopf.lambdify`` against ``sympy.lambdify(..., "numpy")`` on ``Delta_(n-1)`` at 10^6
 points. Every route's ``Delta_(n-1)`` is checked against hopf's at a random rational point.
 
+Every timed run starts with SymPy's cache cleared, so that no route reuses an earlier run's
+expressions.
+
 Needs the package (``pip install ./python``), sympy, numpy and python-flint. Run from the
 repository's root:  python benches/compare/python_api.py [--limit 60] [--points 1000000]
 """
@@ -33,6 +36,7 @@ from pathlib import Path
 
 import numpy as np
 import sympy
+from sympy.core.cache import clear_cache
 from sympy.polys.matrices import DomainMatrix
 
 import hopf
@@ -90,6 +94,7 @@ PANEL_WEIGHTS = ("pi", {"pi": 1, "p1": 4, "p2": 2, "R_T": 2}, 2)
 def hopf_route(a, homogeneity=None):
     """hopf.hurwitz (every coefficient and minor, exactly), then Delta_(n-1) as a SymPy
     expression (what the SymPy routes give), and every quantity's conversion for reference."""
+    clear_cache()
     start = time.perf_counter()
     h = hopf.hurwitz(a, max_terms=1e9, homogeneity=homogeneity)
     core = time.perf_counter() - start
@@ -175,6 +180,7 @@ def flint_value(poly, h, point):
 def best(run, repeats=3):
     times = []
     for _ in range(repeats):
+        clear_cache()
         start = time.perf_counter()
         value = run()
         times.append(time.perf_counter() - start)

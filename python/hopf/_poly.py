@@ -5,18 +5,14 @@ SymPy expressions (built from the terms, never by parsing text), python-flint's
 from __future__ import annotations
 
 from fractions import Fraction
+from operator import itemgetter
 from typing import Any, Dict, List, Sequence, Tuple
 
 import sympy
-from sympy.core.add import _addsort
 from sympy.core.basic import Basic, ordering_of_classes
 
 #: One term: numerator, denominator, exponents (in the order of the variables).
 Term = Tuple[int, int, Sequence[int]]
-
-
-class _Unkeyable(Exception):
-    """An expression whose order :func:`_compare_key` cannot reproduce."""
 
 
 #: :func:`_class_key`'s keys, by class.
@@ -37,54 +33,46 @@ def _class_key(cls: type) -> Tuple[int, str]:
     return key
 
 
-def _compare_key(e: Basic, memo: Dict[int, Any]) -> Any:
+def compare_key(e: Basic) -> Tuple[Any, ...]:
     """A key whose order is ``Basic.compare``'s, which ``Add`` and ``Mul`` sort their args by:
-    class, then the length of the hashable content, then its items in turn (``memo`` holds the
-    keys made, by ``id``)."""
-    key = memo.get(id(e))
-    if key is None:
-        items = []
-        for x in e._hashable_content():
-            if isinstance(x, Basic):
-                items.append(_compare_key(x, memo))
-            elif isinstance(x, (int, str, tuple)):
-                items.append(x)
-            else:
-                raise _Unkeyable
-        key = memo[id(e)] = (_class_key(type(e)), len(items), tuple(items))
-    return key
-
-
-def _sort_args(args: List[Any], memo: Dict[int, Any]) -> None:
-    """``args`` sorted in place as ``Add`` and ``Mul`` sort theirs (``_addsort``, the same
-    order as ``_mulsort``), by :func:`_compare_key` where it applies: one key per expression
-    instead of ``Basic.compare`` at every comparison."""
-    try:
-        args.sort(key=lambda e: _compare_key(e, memo))
-    except (_Unkeyable, TypeError):
-        _addsort(args)
+    the class, then the length of the hashable content, then its items in turn (for
+    expressions whose hashable content holds expressions, numbers, strings and tuples, as
+    symbols, numbers, powers and products do; ``TypeError`` otherwise)."""
+    items = []
+    for x in e._hashable_content():
+        if isinstance(x, Basic):
+            items.append(compare_key(x))
+        elif isinstance(x, (int, str, tuple)):
+            items.append(x)
+        else:
+            raise TypeError(f"no compare key for {type(x).__name__} in {e!r}")
+    return (_class_key(type(e)), len(items), tuple(items))
 
 
 #: A reduced fraction as SymPy's number without its gcd (``from_coprime_ints``, SymPy 1.13
 #: and later), else by ``Rational``.
 _COPRIME = getattr(sympy.Rational, "from_coprime_ints", sympy.Rational)
 
+_MUL = _class_key(sympy.Mul)
 
-def _rational(n: int, d: int) -> sympy.Expr:
-    """``n/d`` (``d > 0``, coprime: the native module's terms are reduced)."""
-    return sympy.Integer(n) if d == 1 else _COPRIME(n, d)
+
+def _number(n: int, d: int) -> Tuple[Tuple[Any, ...], sympy.Expr]:
+    """``n/d`` (``d > 0``, coprime, as the native module's terms are) and its compare key."""
+    c = sympy.Integer(n) if d == 1 else _COPRIME(n, d)
+    content = c._hashable_content()
+    return (_class_key(type(c)), len(content), content), c
 
 
 def to_sympy(terms: List[Term], gens: Sequence[sympy.Expr]) -> sympy.Expr:
     """The SymPy expression of ``terms`` over ``gens`` (commutative symbols or ``pi``).
 
     Built from the terms without SymPy's canonicalisation, in the canonical form it would
-    reach: each product's factors sorted as ``Mul`` sorts them (number first), the sum's terms
-    sorted as ``Add`` sorts them (number first). The result is the expression that
-    ``sympy.Poly.from_dict(..., domain=QQ).as_expr()`` gives, with the same ``args`` (the tests
-    compare the two), several times faster."""
-    powers: Dict[Tuple[int, int], sympy.Expr] = {}
-    memo: Dict[int, Any] = {}
+    reach: each product's factors, and then the sum's terms, sorted as ``Mul`` and ``Add``
+    sort them (``Basic.compare``, here by :func:`compare_key`, one key per expression), the
+    number first. The result is the expression that
+    ``sympy.Poly.from_dict(..., domain=QQ).as_expr()`` gives, with the same ``args`` (the
+    tests compare the two)."""
+    powers: Dict[Tuple[int, int], Tuple[Tuple[Any, ...], sympy.Expr]] = {}
     constant = sympy.Integer(0)
     summands = []
     for n, d, exps in terms:
@@ -93,25 +81,31 @@ def to_sympy(terms: List[Term], gens: Sequence[sympy.Expr]) -> sympy.Expr:
             if k:
                 power = powers.get((v, k))
                 if power is None:
-                    power = powers[(v, k)] = gens[v] if k == 1 else sympy.Pow(gens[v], k)
+                    p = gens[v] if k == 1 else sympy.Pow(gens[v], k)
+                    power = powers[(v, k)] = (compare_key(p), p)
                 factors.append(power)
-        c = _rational(n, d)
         if not factors:
-            constant = c
+            constant = _number(n, d)[1]
             continue
-        _sort_args(factors, memo)
-        if c == 1 and len(factors) == 1:
+        factors.sort(key=itemgetter(0))
+        if n == 1 and d == 1 and len(factors) == 1:
             summands.append(factors[0])
-        else:
-            summands.append(sympy.Mul._from_args(factors if c == 1 else [c] + factors, True))
+            continue
+        keys = tuple(k for k, _ in factors)
+        args = [p for _, p in factors]
+        if n != 1 or d != 1:
+            key, c = _number(n, d)
+            keys, args = (key,) + keys, [c] + args
+        summands.append(((_MUL, len(args), keys), sympy.Mul._from_args(args, True)))
     if not summands:
         return constant
     if constant == 0 and len(summands) == 1:
-        return summands[0]
-    _sort_args(summands, memo)
+        return summands[0][1]
+    summands.sort(key=itemgetter(0))
+    args = [e for _, e in summands]
     if constant != 0:
-        summands.insert(0, constant)
-    return sympy.Add._from_args(summands, True)
+        args.insert(0, constant)
+    return sympy.Add._from_args(args, True)
 
 
 def to_sympy_canonical(terms: List[Term], gens: Sequence[sympy.Expr]) -> sympy.Expr:

@@ -200,8 +200,7 @@ def test_sort_keys_order_expressions_as_sympys_compare_does(seed):
 
     exprs = list({monomial() for _ in range(60)}) + gens + [g**2 for g in gens] + [sympy.sin(gens[0])]
     rng.shuffle(exprs)
-    ours, theirs = list(exprs), list(exprs)
-    _poly._sort_args(ours, {})
+    ours, theirs = sorted(exprs, key=_poly.compare_key), list(exprs)
     _addsort(theirs)
     assert ours == theirs
 
