@@ -19,12 +19,28 @@ use crate::rendering::{Rendering, Report};
 
 /// A polynomial's terms: `(numerator, denominator, exponents)` per term, exponents in the
 /// order of the analysis's variables.
-pub type Terms = Vec<(BigInt, BigInt, Vec<u16>)>;
+pub type Terms = Vec<(Integer, Integer, Vec<u16>)>;
+
+/// An integer as Python receives it: a machine integer where it fits (converted without
+/// going through bytes), else a big one.
+#[derive(IntoPyObject)]
+pub enum Integer {
+    /// Fits in 64 bits.
+    Small(i64),
+    /// Does not.
+    Big(BigInt),
+}
+
+impl From<&BigInt> for Integer {
+    fn from(n: &BigInt) -> Integer {
+        i64::try_from(n).map_or_else(|_| Integer::Big(n.clone()), Integer::Small)
+    }
+}
 
 /// The terms of `p`.
 pub fn terms(p: &Poly) -> Terms {
     p.terms()
-        .map(|(c, e)| (c.numer().clone(), c.denom().clone(), e.to_vec()))
+        .map(|(c, e)| (c.numer().into(), c.denom().into(), e.to_vec()))
         .collect()
 }
 

@@ -37,6 +37,9 @@ struct ModelFile {
     model: Model,
 }
 
+/// What pickle calls to rebuild a model: `NativeModel.read` and its text, name and format.
+type Reduced<'py> = (Bound<'py, PyAny>, (String, String, &'static str));
+
 /// The names of the model formats, as `format=` takes them.
 const TOML: &str = "toml";
 const XPP: &str = "xpp";
@@ -222,10 +225,7 @@ impl NativeModel {
 
     /// Pickling (`multiprocessing`, Dask): the model is read again from its text, name and
     /// format.
-    fn __reduce__<'py>(
-        &self,
-        py: Python<'py>,
-    ) -> PyResult<(Bound<'py, PyAny>, (String, String, &'static str))> {
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Reduced<'py>> {
         let read = py.get_type::<NativeModel>().getattr("read")?;
         let f = &self.file;
         Ok((read, (f.text.clone(), f.name.clone(), f.format)))
