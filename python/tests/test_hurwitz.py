@@ -235,3 +235,12 @@ def test_the_panels_homogeneity_gives_the_same_analysis(root):
 def test_weights_that_do_not_fit_are_refused(weights, words):
     with pytest.raises(hopf.InputError, match=words):
         hopf.hurwitz([["x", "1"], ["y", "x"]], homogeneity=weights)
+
+
+def test_coefficients_beyond_64_bits_reach_python_exactly():
+    from fractions import Fraction
+
+    h = hopf.hurwitz([["0", "1"], ["-10^30*k/7", "-(2^70 + 1)*mu"]])
+    assert h.terms("a2") == {(1, 0): Fraction(10**30, 7)}
+    assert h.terms("a1") == {(0, 1): Fraction(2**70 + 1)}
+    assert h.coefficients[2] == sympy.Rational(10**30, 7) * sympy.Symbol("k")
