@@ -198,3 +198,32 @@ fn regions_draw_the_codimension_two_points_with_curves() {
     assert!(refused.stderr.contains("--shard"), "{}", refused.stderr);
     std::fs::remove_dir_all(&out).ok();
 }
+
+#[test]
+fn a_sign_change_of_l1_through_its_pole_at_the_window_end_is_no_bautin_point() {
+    // N = 3, p2 = 0.01: the flutter curve ends on the divergence curve with omega -> 0 (a
+    // Bogdanov-Takens point, docs/panel-beyond-hopf.md), where the normal form's l1 grows
+    // without bound and flips sign between the last two traced points.
+    let out = scratch_dir("pole");
+    let run = hopf(&[
+        "curves",
+        "--modes",
+        "3",
+        "--p2",
+        "0.01",
+        "--rt",
+        "0:60",
+        "--p1",
+        "0:400",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("points.json")).unwrap()).unwrap();
+    let points = json["points"].as_array().unwrap();
+    assert!(points.iter().all(|p| p["type"] != "GH"), "{json}");
+    let printed = format!("{}{}", run.stdout, run.stderr);
+    assert!(printed.contains("through a pole"), "{printed}");
+    std::fs::remove_dir_all(&out).ok();
+}

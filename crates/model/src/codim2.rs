@@ -84,15 +84,46 @@ fn l1_at(probe: &mut PointProbe, map: &BoxMap, z: [f64; 2]) -> Option<f64> {
         .filter(|l| l.is_finite())
 }
 
+/// The bracket `[a, b]` (unit points on the curve) of a sign change of `l1` from `l1s` at its
+/// ends, halved along the curve until [`BAUTIN_TOLERANCE`] wide in the parameters (or at
+/// rounding, or where the curve or `l1` is lost), with `l1` at its ends.
+fn bracket_sign_change(
+    [mut a, mut b]: [[f64; 2]; 2],
+    [mut l1_a, mut l1_b]: [f64; 2],
+    tracer: &mut Tracer,
+    map: &BoxMap,
+    probe: &mut PointProbe,
+) -> ([[f64; 2]; 2], [f64; 2]) {
+    for _ in 0..200 {
+        let (pa, pb) = (map.point(a), map.point(b));
+        let mid = [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])];
+        if (pa[0] - pb[0]).hypot(pa[1] - pb[1]) < BAUTIN_TOLERANCE || mid == a || mid == b {
+            break;
+        }
+        let Some(mid) = tracer.project(mid) else {
+            break;
+        };
+        match l1_at(probe, map, mid) {
+            Some(l) if (l < 0.0) == (l1_a < 0.0) => (a, l1_a) = (mid, l),
+            Some(l) => (b, l1_b) = (mid, l),
+            None => break,
+        }
+    }
+    ([a, b], [l1_a, l1_b])
+}
+
 /// The GH points: each sign change of `l1` between neighbours of a Hopf segment, refined by
 /// bisection along the curve until the bracket is [`BAUTIN_TOLERANCE`] wide in the parameters
-/// (or at rounding), with `omega` and `l2` there.
+/// (or at rounding), with `omega` and `l2` there. A sign change through a pole (`|l1|` grows
+/// as the bracket shrinks, as where `omega -> 0` at a BT point) is no GH point: it gets a note
+/// in `notes` instead.
 pub(crate) fn bautin_points(
     segments: &[HopfSegment],
     tracer: &mut Tracer,
     map: &BoxMap,
     probe: &mut PointProbe,
     model: &Model,
+    notes: &mut Vec<String>,
 ) -> Result<Vec<SpecialPoint>> {
     let mut out = Vec::new();
     let mut higher = None;
@@ -102,24 +133,23 @@ pub(crate) fn bautin_points(
             if !(la.is_finite() && lb.is_finite() && la * lb < 0.0) {
                 continue;
             }
-            let mut a = map.unit([pair[0].x, pair[0].y]);
-            let mut b = map.unit([pair[1].x, pair[1].y]);
-            for _ in 0..200 {
-                let (pa, pb) = (map.point(a), map.point(b));
-                let mid = [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])];
-                if (pa[0] - pb[0]).hypot(pa[1] - pb[1]) < BAUTIN_TOLERANCE || mid == a || mid == b {
-                    break;
-                }
-                let Some(mid) = tracer.project(mid) else {
-                    break;
-                };
-                match l1_at(probe, map, mid) {
-                    Some(l) if (l < 0.0) == (la < 0.0) => a = mid,
-                    Some(_) => b = mid,
-                    None => break,
-                }
-            }
+            let start = [
+                map.unit([pair[0].x, pair[0].y]),
+                map.unit([pair[1].x, pair[1].y]),
+            ];
+            let ([a, b], [l1_a, l1_b]) = bracket_sign_change(start, [la, lb], tracer, map, probe);
             let z = map.point([0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])]);
+            let (before, after) = (la.abs().min(lb.abs()), l1_a.abs().min(l1_b.abs()));
+            if after > before {
+                notes.push(format!(
+                    "l1 changes sign near ({}, {}) through a pole, not through zero (the smaller |l1| at the bracket's ends grew from {:.3e} to {:.3e} as it shrank): no GH point there",
+                    z[0],
+                    z[1],
+                    before,
+                    after,
+                ));
+                continue;
+            }
             let Some((j, x)) = probe.jacobian(z) else {
                 continue;
             };

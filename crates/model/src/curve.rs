@@ -531,12 +531,14 @@ pub fn hopf_curves_within(
     let branches = tracer.branches(&special.seeds);
     let hopf = hopf_segments(&branches, &mut tracer, &map, &mut probe);
     let mut points = special.points;
+    let mut notes = special.notes;
     points.extend(crate::codim2::bautin_points(
         &hopf,
         &mut tracer,
         &map,
         &mut probe,
         model,
+        &mut notes,
     )?);
     let fold = if fold_polynomial.degree(0) + fold_polynomial.degree(1) == 0 {
         Vec::new()
@@ -558,6 +560,6 @@ pub fn hopf_curves_within(
         hopf,
         fold,
         points,
-        notes: special.notes,
+        notes,
     })
 }
