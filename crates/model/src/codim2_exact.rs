@@ -118,8 +118,7 @@ fn common_points(f: &Poly, g: &Poly, map: &BoxMap) -> Result<Vec<AlgebraicPoint>
     let in_x = resultant(f, g, 1)?;
     let xs = roots_in(&in_x, 0, map.x.lo, map.x.hi)?;
     let with_pi = if in_x.degree(2) > 0 && !xs.is_empty() {
-        let square_free = in_x.square_free_part()?;
-        Some(square_free.div_exact(&square_free.content_in(0)?)?)
+        Some(in_x.square_free_part_in(0)?)
     } else {
         None
     };

@@ -9,6 +9,7 @@ use num_traits::{One, Signed, Zero};
 use crate::error::{Error, Result};
 use crate::modular_resultant::bivariate_resultant;
 use crate::poly::Poly;
+use crate::univariate::UniPoly;
 
 /// A polynomial as its coefficients in one variable, ascending; each coefficient is free of
 /// that variable. Trimmed: the last coefficient is not zero.
@@ -255,8 +256,33 @@ impl Poly {
         if self.is_zero() {
             return Ok(self.clone());
         }
+        if self.degree(index) > 0 {
+            let primitive = self.div_exact(&self.content_in(index)?)?;
+            if primitive.is_square_free_in_modular(index)? {
+                return Ok(primitive.primitive_part());
+            }
+        }
         let g = self.gcd(&self.derivative(index))?;
         Ok(self.div_exact(&g)?.primitive_part())
+    }
+
+    /// True when `self` is certainly square-free in variable number `index`: at a point of
+    /// the other variables that keeps its degree in that one, the univariate image is
+    /// square-free modulo a prime ([`UniPoly::is_square_free_modular`]; a square factor would
+    /// survive both maps). `false` proves nothing. A cheap test before a gcd.
+    fn is_square_free_in_modular(&self, index: usize) -> Result<bool> {
+        let degree = self.degree(index);
+        for attempt in 0..3 {
+            let mut image = self.clone();
+            for v in (0..self.nvars()).filter(|&v| v != index) {
+                let at = BigRational::from_integer(BigInt::from(2 + v + 7 * attempt));
+                image = image.substitute(v, &image.constant(at))?;
+            }
+            if image.degree(index) == degree {
+                return Ok(UniPoly::from_poly(&image, index)?.is_square_free_modular());
+            }
+        }
+        Ok(false)
     }
 
     /// The square-free part: `self / gcd(self, all partial derivatives)`, primitive, the
@@ -360,3 +386,4 @@ fn subresultant_gcd_chain(mut a: Dense, mut b: Dense, zero: &Poly) -> Result<Den
         h = next_h(&g, &h, delta)?;
     }
 }
+

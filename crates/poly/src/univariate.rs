@@ -334,6 +334,9 @@ impl UniPoly {
         if self.is_zero() {
             return UniPoly::zero();
         }
+        if self.is_square_free_modular() {
+            return self.monic();
+        }
         let g = self.gcd(&self.derivative());
         self.div_exact(&g).expect("the gcd divides").monic()
     }
