@@ -7,7 +7,7 @@
 //! on any family `A0 + mu B` ([`LinearFamily`], [`eigen_scan`], [`eigen_brent`],
 //! [`bialternate`], on the product of [`bialternate_product`]); the first Lyapunov coefficient
 //! ([`HopfNormalForm`], [`HopfKind`]) and the second at a Bautin point
-//! ([`bautin_coefficients`]); the Dopri5 and DOP853 drivers ([`dopri5`], [`dop853`]); the axis of a
+//! ([`bautin_coefficients`]); the Dopri5 driver ([`dopri5`]) and our own DOP853 on fixed-size states ([`dop853_samples`]); the axis of a
 //! two-parameter grid ([`MapAxis`]); and a small Levenberg-Marquardt fit ([`fit`]). It knows no
 //! panel and no model file: named constants such as `pi` are passed in by the caller, and the
 //! panel (`hopf-panel`) and users' models (`hopf-model`) are its clients.
@@ -17,6 +17,7 @@
 pub mod bialternate_product;
 pub mod compile;
 mod criterion;
+mod dop853;
 mod dopri5;
 mod eigen;
 mod error;
@@ -28,7 +29,8 @@ mod lyapunov2;
 pub mod roots;
 
 pub use criterion::{CompiledUnivariate, CriterionSolver};
-pub use dopri5::{dop853, dopri5, Trajectory};
+pub use dop853::{dop853_samples, Dop853Error, VectorField};
+pub use dopri5::{dopri5, Trajectory};
 pub use eigen::{eigenvalues, numeric_matrix, spectral_abscissa};
 pub use error::{Error, Result};
 pub use grid::MapAxis;

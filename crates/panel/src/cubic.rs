@@ -96,6 +96,14 @@ impl CubicForces {
         })
     }
 
+    /// `(scale, weight)` of the factored form `F_i = scale_i q_i sum_j weight_j q_j^2`, where
+    /// the forces take it.
+    pub(crate) fn tension_factors(&self) -> Option<(&[f64], &[f64])> {
+        self.tension
+            .as_ref()
+            .map(|t| (t.scale.as_slice(), t.weight.as_slice()))
+    }
+
     /// Number of modes.
     pub fn modes(&self) -> usize {
         self.terms.len()

@@ -33,7 +33,7 @@ use crate::dynamics::{FlutterNormalForm, PanelDynamics};
 use crate::error::{Error, Result};
 use crate::flutter::{FlutterSolver, Method};
 use crate::point::near_onset;
-use crate::simulate::simulate_to;
+use crate::simulate::simulate_samples;
 
 /// The most p1 values one run of [`lco_run`] takes (each is a long integration).
 pub const MAX_P1_VALUES: usize = 10_000;
@@ -293,39 +293,40 @@ pub fn settle_by(
     let weights: Vec<f64> = (1..=n)
         .map(|i| (i as f64 * std::f64::consts::PI * 0.75).sin())
         .collect();
-    let mut x = x0;
+    let mut x: Vec<f64> = x0.iter().copied().collect();
+    let mut samples = Vec::new();
     let mut previous_range = f64::NAN;
     let mut candidate: Option<Candidate> = None;
     // The period of the cycle once the motion is called periodic, and the chunks left to polish.
     let mut accepted: Option<(usize, usize)> = None;
     for k in 1..=rule.chunks + rule.polish {
-        let run = simulate_to(
+        simulate_samples(
             &a,
             d.cubic(),
-            x.clone(),
+            &x,
             (chunk, dt),
             rule.tolerance,
             max_chunk_steps,
+            &mut samples,
         )?;
-        let q1: Vec<f64> = run.states.iter().map(|s| s[0]).collect();
-        let dq1: Vec<f64> = run.states.iter().map(|s| s[n]).collect();
+        let states: Vec<&[f64]> = samples.chunks_exact(2 * n).collect();
+        let q1: Vec<f64> = states.iter().map(|s| s[0]).collect();
+        let dq1: Vec<f64> = states.iter().map(|s| s[n]).collect();
         let m = maxima(&q1, &dq1, dt);
         let (lo, hi) = range(&q1, &dq1, dt, &m);
         let range = hi - lo;
         let mean = q1.iter().sum::<f64>() / q1.len() as f64;
-        let peak = run
-            .states
+        let peak = states
             .iter()
             .map(|s| (0..n).map(|i| s[i] * weights[i]).sum::<f64>().abs())
             .fold(0.0, f64::max);
         let still = (0..2 * n).all(|i| {
-            let (l, h) = run
-                .states
+            let (l, h) = states
                 .iter()
                 .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), s| {
                     (l.min(s[i]), h.max(s[i]))
                 });
-            h - l <= 1e-9 * (1.0 + run.states[0][i].abs())
+            h - l <= 1e-9 * (1.0 + states[0][i].abs())
         });
         let done = |kind: MotionKind, period: Option<f64>| LcoPoint {
             p1,
@@ -367,7 +368,9 @@ pub fn settle_by(
             }
         }
         previous_range = range;
-        x = run.states.last().cloned().unwrap_or(x);
+        if let Some(last) = states.last() {
+            x = last.to_vec();
+        }
         if k == rule.chunks && accepted.is_none() {
             return Ok(done(MotionKind::NonPeriodic, None));
         }

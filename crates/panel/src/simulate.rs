@@ -1,32 +1,113 @@
-//! Time integration of the nonlinear panel (Eq. 10) with `ode_solvers`' DOP853 (the generic
-//! driver `hopf_eval::dop853`).
+//! Time integration of the nonlinear panel (Eq. 10) with our DOP853 on fixed-size states
+//! (`hopf_eval::dop853_samples`), the right-hand side inlined into its stages.
 
-use hopf_eval::dop853;
-use nalgebra::allocator::Allocator;
-use nalgebra::{Const, DMatrix, DVector, DefaultAllocator, Dim, Dyn, OMatrix, OVector};
-use ode_solvers::System;
+use hopf_eval::{dop853_samples, VectorField};
+use nalgebra::{DMatrix, DVector};
 
 use crate::cubic::CubicForces;
 use crate::error::{Error, Result};
 
-/// `x' = A x - (0, F(q))` with `x = (q, q')`, over states of dimension `D`.
-struct PanelOde<'a, D: Dim>
-where
-    DefaultAllocator: Allocator<D, D>,
-{
-    a: OMatrix<f64, D, D>,
+/// `x' = A x - (0, F(q))` with `x = (q, q')` over `D` states, `A` of the panel's form
+/// `[[0, I], [-K, -p2 I]]` taken by its blocks (the zeros left out change no sum: each
+/// component is summed in the same order as the full product).
+struct PanelRhs<'a, const D: usize> {
+    /// `A` column by column, for a matrix not of the panel's form.
+    columns: [[f64; D]; D],
+    /// Whether `A` is `[[0, I], [S, diag(c)]]`.
+    second_order: bool,
+    /// `S` column by column (`stiffness[j][i] = A[N + i][j]`, `i, j < N`).
+    stiffness: [[f64; D]; D],
+    /// `c` (`damping[i] = A[N + i][N + i]`).
+    damping: [f64; D],
+    /// The factored cubic forces `(scale, weight)` in the first `N` places, where they factor.
+    tension: Option<([f64; D], [f64; D])>,
     cubic: &'a CubicForces,
 }
 
-impl<D: Dim> System<f64, OVector<f64, D>> for PanelOde<'_, D>
-where
-    DefaultAllocator: Allocator<D, D> + Allocator<D>,
-{
-    fn system(&self, _t: f64, x: &OVector<f64, D>, dx: &mut OVector<f64, D>) {
-        let n = self.cubic.modes();
-        self.a.mul_to(x, dx);
-        self.cubic
-            .subtract(&x.as_slice()[..n], &mut dx.as_mut_slice()[n..]);
+impl<'a, const D: usize> PanelRhs<'a, D> {
+    fn new(a: &DMatrix<f64>, cubic: &'a CubicForces) -> PanelRhs<'a, D> {
+        let n = D / 2;
+        let mut columns = [[0.0; D]; D];
+        let (mut stiffness, mut damping) = ([[0.0; D]; D], [0.0; D]);
+        for j in 0..D {
+            for i in 0..D {
+                columns[j][i] = a[(i, j)];
+            }
+        }
+        for i in 0..n {
+            damping[i] = a[(n + i, n + i)];
+            for j in 0..n {
+                stiffness[j][i] = a[(n + i, j)];
+            }
+        }
+        let second_order = (0..D).all(|i| {
+            (0..D).all(|j| match (i < n, j < n) {
+                (true, true) => a[(i, j)] == 0.0,
+                (true, false) => a[(i, j)] == if j == n + i { 1.0 } else { 0.0 },
+                (false, false) => i == j || a[(i, j)] == 0.0,
+                (false, true) => true,
+            })
+        });
+        let tension = cubic.tension_factors().map(|(scale, weight)| {
+            let (mut s, mut w) = ([0.0; D], [0.0; D]);
+            s[..n].copy_from_slice(scale);
+            w[..n].copy_from_slice(weight);
+            (s, w)
+        });
+        PanelRhs {
+            columns,
+            second_order,
+            stiffness,
+            damping,
+            tension,
+            cubic,
+        }
+    }
+}
+
+impl<const D: usize> VectorField<D> for PanelRhs<'_, D> {
+    /// Inline into every stage: the call's cost is of the order of the work at 2 modes. (Index
+    /// loops: each sum's order, that of the full product, is the point.)
+    #[inline(always)]
+    #[allow(clippy::needless_range_loop)]
+    fn eval(&mut self, x: &[f64; D], dx: &mut [f64; D]) {
+        let n = D / 2;
+        if self.second_order {
+            let mut force = [0.0; D];
+            for i in 0..n {
+                force[i] = self.stiffness[0][i] * x[0];
+            }
+            for j in 1..n {
+                for i in 0..n {
+                    force[i] += self.stiffness[j][i] * x[j];
+                }
+            }
+            for i in 0..n {
+                dx[i] = x[n + i];
+                dx[n + i] = force[i] + self.damping[i] * x[n + i];
+            }
+        } else {
+            for i in 0..D {
+                dx[i] = self.columns[0][i] * x[0];
+            }
+            for j in 1..D {
+                for i in 0..D {
+                    dx[i] += self.columns[j][i] * x[j];
+                }
+            }
+        }
+        match &self.tension {
+            Some((scale, weight)) => {
+                let mut s = weight[0] * x[0] * x[0];
+                for j in 1..n {
+                    s += weight[j] * x[j] * x[j];
+                }
+                for i in 0..n {
+                    dx[n + i] -= scale[i] * x[i] * s;
+                }
+            }
+            None => self.cubic.subtract(&x[..n], &mut dx[n..]),
+        }
     }
 }
 
@@ -52,43 +133,91 @@ pub fn simulate_to(
     a: &DMatrix<f64>,
     cubic: &CubicForces,
     x0: DVector<f64>,
-    (t_end, dt): (f64, f64),
+    span: (f64, f64),
     rtol: f64,
     max_steps: u32,
 ) -> Result<Trajectory> {
-    // Fixed sizes for every number of modes the solvers take (no heap in the solver's stages),
-    // a dynamic one beyond.
-    let run = (cubic, x0, (t_end, dt), rtol, max_steps);
-    match a.nrows() {
-        2 => integrate::<Const<2>>(a, run),
-        4 => integrate::<Const<4>>(a, run),
-        6 => integrate::<Const<6>>(a, run),
-        8 => integrate::<Const<8>>(a, run),
-        10 => integrate::<Const<10>>(a, run),
-        12 => integrate::<Const<12>>(a, run),
-        14 => integrate::<Const<14>>(a, run),
-        16 => integrate::<Const<16>>(a, run),
-        _ => integrate::<Dyn>(a, run),
+    let mut run = Trajectory::default();
+    sample_run(a, cubic, x0.as_slice(), span, (rtol, max_steps), |t, x| {
+        run.times.push(t);
+        run.states.push(DVector::from_column_slice(x));
+    })?;
+    Ok(run)
+}
+
+/// [`simulate_to`] from `x0` into `samples`, cleared first: the states one after the other
+/// (`x0.len()` numbers each), without their times (`0, dt, 2 dt, ...`).
+///
+/// ```
+/// use hopf_panel::dynamics::PanelDynamics;
+/// use hopf_panel::simulate::simulate_samples;
+/// let d = PanelDynamics::of_modes(2).unwrap();
+/// let a = d.flat_jacobian(100.0, 0.1, 0.0).unwrap();
+/// let mut samples = Vec::new();
+/// simulate_samples(&a, d.cubic(), &[1e-3, 0.0, 0.0, 0.0], (1.0, 0.25), 1e-10, 10_000, &mut samples).unwrap();
+/// assert_eq!(samples.len(), 5 * 4);
+/// assert_eq!(samples[..4], [1e-3, 0.0, 0.0, 0.0]);
+/// ```
+pub fn simulate_samples(
+    a: &DMatrix<f64>,
+    cubic: &CubicForces,
+    x0: &[f64],
+    span: (f64, f64),
+    rtol: f64,
+    max_steps: u32,
+    samples: &mut Vec<f64>,
+) -> Result<()> {
+    samples.clear();
+    sample_run(a, cubic, x0, span, (rtol, max_steps), |_, x| {
+        samples.extend_from_slice(x)
+    })
+}
+
+/// The integration behind [`simulate_to`] and [`simulate_samples`], with the states of a fixed
+/// size for every number of modes the panel takes (1 to [`crate::MAX_MODES`]).
+fn sample_run(
+    a: &DMatrix<f64>,
+    cubic: &CubicForces,
+    x0: &[f64],
+    span: (f64, f64),
+    budget: (f64, u32),
+    sample: impl FnMut(f64, &[f64]),
+) -> Result<()> {
+    let forces = (a, cubic);
+    match x0.len() {
+        2 => run::<2>(forces, x0, span, budget, sample),
+        4 => run::<4>(forces, x0, span, budget, sample),
+        6 => run::<6>(forces, x0, span, budget, sample),
+        8 => run::<8>(forces, x0, span, budget, sample),
+        10 => run::<10>(forces, x0, span, budget, sample),
+        12 => run::<12>(forces, x0, span, budget, sample),
+        14 => run::<14>(forces, x0, span, budget, sample),
+        16 => run::<16>(forces, x0, span, budget, sample),
+        n => Err(Error::Integration(format!(
+            "{n} states: the panel is integrated with 1 to {} modes (2 to {} states)",
+            crate::MAX_MODES,
+            2 * crate::MAX_MODES
+        ))),
     }
 }
 
-/// The arguments of one integration after the matrix: forces, start, `(t_end, dt)`, tolerance,
-/// step budget.
-type Run<'a> = (&'a CubicForces, DVector<f64>, (f64, f64), f64, u32);
-
-/// [`simulate_to`] with states of dimension `D` (`A` is `D x D`).
-fn integrate<D: Dim>(
-    a: &DMatrix<f64>,
-    (cubic, x0, span, rtol, max_steps): Run,
-) -> Result<Trajectory>
-where
-    DefaultAllocator: Allocator<D, D> + Allocator<D>,
-{
-    let m = D::from_usize(a.nrows());
-    let system = PanelOde {
-        a: OMatrix::<f64, D, D>::from_iterator_generic(m, m, a.iter().copied()),
-        cubic,
-    };
-    let x0 = OVector::<f64, D>::from_iterator_generic(m, Const::<1>, x0.iter().copied());
-    dop853(system, x0, span, rtol, max_steps).map_err(Error::Integration)
+/// [`sample_run`] with `D` states.
+fn run<const D: usize>(
+    (a, cubic): (&DMatrix<f64>, &CubicForces),
+    x0: &[f64],
+    span: (f64, f64),
+    (rtol, max_steps): (f64, u32),
+    mut sample: impl FnMut(f64, &[f64]),
+) -> Result<()> {
+    let mut start = [0.0; D];
+    start.copy_from_slice(x0);
+    dop853_samples(
+        PanelRhs::<D>::new(a, cubic),
+        start,
+        span,
+        rtol,
+        max_steps,
+        |t, x| sample(t, x),
+    )
+    .map_err(|e| Error::Integration(e.to_string()))
 }

@@ -327,7 +327,7 @@ fn nonlinear_checks(n: &NonlinearAnalysis) -> Vec<Check> {
             if gap <= AMPLITUDE_TOLERANCE { Status::Matches } else { Status::Differs },
             format!(
                 "normal form |z|^2 = -alpha' (p1 - p1_cr) / Re(c1), q1 amplitude 2|z||q_1|, p2 held at p2_cr \
-                 (alpha' = {:.6}); simulated: DOP853 (ode_solvers, rtol 1e-10) from q1 = 0.01, peak |q1| over \
+                 (alpha' = {:.6}); simulated: DOP853 (hopf-eval's, rtol 1e-10) from q1 = 0.01, peak |q1| over \
                  tau in [115, 120] = {:.6} (previous window {:.6}); gap {:.2} % (tolerance 2 %)",
                 n.alpha_prime,
                 c.simulated,
