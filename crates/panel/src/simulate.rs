@@ -221,3 +221,62 @@ fn run<const D: usize>(
     )
     .map_err(|e| Error::Integration(e.to_string()))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dynamics::PanelDynamics;
+
+    /// `A x - (0, F(q))` by nalgebra's product and `CubicForces::evaluate`, independently of
+    /// [`PanelRhs`]' blocks.
+    fn reference(a: &DMatrix<f64>, cubic: &CubicForces, x: &[f64]) -> Vec<f64> {
+        let n = cubic.modes();
+        let mut out: Vec<f64> = (a * DVector::from_column_slice(x))
+            .iter()
+            .copied()
+            .collect();
+        let mut f = vec![0.0; n];
+        cubic.evaluate(&x[..n], &mut f);
+        for (o, f) in out[n..].iter_mut().zip(&f) {
+            *o -= f;
+        }
+        out
+    }
+
+    #[test]
+    fn the_right_hand_side_by_blocks_is_the_full_product() {
+        let d = PanelDynamics::of_modes(3).unwrap();
+        let x = [0.3, -0.2, 0.05, 1.5, -0.7, 0.4];
+        let mut a = d.flat_jacobian(300.0, 0.1, 20.0).unwrap();
+        for panel_form in [true, false] {
+            let mut rhs = PanelRhs::<6>::new(&a, d.cubic());
+            assert_eq!(rhs.second_order, panel_form);
+            let mut dx = [0.0; 6];
+            rhs.eval(&x, &mut dx);
+            for (ours, theirs) in dx.iter().zip(reference(&a, d.cubic(), &x)) {
+                assert!(
+                    (ours - theirs).abs() <= 1e-12 * theirs.abs().max(1.0),
+                    "{ours} against {theirs}"
+                );
+            }
+            // Not of the panel's form: a coupling of q1 into q1'.
+            a[(0, 0)] = 0.5;
+        }
+    }
+
+    #[test]
+    fn a_state_of_a_size_the_panel_never_has_is_refused() {
+        let d = PanelDynamics::of_modes(1).unwrap();
+        let a = DMatrix::zeros(3, 3);
+        let result = simulate_samples(
+            &a,
+            d.cubic(),
+            &[0.0; 3],
+            (1.0, 0.1),
+            1e-10,
+            100,
+            &mut Vec::new(),
+        );
+        assert!(matches!(result, Err(Error::Integration(_))), "{result:?}");
+    }
+}
