@@ -1,6 +1,8 @@
 //! Berkowitz's division-free algorithm: the characteristic polynomial, and from it the
 //! determinant.
 
+use num_traits::One;
+
 use crate::error::Result;
 use crate::matrix::PolyMatrix;
 use crate::poly::Poly;
@@ -23,6 +25,9 @@ impl PolyMatrix {
         self.require_square()?;
         let (scaled, l) = self.integer_scaled();
         let coefficients = scaled.charpoly_berkowitz_raw()?;
+        if l.is_one() {
+            return Ok(coefficients);
+        }
         // c_k(L M) = L^k c_k(M).
         let mut l_power = num_rational::BigRational::from_integer(1.into());
         let mut out = Vec::with_capacity(coefficients.len());

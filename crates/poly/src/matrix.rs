@@ -178,8 +178,17 @@ impl PolyMatrix {
 
     /// `(L * self, L)` with `L` the least common multiple of every coefficient's denominator, so
     /// that the scaled matrix has integer coefficients (its arithmetic then skips gcds). A
-    /// `k x k` minor of the scaled matrix is `L^k` times the original minor.
-    pub(crate) fn integer_scaled(&self) -> (PolyMatrix, BigRational) {
+    /// `k x k` minor of the scaled matrix is `L^k` times the original minor, and so is the
+    /// coefficient `c_k` of its characteristic polynomial.
+    ///
+    /// ```
+    /// let a = hopf_poly::PolyMatrix::parse_text("x/2, 1\n1/3, y", &[]).unwrap();
+    /// let (scaled, l) = a.integer_scaled();
+    /// assert_eq!(l.to_string(), "6");
+    /// assert_eq!(scaled.get(0, 0).to_plain(), "3*x");
+    /// assert_eq!(scaled.get(1, 0).to_plain(), "2");
+    /// ```
+    pub fn integer_scaled(&self) -> (PolyMatrix, BigRational) {
         let l = crate::coeff::denominator_lcm(self.entries.iter().flat_map(|p| p.coefficients()));
         let l = BigRational::from_integer(l);
         if l.is_one() {

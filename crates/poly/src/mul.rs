@@ -137,6 +137,11 @@ fn mul_by_integers(a: &Poly, b: &Poly, method: MulMethod) -> Result<Option<Poly>
     Ok(Some(product))
 }
 
+/// Whether every coefficient is an integer.
+fn integral(p: &Poly) -> bool {
+    p.coeffs.iter().all(|c| c.denom().is_one())
+}
+
 /// Per-variable degree bounds of the product, or the overflow error.
 fn product_degree_bounds(a: &Poly, b: &Poly) -> Result<Vec<u32>> {
     let da = a.degrees();
@@ -200,39 +205,36 @@ fn mul_unpacked(a: &Poly, b: &Poly) -> Result<Poly> {
     Ok(Poly::from_terms(&a.vars, terms))
 }
 
-/// Writes `(key, coefficient)` pairs, sorted descending by key with like keys adjacent, into a
-/// polynomial, combining like terms.
+/// Writes `(key, integer coefficient)` pairs, sorted descending by key with like keys adjacent,
+/// into a polynomial, combining like terms (summed as integers: one rational per term made).
 fn collect_sorted(
     like: &Poly,
     packing: &Packing,
-    pairs: impl Iterator<Item = (u64, BigRational)>,
+    pairs: impl Iterator<Item = (u64, BigInt)>,
 ) -> Poly {
     let n = like.nvars();
     let mut out = like.zero();
-    let mut last: Option<u64> = None;
     let mut e = vec![0u16; n];
-    for (k, c) in pairs {
-        if last == Some(k) {
-            let l = out.coeffs.len() - 1;
-            coeff::add_assign(&mut out.coeffs[l], &c);
-            continue;
+    let mut current: Option<(u64, BigInt)> = None;
+    let mut push = |out: &mut Poly, (k, c): (u64, BigInt)| {
+        if !c.is_zero() {
+            packing.unpack(k, &mut e);
+            out.coeffs.push(BigRational::from_integer(c));
+            out.exps.extend_from_slice(&e);
         }
-        if let Some(l) = out.coeffs.len().checked_sub(1) {
-            if out.coeffs[l].is_zero() {
-                out.coeffs.pop();
-                out.exps.truncate(l * n);
+    };
+    for (k, c) in pairs {
+        match &mut current {
+            Some((last, sum)) if *last == k => *sum += c,
+            _ => {
+                if let Some(done) = current.replace((k, c)) {
+                    push(&mut out, done);
+                }
             }
         }
-        packing.unpack(k, &mut e);
-        out.coeffs.push(c);
-        out.exps.extend_from_slice(&e);
-        last = Some(k);
     }
-    if let Some(l) = out.coeffs.len().checked_sub(1) {
-        if out.coeffs[l].is_zero() {
-            out.coeffs.pop();
-            out.exps.truncate(l * n);
-        }
+    if let Some(done) = current {
+        push(&mut out, done);
     }
     out
 }
@@ -243,20 +245,25 @@ fn packed_keys(p: &Poly, packing: &Packing) -> Vec<u64> {
         .collect()
 }
 
+/// Every term product, sorted by packed key and combined. Both factors are integral (the
+/// caller cleared denominators): the coefficients are multiplied and summed as integers.
 fn mul_schoolbook(a: &Poly, b: &Poly, packing: &Packing) -> Result<Poly> {
+    debug_assert!(integral(a) && integral(b));
     let ka = packed_keys(a, packing);
     let kb = packed_keys(b, packing);
     let mut pairs = vec_for(ka.len() * kb.len(), "a product")?;
     for (i, &x) in ka.iter().enumerate() {
         for (j, &y) in kb.iter().enumerate() {
-            pairs.push((x + y, coeff::mul(&a.coeffs[i], &b.coeffs[j])));
+            pairs.push((x + y, a.coeffs[i].numer() * b.coeffs[j].numer()));
         }
     }
     pairs.sort_unstable_by_key(|p| std::cmp::Reverse(p.0));
     Ok(collect_sorted(a, packing, pairs.into_iter()))
 }
 
+/// Products accumulated in a dense buffer indexed by the exponents. Both factors are integral.
 fn mul_dense(a: &Poly, b: &Poly, bounds: &[u32]) -> Poly {
+    debug_assert!(integral(a) && integral(b));
     let n = a.nvars();
     // Mixed radix with variable 0 most significant: index order is term order.
     let radix: Vec<usize> = bounds.iter().map(|&d| d as usize + 1).collect();
@@ -266,12 +273,13 @@ fn mul_dense(a: &Poly, b: &Poly, bounds: &[u32]) -> Poly {
             .fold(0usize, |acc, (&x, &r)| acc * r + x as usize)
     };
     let size: usize = radix.iter().product();
-    let mut buf: Vec<BigRational> = vec![BigRational::zero(); size];
+    // Integers (a zero takes no heap memory): the buffer costs no allocation per entry.
+    let mut buf: Vec<BigInt> = vec![BigInt::zero(); size];
     let ia: Vec<usize> = (0..a.nterms()).map(|i| index(a.exponents(i))).collect();
     let ib: Vec<usize> = (0..b.nterms()).map(|j| index(b.exponents(j))).collect();
     for (i, &x) in ia.iter().enumerate() {
         for (j, &y) in ib.iter().enumerate() {
-            coeff::add_assign(&mut buf[x + y], &coeff::mul(&a.coeffs[i], &b.coeffs[j]));
+            buf[x + y] += a.coeffs[i].numer() * b.coeffs[j].numer();
         }
     }
     let mut out = a.zero();
@@ -285,13 +293,15 @@ fn mul_dense(a: &Poly, b: &Poly, bounds: &[u32]) -> Poly {
             e[v] = (rest % radix[v]) as u16;
             rest /= radix[v];
         }
-        out.coeffs.push(c);
+        out.coeffs.push(BigRational::from_integer(c));
         out.exps.extend_from_slice(&e);
     }
     out
 }
 
+/// The rows `a_i * b` merged by a binary heap, in term order. Both factors are integral.
 fn mul_heap(a: &Poly, b: &Poly, packing: &Packing) -> Poly {
+    debug_assert!(integral(a) && integral(b));
     let ka = packed_keys(a, packing);
     let kb = packed_keys(b, packing);
     // Max-heap of (key, row i, column j): the next product of row i is a_i * b_j.
@@ -303,7 +313,7 @@ fn mul_heap(a: &Poly, b: &Poly, packing: &Packing) -> Poly {
     let pairs = std::iter::from_fn(move || {
         let (key, i, j) = heap.pop()?;
         let (iu, ju) = (i as usize, j as usize);
-        let c = coeff::mul(&a.coeffs[iu], &b.coeffs[ju]);
+        let c = a.coeffs[iu].numer() * b.coeffs[ju].numer();
         if ju + 1 < kb.len() {
             heap.push((ka[iu] + kb[ju + 1], i, j + 1));
         }
