@@ -21,7 +21,8 @@ in a forked process, stopped at --limit seconds). hopf is timed in process (the 
 and, for the panel, restoring pi: without start-up, the model's matrix, Liu's conditions and
 printing) and as a whole
 process (wall clock, JSON to a pipe), best of 3 each. The ratio is the best peer's time over hopf's
-in-process time: above 1, hopf is ahead."""
+in-process time: above 1, hopf is ahead. With `--baseline BINARY` (an earlier build of hopf), that
+binary is timed the same way in the same run, case by case, for before/after ratios."""
 
 import argparse
 import json
@@ -337,6 +338,15 @@ def run_hopf(binary, case, directory, limit):
     return min(r[0] for r in runs), min(r[1] for r in runs), json.loads(runs[0][2])
 
 
+def baseline_cells(args, case, directory, t_in):
+    """The baseline binary's in-process time on `case` and the ratio to hopf's `t_in`."""
+    try:
+        t_base = run_hopf(args.baseline, case, directory, args.hopf_limit)[0]
+    except (HopfFailed, subprocess.TimeoutExpired):
+        return ["failed", "-"]
+    return [fmt(t_base), f"{t_base / t_in:.2f}x" if t_in else "-"]
+
+
 def random_points(case, rng, count=2):
     return [{v: Fraction(rng.randint(-40, 40) or 1, rng.randint(1, 9)) for v in case.variables}
             for _ in range(count)]
@@ -354,6 +364,8 @@ def main():
     parser.add_argument("--max-modes", type=int, default=8)
     parser.add_argument("--only", default="", help="run only the cases whose name contains this")
     parser.add_argument("--markdown", help="also write the table as Markdown to this file")
+    parser.add_argument("--baseline", help="another hopf binary (an earlier commit) timed in the same "
+                        "run: its in-process time and the ratio baseline / hopf are added as columns")
     args = parser.parse_args()
     multiprocessing.set_start_method("fork")
     import flint
@@ -361,6 +373,8 @@ def main():
     print(f"python-flint {flint.__version__}, Symbolica {symbolica.get_version()}, SymPy {sympy.__version__}; "
           f"seconds (m = milliseconds), best of 3; peer runs stopped at {args.limit:g} s", flush=True)
     header = ["case", "terms Delta_(n-1)", *PEERS, "hopf in process", "hopf process", "best peer / hopf"]
+    if args.baseline:
+        header += ["baseline in process", "baseline / hopf"]
     rows, behind = [], []
     rng = random.Random(21)
     cases = [c for c in all_cases(args.hopf, args.max_modes) if args.only in c.name]
@@ -373,7 +387,8 @@ def main():
                 reason = f"stopped at {args.hopf_limit:g} s" if isinstance(e, subprocess.TimeoutExpired) else str(e)
                 print(f"  hopf on {case.name}: {reason}", file=sys.stderr)
                 behind.append((case.name, float("nan")))
-                rows.append([case.name, "", *[""] * len(PEERS), "failed", "failed", "-"])
+                rows.append([case.name, "", *[""] * len(PEERS), "failed", "failed", "-"]
+                            + (baseline_cells(args, case, directory, None) if args.baseline else []))
                 print("  ".join(rows[-1]), flush=True)
                 continue
             named = lambda p: {v: p[v] for v in case.variables}  # noqa: E731
@@ -404,6 +419,8 @@ def main():
                 behind.append((case.name, ratio))
             shown = (">" if bound else "") + f"{ratio:.2f}x"
             row = [case.name, str(terms[1]), *cells, fmt(t_in), fmt(t_wall), shown]
+            if args.baseline:
+                row += baseline_cells(args, case, directory, t_in)
             rows.append(row)
             print("  ".join(row), flush=True)
     if behind:

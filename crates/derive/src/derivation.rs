@@ -16,14 +16,15 @@ use crate::homogeneity::Homogeneity;
 use crate::hopf::{hopf_conditions, hopf_conditions_with, HopfConditions};
 use crate::hurwitz::hurwitz_minors;
 use crate::modular::{modular_minors, ModularMinors};
-use hopf_poly::Poly;
+use hopf_poly::{BigRational, Poly};
+use num_traits::One;
 
 /// How the minors are derived.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum Algorithm {
     /// The faster route for the input by a cost model over the minors' term bounds: Bareiss
-    /// for small matrices and few terms, modular for the rest of size 3 or more with
-    /// variables (Bareiss also where the modular grid would be too large). Without a given
+    /// for matrices up to 3 x 3 and for few terms, modular for the rest with variables
+    /// (Bareiss also where the modular grid would be too large). Without a given
     /// [`Homogeneity`], one is detected ([`crate::detect_homogeneity`]) and used when it is found.
     #[default]
     Auto,
@@ -95,30 +96,66 @@ impl Laps {
 /// term bounds `bounds[m - 1]` of each minor `Delta_m` ([`minor_term_bounds`]):
 ///
 /// - the modular route evaluates the Routh array (about `n^2` operations modulo a prime) at
-///   every point of the grid that `Delta_(n-1)`'s support spans, at least
-///   `bounds[n - 2]` points, for two primes or more;
+///   every point of the grid that `Delta_(n-1)`'s support spans, at least `bounds[n - 2]`
+///   points: its work is `W_m = n^2 bounds[n - 2]`;
 /// - Bareiss's step `k` updates `(n-1-k)^2` entries, each a product of polynomials of about
-///   `bounds[k - 1]` and `bounds[k]` terms and an exact division.
+///   `bounds[k - 1]` and `bounds[k]` terms and an exact division: `W_b` is their sum.
 ///
-/// Bareiss is chosen while its work is below a tenth of the modular work plus the modular
-/// route's fixed cost (its probes, primes and check; about [`MODULAR_FIXED_WORK`] term
-/// products). The constants were fitted on random dense matrices n = 3..7 linear in 1..4
-/// parameters (the peer suite, `benches/compare/suite.py`).
+/// Up to 3 x 3, Bareiss is two products and always the faster. From 4 x 4, Bareiss is chosen
+/// while `W_b < ratio(n) W_m`, with `ratio(4) = 50` and `ratio(n) = 10 / 2^(n - 5)` from 5 x 5:
+/// the bounds overestimate the Bareiss products more, the larger `n`. The ratios were fitted on
+/// the peer suite's random dense, quadratic and structured matrices n = 3..8
+/// (`benches/compare/suite.py`), each route timed on one thread: every case but one takes the
+/// faster route (dense 4x4 quadratic in 3 parameters, whose routes differ by 15 %).
 fn modular_pays(a: &PolyMatrix, bounds: &[f64]) -> bool {
     let used = (0..a.rows()).any(|r| (0..a.cols()).any(|c| !a.get(r, c).is_constant()));
     let n = bounds.len();
-    if n < 3 || !used {
+    if n <= 3 || !used {
         return false;
     }
     let modular = (n * n) as f64 * bounds[n - 2];
     let bareiss: f64 = (1..n - 1)
         .map(|k| ((n - 1 - k) * (n - 1 - k)) as f64 * bounds[k - 1] * bounds[k])
         .sum();
-    bareiss >= modular / 10.0 + MODULAR_FIXED_WORK
+    let ratio = match n {
+        4 => 50.0,
+        _ => 10.0 / 2f64.powi(n as i32 - 5),
+    };
+    bareiss >= ratio * modular
 }
 
-/// The modular route's fixed cost in the units of [`modular_pays`] (term products).
-const MODULAR_FIXED_WORK: f64 = 2500.0;
+/// `c / L^power`, for `c` a coefficient or minor of the characteristic polynomial of `L A`.
+fn unscaled(c: &Poly, scale: &BigRational, power: usize) -> Result<Poly> {
+    if scale.is_one() || power == 0 {
+        return Ok(c.clone());
+    }
+    Ok(c.div_scalar(&num_traits::pow(scale.clone(), power))?)
+}
+
+/// `Delta_1 .. Delta_n` and, for `n >= 2`, Liu's `a_n Delta_(n-3)` (`Delta_0 = Delta_(-1) = 1`)
+/// from the coefficients `c_k = L^k a_k` of `det(lambda I - L A)`: one Bareiss pass and one
+/// product over the integers, each result divided by its power of `L` (`Delta_m` carries
+/// `L^(m (m + 1) / 2)`).
+fn integral_minors(integral: &[Poly], scale: &BigRational) -> Result<(Vec<Poly>, Option<Poly>)> {
+    let n = integral.len() - 1;
+    let integral_minors = hurwitz_minors(integral)?;
+    let omega_numerator = if n >= 2 {
+        let below = n.saturating_sub(3);
+        let product = match below {
+            0 => integral[n].clone(),
+            m => integral[n].checked_mul(&integral_minors[m - 1])?,
+        };
+        Some(unscaled(&product, scale, n + below * (below + 1) / 2)?)
+    } else {
+        None
+    };
+    let minors = integral_minors
+        .iter()
+        .enumerate()
+        .map(|(m, d)| unscaled(d, scale, (m + 1) * (m + 2) / 2))
+        .collect::<Result<Vec<_>>>()?;
+    Ok((minors, omega_numerator))
+}
 
 /// Derives `det(lambda I - A)` and every Hurwitz minor of `a`.
 ///
@@ -167,7 +204,16 @@ pub fn derive_within(
         |k| format!("a{k}"),
         max_terms,
     )?;
-    let coefficients = characteristic_coefficients(&light)?;
+    // Over the integers: with `L` the entries' common denominator, `c_k(L A) = L^k a_k(A)` and
+    // the minors of those coefficients are `L^(m (m + 1) / 2) Delta_m`, so the Bareiss route
+    // multiplies and divides integers and divides by a power of `L` once per result.
+    let (integral, scale) = light.integer_scaled();
+    let integral_coefficients = characteristic_coefficients(&integral)?;
+    let coefficients = integral_coefficients
+        .iter()
+        .enumerate()
+        .map(|(k, c)| unscaled(c, &scale, k))
+        .collect::<Result<Vec<_>>>()?;
     let bounds = minor_term_bounds(&coefficients);
     check_bounds(&bounds, |m| format!("Delta_{}", m + 1), max_terms)?;
     check_memory(
@@ -202,9 +248,9 @@ pub fn derive_within(
             (minors, omega_numerator, Algorithm::Modular)
         }
         None => {
-            let m = hurwitz_minors(&coefficients)?;
+            let (minors, omega_numerator) = integral_minors(&integral_coefficients, &scale)?;
             laps.lap(format!("Hurwitz minors (fraction-free Bareiss{set})"));
-            (m, None, Algorithm::Bareiss)
+            (minors, omega_numerator, Algorithm::Bareiss)
         }
     };
     let (coefficients, minors, omega_numerator) = match homogeneity {

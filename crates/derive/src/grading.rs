@@ -58,6 +58,11 @@ const MIN_GRADED_SIZE: usize = 3;
 /// ```
 pub fn detect_homogeneity(a: &PolyMatrix) -> Option<Homogeneity> {
     let n = a.require_square().ok()?;
+    // A nonzero constant on the diagonal needs w_lambda = 0 (no equations to solve).
+    let constant = |p: &hopf_poly::Poly| p.terms().any(|(_, e)| e.iter().all(|&x| x == 0));
+    if (0..n).any(|i| constant(a.get(i, i))) {
+        return None;
+    }
     let names = a.vars().names();
     let used: Vec<usize> = (0..names.len())
         .filter(|&v| a.entries().iter().any(|p| p.degree(v) > 0))

@@ -96,6 +96,33 @@ mod random_matrices {
             }
         }
 
+        /// The Bareiss route of `derive` (the matrix times its common denominator, everything
+        /// over the integers, each result divided by its power of that denominator) against
+        /// the rational coefficients' own Hurwitz minors and Liu's conditions formed from
+        /// them by rational products.
+        #[test]
+        fn the_integral_bareiss_route_equals_rational_arithmetic(
+            size in 1usize..=4,
+            entries in prop::collection::vec(entry(), 16),
+        ) {
+            use hopf_derive::{derive, hopf_conditions, Algorithm};
+            let text: Vec<String> = (0..size)
+                .map(|r| entries[r * size..(r + 1) * size].join(", "))
+                .collect();
+            let m = PolyMatrix::parse_text(&text.join("\n"), &[]).unwrap();
+            let a = characteristic_coefficients(&m).unwrap();
+            let minors = hurwitz_minors(&a).unwrap();
+            let d = derive(&m, Algorithm::Bareiss, None).unwrap();
+            prop_assert_eq!(&d.coefficients, &a);
+            prop_assert_eq!(&d.minors, &minors);
+            let (ours, rational) = (d.hopf(), hopf_conditions(&a, &minors));
+            prop_assert_eq!(ours.is_some(), rational.is_some());
+            if let (Some(ours), Some(rational)) = (ours, rational) {
+                prop_assert_eq!(ours.omega_squared, rational.omega_squared);
+                prop_assert_eq!(ours.zero, rational.zero);
+            }
+        }
+
         /// `Delta_n = a_n Delta_(n-1)` and the Bareiss pass over the leading `n-1` block give
         /// the leading principal minors of the whole Hurwitz matrix.
         #[test]
