@@ -2,10 +2,11 @@
 //! heap merge (Johnson), chosen by size.
 
 use std::collections::BinaryHeap;
+use std::ops::AddAssign;
 
 use num_bigint::BigInt;
 use num_rational::BigRational;
-use num_traits::{One, Zero};
+use num_traits::{One, ToPrimitive, Zero};
 
 use crate::coeff;
 use crate::error::{Error, Result};
@@ -207,19 +208,19 @@ fn mul_unpacked(a: &Poly, b: &Poly) -> Result<Poly> {
 
 /// Writes `(key, integer coefficient)` pairs, sorted descending by key with like keys adjacent,
 /// into a polynomial, combining like terms (summed as integers: one rational per term made).
-fn collect_sorted(
+fn collect_sorted<T: Zero + AddAssign + Into<BigInt>>(
     like: &Poly,
     packing: &Packing,
-    pairs: impl Iterator<Item = (u64, BigInt)>,
+    pairs: impl Iterator<Item = (u64, T)>,
 ) -> Poly {
     let n = like.nvars();
     let mut out = like.zero();
     let mut e = vec![0u16; n];
-    let mut current: Option<(u64, BigInt)> = None;
-    let mut push = |out: &mut Poly, (k, c): (u64, BigInt)| {
+    let mut current: Option<(u64, T)> = None;
+    let mut push = |out: &mut Poly, (k, c): (u64, T)| {
         if !c.is_zero() {
             packing.unpack(k, &mut e);
-            out.coeffs.push(BigRational::from_integer(c));
+            out.coeffs.push(BigRational::from_integer(c.into()));
             out.exps.extend_from_slice(&e);
         }
     };
@@ -273,21 +274,11 @@ fn mul_dense(a: &Poly, b: &Poly, bounds: &[u32]) -> Poly {
             .fold(0usize, |acc, (&x, &r)| acc * r + x as usize)
     };
     let size: usize = radix.iter().product();
-    // Integers (a zero takes no heap memory): the buffer costs no allocation per entry.
-    let mut buf: Vec<BigInt> = vec![BigInt::zero(); size];
     let ia: Vec<usize> = (0..a.nterms()).map(|i| index(a.exponents(i))).collect();
     let ib: Vec<usize> = (0..b.nterms()).map(|j| index(b.exponents(j))).collect();
-    for (i, &x) in ia.iter().enumerate() {
-        for (j, &y) in ib.iter().enumerate() {
-            buf[x + y] += a.coeffs[i].numer() * b.coeffs[j].numer();
-        }
-    }
     let mut out = a.zero();
     let mut e = vec![0u16; n];
-    for (k, c) in buf.into_iter().enumerate().rev() {
-        if c.is_zero() {
-            continue;
-        }
+    let mut emit = |k: usize, c: BigInt| {
         let mut rest = k;
         for v in (0..n).rev() {
             e[v] = (rest % radix[v]) as u16;
@@ -295,8 +286,61 @@ fn mul_dense(a: &Poly, b: &Poly, bounds: &[u32]) -> Poly {
         }
         out.coeffs.push(BigRational::from_integer(c));
         out.exps.extend_from_slice(&e);
+    };
+    // Machine words where every sum fits, else big integers (a zero takes no heap memory: the
+    // buffer costs no allocation per entry either way).
+    match word_coefficients(a, b) {
+        Some((wa, wb)) => {
+            let buf = dense_sums(size, &ia, &ib, |i, j| wa[i] * wb[j]);
+            for (k, c) in buf.into_iter().enumerate().rev().filter(|(_, c)| *c != 0) {
+                emit(k, BigInt::from(c));
+            }
+        }
+        None => {
+            let buf = dense_sums(size, &ia, &ib, |i, j| {
+                a.coeffs[i].numer() * b.coeffs[j].numer()
+            });
+            for (k, c) in buf
+                .into_iter()
+                .enumerate()
+                .rev()
+                .filter(|(_, c)| !c.is_zero())
+            {
+                emit(k, c);
+            }
+        }
     }
     out
+}
+
+/// `buf[x + y] += product(i, j)` for every pair of term indices, into a buffer of `size`.
+fn dense_sums<T: Clone + Zero + AddAssign>(
+    size: usize,
+    ia: &[usize],
+    ib: &[usize],
+    product: impl Fn(usize, usize) -> T,
+) -> Vec<T> {
+    let mut buf = vec![T::zero(); size];
+    for (i, &x) in ia.iter().enumerate() {
+        for (j, &y) in ib.iter().enumerate() {
+            buf[x + y] += product(i, j);
+        }
+    }
+    buf
+}
+
+/// The coefficients of two integral factors as `i128`, when every sum of products of their
+/// product fits: each output coefficient sums at most `min(terms)` products, so
+/// `bits(a) + bits(b) + bits(min(terms)) <= 126` suffices.
+fn word_coefficients(a: &Poly, b: &Poly) -> Option<(Vec<i128>, Vec<i128>)> {
+    let bits = |p: &Poly| p.coeffs.iter().map(|c| c.numer().bits()).max().unwrap_or(0);
+    let count = a.nterms().min(b.nterms()) as u64;
+    if bits(a) + bits(b) + u64::from(64 - count.leading_zeros()) > 126 {
+        return None;
+    }
+    let words =
+        |p: &Poly| -> Option<Vec<i128>> { p.coeffs.iter().map(|c| c.numer().to_i128()).collect() };
+    Some((words(a)?, words(b)?))
 }
 
 /// The rows `a_i * b` merged by a binary heap, in term order. Both factors are integral.
@@ -310,14 +354,23 @@ fn mul_heap(a: &Poly, b: &Poly, packing: &Packing) -> Poly {
         .enumerate()
         .map(|(i, &x)| (x + kb[0], i as u32, 0u32))
         .collect();
-    let pairs = std::iter::from_fn(move || {
+    let mut next = move || {
         let (key, i, j) = heap.pop()?;
-        let (iu, ju) = (i as usize, j as usize);
-        let c = a.coeffs[iu].numer() * b.coeffs[ju].numer();
-        if ju + 1 < kb.len() {
-            heap.push((ka[iu] + kb[ju + 1], i, j + 1));
+        if (j as usize) + 1 < kb.len() {
+            heap.push((ka[i as usize] + kb[j as usize + 1], i, j + 1));
         }
-        Some((key, c))
-    });
-    collect_sorted(a, packing, pairs)
+        Some((key, i as usize, j as usize))
+    };
+    match word_coefficients(a, b) {
+        Some((wa, wb)) => {
+            let pairs = std::iter::from_fn(|| next().map(|(k, i, j)| (k, wa[i] * wb[j])));
+            collect_sorted(a, packing, pairs)
+        }
+        None => {
+            let pairs = std::iter::from_fn(|| {
+                next().map(|(k, i, j)| (k, a.coeffs[i].numer() * b.coeffs[j].numer()))
+            });
+            collect_sorted(a, packing, pairs)
+        }
+    }
 }

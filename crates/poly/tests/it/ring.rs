@@ -26,6 +26,24 @@ proptest! {
         }
     }
 
+    /// Factors scaled by `2^shift + 1` around the 126 bits where products leave machine
+    /// words for big integers: the methods' word and big-integer paths against schoolbook's.
+    #[test]
+    fn every_multiplication_method_agrees_on_large_coefficients(
+        a in arb_poly(12),
+        b in arb_poly(12),
+        shift in 50u32..75,
+    ) {
+        let factor = BigRational::from_integer((hopf_poly::BigInt::from(1) << shift) + 1);
+        let (a, b) = (a.scale(&factor), b.scale(&factor));
+        let reference = a.mul_with(&b, MulMethod::Schoolbook).unwrap();
+        for m in [MulMethod::Dense, MulMethod::Heap, MulMethod::Auto] {
+            let got = a.mul_with(&b, m).unwrap();
+            got.check_invariants().unwrap();
+            prop_assert_eq!(&got, &reference);
+        }
+    }
+
     #[test]
     fn exact_division_round_trips(a in arb_poly(8), b in arb_poly(5)) {
         prop_assume!(!b.is_zero());
