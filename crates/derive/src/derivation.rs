@@ -105,8 +105,9 @@ impl Laps {
 /// while `W_b < ratio(n) W_m`, with `ratio(4) = 50` and `ratio(n) = 10 / 2^(n - 5)` from 5 x 5:
 /// the bounds overestimate the Bareiss products more, the larger `n`. The ratios were fitted on
 /// the peer suite's random dense, quadratic and structured matrices n = 3..8
-/// (`benches/compare/suite.py`), each route timed on one thread: every case but one takes the
-/// faster route (dense 4x4 quadratic in 3 parameters, whose routes differ by 15 %).
+/// (`benches/compare/suite.py`), each route timed by [`derive`] on one thread with the
+/// integer Bareiss route but before its products summed in machine words (which made it
+/// faster still, so near the crossover the model leans to the modular route).
 fn modular_pays(a: &PolyMatrix, bounds: &[f64]) -> bool {
     let used = (0..a.rows()).any(|r| (0..a.cols()).any(|c| !a.get(r, c).is_constant()));
     let n = bounds.len();
