@@ -4,8 +4,10 @@ or a matrix file."""
 from __future__ import annotations
 
 import os
+import threading
 from typing import Any, Mapping, Optional, Sequence, Tuple, Union
 
+import sympy
 from sympy import Basic
 from sympy.printing.str import StrPrinter
 
@@ -20,13 +22,26 @@ MatrixLike = Union[Any, Sequence[Sequence[Any]], str, "os.PathLike[str]"]
 IN_MEMORY = "<matrix>"
 
 
-#: SymPy's ``str()`` without sorting each sum's terms (ten times faster; the order does not
-#: matter to the parser).
-_UNSORTED = StrPrinter({"order": "none"})
+#: Per thread (a printer counts its depth as it prints), SymPy's ``str()`` without sorting
+#: each sum's terms: ten times faster, and the order does not matter to the parser.
+_PRINTERS = threading.local()
+
+
+def _sympy_text(entry: Basic) -> str:
+    for atom in entry.atoms():
+        if atom.is_number and not (atom.is_Rational or atom.is_Float or atom is sympy.pi):
+            raise InputError(
+                f"{IN_MEMORY}: the entry {entry} holds the constant {atom}, which is not allowed: "
+                "an entry is a polynomial with rational coefficients in symbols (and pi)"
+            )
+    printer = getattr(_PRINTERS, "printer", None)
+    if printer is None:
+        printer = _PRINTERS.printer = StrPrinter({"order": "none"})
+    return printer.doprint(entry)
 
 
 def _entry_text(entry: Any) -> str:
-    text = _UNSORTED.doprint(entry) if isinstance(entry, Basic) else str(entry)
+    text = _sympy_text(entry) if isinstance(entry, Basic) else str(entry)
     if "," in text or "\n" in text:
         raise InputError(
             f"{IN_MEMORY}: the entry {text!r} is not allowed: an entry is a polynomial "

@@ -7,6 +7,8 @@ use hopf_derive::HurwitzAnalysis;
 use hopf_poly::Poly;
 use pyo3::prelude::*;
 
+use crate::boundary::guarded;
+
 /// What an analysis's report is made from: its coefficients and minors, and the text that the
 /// matching CLI command prints.
 pub trait Report: Send + Sync {
@@ -20,7 +22,8 @@ pub trait Report: Send + Sync {
 /// denominator.
 pub type Latex = (Vec<String>, Vec<String>, Option<(String, String)>);
 
-/// An analysis's report and LaTeX, rendered on request (without the GIL).
+/// An analysis's report and LaTeX, rendered on request (without the GIL; a panic is the
+/// package's `NoResultError`, as everywhere).
 #[pyclass(module = "hopf._native", frozen)]
 pub struct Rendering {
     report: Arc<dyn Report>,
@@ -38,15 +41,15 @@ impl Rendering {
 #[pymethods]
 impl Rendering {
     /// The CLI's text report.
-    fn text(&self, py: Python<'_>) -> String {
+    fn text(&self, py: Python<'_>) -> PyResult<String> {
         let report = Arc::clone(&self.report);
-        py.detach(move || report.text())
+        py.detach(move || guarded(|| Ok(report.text())))
     }
 
     /// The LaTeX of the coefficients, the minors and `omega^2`.
-    fn latex(&self, py: Python<'_>) -> Latex {
+    fn latex(&self, py: Python<'_>) -> PyResult<Latex> {
         let report = Arc::clone(&self.report);
-        py.detach(move || latex_of(report.hurwitz()))
+        py.detach(move || guarded(|| Ok(latex_of(report.hurwitz()))))
     }
 }
 

@@ -5,6 +5,7 @@ error path (the CLI's message where the CLI has the same input)."""
 from __future__ import annotations
 
 import random
+import re
 
 import pytest
 import sympy
@@ -151,6 +152,19 @@ def test_a_term_budget_passed_names_the_python_option(cli, tmp_path):
 def test_bad_in_memory_matrices(bad, words):
     with pytest.raises(hopf.InputError, match=words.replace("(", r"\(")):
         hopf.hurwitz(bad)
+
+
+@pytest.mark.parametrize("constant", [sympy.I, sympy.E, sympy.oo, sympy.zoo, sympy.nan, sympy.EulerGamma])
+def test_sympy_constants_other_than_pi_are_refused_not_read_as_names(constant):
+    x = sympy.Symbol("x")
+    with pytest.raises(hopf.InputError, match=f"holds the constant {re.escape(str(constant))}, which is not allowed"):
+        hopf.hurwitz(sympy.Matrix([[0, 1], [-x, 2 * constant * x + 1]]))
+
+
+def test_sympy_floats_rationals_and_pi_are_read():
+    x = sympy.Symbol("x")
+    h = hopf.hurwitz(sympy.Matrix([[0, 1], [-sympy.Rational(1, 3) * x, sympy.Float(0.5) + sympy.pi]]))
+    assert h.coefficients[1] == -sympy.Rational(1, 2) - sympy.pi
 
 
 def test_a_missing_file_and_a_bad_algorithm():

@@ -73,6 +73,19 @@ pub(crate) struct Special {
     pub notes: Vec<String>,
 }
 
+/// How many times the typical `|l1|` of a Hopf segment the refined ends of a sign change of
+/// `l1` must exceed for the change to be through a pole: near a zero `|l1|` falls to about
+/// its slope times [`BAUTIN_TOLERANCE`]; near a pole (where `omega -> 0`) it grows without
+/// bound.
+const POLE_FACTOR: f64 = 1e3;
+
+/// The median of the finite `|v|`, zero for none.
+fn median_abs(values: impl Iterator<Item = f64>) -> f64 {
+    let mut v: Vec<f64> = values.filter(|x| x.is_finite()).map(f64::abs).collect();
+    v.sort_by(f64::total_cmp);
+    v.get(v.len() / 2).copied().unwrap_or(0.0)
+}
+
 /// The distance in the parameters to which a GH point is refined.
 pub const BAUTIN_TOLERANCE: f64 = 1e-10;
 
@@ -114,9 +127,9 @@ fn bracket_sign_change(
 
 /// The GH points: each sign change of `l1` between neighbours of a Hopf segment, refined by
 /// bisection along the curve until the bracket is [`BAUTIN_TOLERANCE`] wide in the parameters
-/// (or at rounding), with `omega` and `l2` there. A sign change through a pole (`|l1|` grows
-/// as the bracket shrinks, as where `omega -> 0` at a BT point) is no GH point: it gets a note
-/// in `notes` instead.
+/// (or at rounding), with `omega` and `l2` there. A sign change through a pole (`|l1|` at the
+/// refined ends more than [`POLE_FACTOR`] times the segment's median, as where `omega -> 0` at
+/// a BT point) is no GH point: it gets a note in `notes` instead.
 pub(crate) fn bautin_points(
     segments: &[HopfSegment],
     tracer: &mut Tracer,
@@ -128,6 +141,7 @@ pub(crate) fn bautin_points(
     let mut out = Vec::new();
     let mut higher = None;
     for segment in segments {
+        let typical = median_abs(segment.points.iter().map(|p| p.l1));
         for pair in segment.points.windows(2) {
             let (la, lb) = (pair[0].l1, pair[1].l1);
             if !(la.is_finite() && lb.is_finite() && la * lb < 0.0) {
@@ -139,14 +153,11 @@ pub(crate) fn bautin_points(
             ];
             let ([a, b], [l1_a, l1_b]) = bracket_sign_change(start, [la, lb], tracer, map, probe);
             let z = map.point([0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])]);
-            let (before, after) = (la.abs().min(lb.abs()), l1_a.abs().min(l1_b.abs()));
-            if after > before {
+            let after = l1_a.abs().min(l1_b.abs());
+            if after > POLE_FACTOR * typical {
                 notes.push(format!(
-                    "l1 changes sign near ({}, {}) through a pole, not through zero (the smaller |l1| at the bracket's ends grew from {:.3e} to {:.3e} as it shrank): no GH point there",
-                    z[0],
-                    z[1],
-                    before,
-                    after,
+                    "l1 changes sign near ({}, {}) through a pole, not through zero (|l1| is {:.3e} at the refined bracket's ends, against {:.3e} typical along the curve): no GH point there",
+                    z[0], z[1], after, typical,
                 ));
                 continue;
             }

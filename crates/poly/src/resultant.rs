@@ -256,14 +256,16 @@ impl Poly {
         if self.is_zero() {
             return Ok(self.clone());
         }
-        if self.degree(index) > 0 {
-            let primitive = self.div_exact(&self.content_in(index)?)?;
-            if primitive.is_square_free_in_modular(index)? {
-                return Ok(primitive.primitive_part());
-            }
+        if self.degree(index) == 0 {
+            return Ok(self.one());
         }
-        let g = self.gcd(&self.derivative(index))?;
-        Ok(self.div_exact(&g)?.primitive_part())
+        // Factors free of the variable divide both `self` and its derivative: drop them first.
+        let primitive = self.div_exact(&self.content_in(index)?)?;
+        if primitive.is_square_free_in_modular(index)? {
+            return Ok(primitive.primitive_part());
+        }
+        let g = primitive.gcd(&primitive.derivative(index))?;
+        Ok(primitive.div_exact(&g)?.primitive_part())
     }
 
     /// True when `self` is certainly square-free in variable number `index`: at a point of
@@ -386,4 +388,3 @@ fn subresultant_gcd_chain(mut a: Dense, mut b: Dense, zero: &Poly) -> Result<Den
         h = next_h(&g, &h, delta)?;
     }
 }
-

@@ -104,6 +104,26 @@ fn the_bautin_normal_form_turns_subcritical_at_its_gh_point() {
 }
 
 #[test]
+fn a_gh_point_is_kept_where_l1_is_almost_zero_at_a_sample_beside_it() {
+    // l1 = 2 h(b2) (the file's comment): its refined bracket ends hold |l1| ~ 1e-13, above the
+    // 1e-14 at the sample, yet far below l1's size along the curve: a zero, not a pole.
+    let d = diagram(
+        "tests/data/models",
+        "bautin-flat-l1.toml",
+        "b1=-1:1",
+        "b2=-1:1.3",
+    );
+    let gh = of_kind(&d, SpecialKind::Bautin);
+    assert_eq!(gh.len(), 1, "{:?} {:?}", d.points, d.notes);
+    assert!(
+        gh[0].x.abs() < 1e-12 && (gh[0].y - 0.455).abs() < 1e-9,
+        "{:?}",
+        gh[0]
+    );
+    assert!((gh[0].l2.unwrap() + 4.0).abs() < 1e-6, "{:?}", gh[0]);
+}
+
+#[test]
 fn l2_is_unchanged_by_a_change_of_coordinates_with_quadratic_terms() {
     let d = diagram(
         "tests/data/models",

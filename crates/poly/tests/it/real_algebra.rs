@@ -11,6 +11,32 @@ use hopf_poly::{
 use num_traits::Zero;
 use proptest::prelude::*;
 
+#[test]
+fn square_free_parts_in_x_with_content_and_unlucky_images() {
+    let vars = VarMap::new(&["x", "y"]);
+    let poly = |t: &str| Poly::parse_in(t, &vars).unwrap();
+    // Square-free once the content y^2 is dropped (the certified path).
+    let p = poly("y^2 * (x + 1) * (x - y)");
+    assert_eq!(
+        p.square_free_part_in(0).unwrap(),
+        poly("(x + 1) * (x - y)").primitive_part()
+    );
+    // Square-free, but its image at y = 3 (the first point tried) is (x - 3)^2: the gcd decides.
+    let p = poly("(x - 3) * (x - y)");
+    assert_eq!(p.square_free_part_in(0).unwrap(), p.primitive_part());
+    // Not square-free: the gcd removes the repeated factor.
+    let p = poly("(x - y)^2 * (x + y) * (y + 2)^3");
+    assert_eq!(
+        p.square_free_part_in(0).unwrap(),
+        poly("(x - y) * (x + y)").primitive_part()
+    );
+    // Free of x.
+    assert_eq!(poly("y^2 + 1").square_free_part_in(0).unwrap(), poly("1"));
+    // Univariate: a square-free polynomial is its own (monic) square-free part.
+    let u = UniPoly::parse("2*x^3 - x + 5", "x").unwrap();
+    assert_eq!(u.square_free_part(), u.monic());
+}
+
 /// A random polynomial in `x`, `y` over `vars` with small integer coefficients and degrees up
 /// to `degree` in each.
 fn arb_bivariate(max_terms: usize, degree: u16) -> impl Strategy<Value = Poly> {
@@ -90,6 +116,22 @@ proptest! {
         let expected = (&c * &a.gcd(&b).unwrap()).primitive_part();
         prop_assert_eq!(g.primitive_part(), expected);
         prop_assert!(ac.div_exact(&g).is_ok() && bc.div_exact(&g).is_ok());
+    }
+
+    #[test]
+    fn square_free_part_in_x_is_the_gcd_definitions(a in arb_bivariate(3, 2), b in arb_bivariate(3, 2), c in arb_bivariate(2, 2)) {
+        // p = c(y)^2 a^2 b: its square-free part in x by definition is p / gcd(p, dp/dx) with
+        // the factors free of x dropped; the modular certificate must not change that.
+        let c = c.substitute(0, &c.one()).unwrap();
+        prop_assume!(!a.is_zero() && !b.is_zero() && !c.is_zero());
+        let p = &(&(&c * &c) * &(&a * &a)) * &b;
+        let x = 0;
+        let by_definition = {
+            let primitive = p.div_exact(&p.content_in(x).unwrap()).unwrap();
+            let g = primitive.gcd(&primitive.derivative(x)).unwrap();
+            if primitive.degree(x) == 0 { p.one() } else { primitive.div_exact(&g).unwrap().primitive_part() }
+        };
+        prop_assert_eq!(p.square_free_part_in(x).unwrap(), by_definition);
     }
 
     #[test]
