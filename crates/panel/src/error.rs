@@ -156,6 +156,18 @@ pub enum Error {
     /// The ODE integrator failed.
     #[error("time integration failed: {0}")]
     Integration(String),
+    /// `det K` and `e_(N-1)` share a factor: a curve of double zero roots, not isolated BT
+    /// points.
+    #[error("det K and e_(N-1) share the factor {0}: a curve of double zero roots, whose points are not classified")]
+    SharedFactor(String),
+    /// The zero root is at least triple at a point of `det K = e_(N-1) = 0`.
+    #[error("the zero root is at least triple at R_T = {}, p1 = {} (e_(N-2) = 0 too), a point of higher codimension that is not classified", format_number(*.r_t), format_number(*.p1))]
+    NotBogdanovTakens {
+        /// Where, in `R_T`.
+        r_t: f64,
+        /// Where, in `p1`.
+        p1: f64,
+    },
 }
 
 /// Why a physical panel has no flutter speed.
@@ -228,7 +240,9 @@ impl Error {
             | Error::NoClosedFormValue { .. }
             | Error::NoStudyFlutter { .. }
             | Error::NoFlutterSpeed(_)
-            | Error::Integration(_) => ErrorKind::NoResult,
+            | Error::Integration(_)
+            | Error::SharedFactor(_)
+            | Error::NotBogdanovTakens { .. } => ErrorKind::NoResult,
         }
     }
 }

@@ -45,6 +45,7 @@ pub mod si_flutter;
 pub mod simulate;
 pub mod sweep;
 mod trig;
+pub mod window_end;
 
 pub use as_model::{panel_as_model, PanelAsModel};
 pub use bounds::{

@@ -77,6 +77,14 @@ pub enum Error {
         /// The variables allowed, written out (`` `x` `` or `` `x` and `y` ``).
         allowed: String,
     },
+    /// A subresultant asked of polynomials whose degrees in its variable are too low.
+    #[error("the degrees {} and {} in `{variable}` are too low: the first subresultant needs both at least 1 and one at least 2", .degrees.0, .degrees.1)]
+    LowDegree {
+        /// The variable.
+        variable: String,
+        /// The two degrees.
+        degrees: (usize, usize),
+    },
     /// Two interpolation nodes have the same power modulo the prime, so the values do not
     /// determine the coefficients.
     #[error("two interpolation nodes have the same {stride}-th power modulo the prime")]

@@ -10,3 +10,4 @@ mod lco;
 mod model;
 mod point;
 mod regions;
+mod window_end;

@@ -6,7 +6,8 @@
 use std::cmp::Ordering;
 
 use hopf_poly::{
-    ratio, rational, resultant, sign_at_point, BigRational, Poly, PolyMatrix, UniPoly, VarMap,
+    first_subresultant, ratio, rational, resultant, sign_at_point, BigRational, Poly, PolyMatrix,
+    UniPoly, VarMap,
 };
 use num_traits::Zero;
 use proptest::prelude::*;
@@ -73,6 +74,26 @@ proptest! {
         let (a, b) = (z(&a, za), z(&b, zb));
         prop_assume!(a.degree(1) > 0 && b.degree(1) > 0);
         prop_assert_eq!(resultant(&a, &b, 1).unwrap(), sylvester_determinant(&a, &b, 1));
+    }
+
+    #[test]
+    fn the_first_subresultant_vanishes_at_a_common_root(a in arb_bivariate(4, 2), b in arb_bivariate(4, 2)) {
+        // (x - y) divides a and b, so it divides S_1 = U a + V b = s_1 x + s_0.
+        let line = Poly::parse_in("x - y", a.vars()).unwrap();
+        let (a, b) = (&a * &line, &b * &line);
+        prop_assume!(a.degree(0) >= 1 && b.degree(0) >= 1 && a.degree(0).max(b.degree(0)) >= 2);
+        let [s0, s1] = first_subresultant(&a, &b, 0).unwrap();
+        prop_assert_eq!(s0.degree(0) + s1.degree(0), 0);
+        let s = &(&s1 * &a.var(0)) + &s0;
+        prop_assert!(s.div_exact(&line).is_ok(), "{} is not a multiple of x - y", s);
+    }
+
+    #[test]
+    fn the_first_subresultant_is_zero_where_the_gcd_is_quadratic(a in arb_bivariate(3, 2), b in arb_bivariate(3, 2)) {
+        let quadratic = Poly::parse_in("x^2 + y*x + 1", a.vars()).unwrap();
+        prop_assume!(!a.is_zero() && !b.is_zero());
+        let [s0, s1] = first_subresultant(&(&a * &quadratic), &(&b * &quadratic), 0).unwrap();
+        prop_assert!(s0.is_zero() && s1.is_zero(), "{} {}", s0, s1);
     }
 
     #[test]
@@ -286,6 +307,23 @@ fn resultant_edge_cases() {
         p("1 - y")
     );
     assert!(p("x").gcd(&p("0")).unwrap() == p("x") && p("0").gcd(&p("0")).unwrap().is_zero());
+    // The first subresultant needs degrees (>= 1, >= 1) with one >= 2, and a known variable.
+    for (a, b) in [("x + y", "x - y"), ("x^2 + y", "y"), ("y", "x^3")] {
+        let e = first_subresultant(&p(a), &p(b), 0).unwrap_err();
+        assert!(
+            matches!(e, hopf_poly::Error::LowDegree { .. }),
+            "{a}, {b}: {e}"
+        );
+    }
+    assert!(first_subresultant(&p("x^2"), &p("x"), 5).is_err());
+    // At y = 1, gcd(x^3 - y, x^2 - 1) = x - 1: S_1 is s_1 (x - 1) there, s_1 != 0.
+    let [s0, s1] = first_subresultant(&p("x^3 - y"), &p("x^2 - 1"), 0).unwrap();
+    let at = |q: &Poly, x: i64, y: i64| q.eval_exact(&[rational(x), rational(y)]).unwrap();
+    assert!(!at(&s1, 0, 1).is_zero());
+    assert!(
+        (at(&s1, 0, 1) + at(&s0, 0, 1)).is_zero(),
+        "S_1(x = 1, y = 1) = 0"
+    );
 }
 
 #[test]
