@@ -71,15 +71,16 @@ pub enum Command {
     /// The heated panel's Hopf (flutter) and fold (divergence) curves with their
     /// codimension-2 points, in the (R_T, p1) plane at one p2 or the (p1, p2) plane at one R_T.
     #[command(
-        after_help = "Examples:\n  hopf curves --modes 2 --p2 0.1 --rt 0:60 --p1 0:400 --out out/curves\n  hopf curves --modes 3 --rt 10 --p1 0:400 --p2 0.01:2 --format json\n\nOne of --p2 and --rt is a number, the other two options are ranges LO:HI. The panel is\nwritten as a model (states q1..qN, v1..vN) and its exact minors derived under its weighted\nhomogeneity; the curves and points are those of `hopf model FILE --curve` (see\ndocs/guide/models.md). Writes DIR/curve.csv, DIR/points.json and DIR/curve.svg with --out."
+        after_help = "Examples:\n  hopf curves --modes 2 --p2 0.1 --rt 0:60 --p1 0:400 --out out/curves\n  hopf curves --modes 3 --rt 10 --p1 0:400 --p2 0.01:2 --format json\n\nOne of --p2 and --rt is a number, the other two options are ranges LO:HI. The panel is\nwritten as a model (states q1..qN, v1..vN) and its exact minors derived under its weighted\nhomogeneity; the curves and points are those of `hopf model FILE --curve` (see\ndocs/guide/models.md). Writes DIR/curve.csv, DIR/points.json and DIR/curve.svg with --out.\nAt 7 and 8 modes (the (R_T, p1) plane, no --out) the stable window's end only: the\nBogdanov-Takens points det K = e_(N-1) = 0, exactly (docs/panel-beyond-hopf.md)."
     )]
     Curves(CurvesArgs),
 }
 
 #[derive(Args, Debug)]
 pub struct CurvesArgs {
-    /// Number of Galerkin modes N, 2 to 6 (at 7 and 8 the f64 tracer loses the Hopf curve).
-    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u32).range(2..=6))]
+    /// Number of Galerkin modes N, 2 to 8 (at 7 and 8 only the window's end: the exact
+    /// Bogdanov-Takens points, since the f64 tracer loses the Hopf curve there).
+    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u32).range(2..=8))]
     pub modes: u32,
     /// Aerodynamic damping p2: a number, or LO:HI with --rt a number.
     #[arg(long, allow_hyphen_values = true)]

@@ -1,6 +1,7 @@
 //! The heated panel's curve diagram for `hopf curves` and `hopf regions --curves`: the panel
 //! written as a model (`hopf_panel::panel_as_model`) and given to
-//! `hopf_model::hopf_curves_within` under the panel's homogeneity.
+//! `hopf_model::hopf_curves_within` under the panel's homogeneity; and, where the curves are not
+//! traced, the window's end (`hopf_panel::window_end`).
 
 use hopf_model::{hopf_curves_within, CurveDiagram, CurveRequest, Model};
 
@@ -18,4 +19,16 @@ pub fn panel_diagram(
         .map_err(|e| Failure::from_error("the panel as a model", &e))?;
     hopf_curves_within(&model, request, Some(&panel.homogeneity))
         .map_err(|e| model_failure(e, &model.name))
+}
+
+/// The Bogdanov-Takens points of the flat panel in `window`'s box, checked at its `p2`.
+pub fn panel_window_end(
+    window: &hopf_report::window_end::WindowBox,
+) -> Result<Vec<hopf_panel::window_end::BogdanovTakensPoint>, Failure> {
+    Ok(hopf_panel::window_end::bogdanov_takens_points(
+        window.modes,
+        window.r_t,
+        window.p1,
+        window.p2,
+    )?)
 }

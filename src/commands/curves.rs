@@ -54,9 +54,65 @@ fn plane(args: &CurvesArgs) -> Result<Plane<'_>, Failure> {
     }
 }
 
+/// The most modes whose curves are traced; above, only the window's end is computed.
+const MAX_TRACED_MODES: u32 = 6;
+
+/// `LO:HI` of `option`, finite with `LO < HI`.
+fn range(option: &str, text: &str) -> Result<[f64; 2], Failure> {
+    let refused = || {
+        Failure::input(format!(
+            "{option} {:?}: give a range LO:HI of finite numbers with LO < HI, e.g. 0:60",
+            shown(text)
+        ))
+    };
+    let (lo, hi) = text.split_once(':').ok_or_else(refused)?;
+    let number = |s: &str| s.trim().parse::<f64>().ok().filter(|x| x.is_finite());
+    match (number(lo), number(hi)) {
+        (Some(lo), Some(hi)) if lo < hi => Ok([lo, hi]),
+        _ => Err(refused()),
+    }
+}
+
+/// 7 and 8 modes: the Bogdanov-Takens points where the stable window closes, exactly
+/// (`hopf_panel::window_end`), in the (R_T, p1) plane.
+fn window_end(args: &CurvesArgs, plane: &Plane) -> Outcome {
+    use hopf_report::window_end::{window_end_json, window_end_text, WindowBox};
+    let modes = args.modes;
+    if plane.fixed.0 != "p2" {
+        return Err(Failure::input(format!(
+            "--rt {:?}: at {modes} modes only the window's end in the (R_T, p1) plane is computed; give --rt LO:HI and --p2 one number",
+            shown(&args.rt)
+        )));
+    }
+    if args.out.is_some() {
+        return Err(Failure::input(format!(
+            "--out: at {modes} modes no curve is traced (the window's end is printed on stdout); drop --out"
+        )));
+    }
+    let window = WindowBox {
+        modes: modes as usize,
+        p2: plane.fixed.1,
+        r_t: range("--rt", &args.rt)?,
+        p1: range("--p1", &args.p1)?,
+    };
+    let points = crate::panel_curves::panel_window_end(&window)?;
+    Ok(if args.format == PointFormat::Json {
+        window_end_json(&points, &window)
+    } else {
+        window_end_text(
+            &points,
+            &window,
+            &format!("at {modes} modes the f64 tracer of the curves loses the flutter curve (docs/panel-beyond-hopf.md), so none is traced; the points are exact"),
+        )
+    })
+}
+
 /// Runs the subcommand.
 pub fn run(args: &CurvesArgs) -> Outcome {
     let plane = plane(args)?;
+    if args.modes > MAX_TRACED_MODES {
+        return window_end(args, &plane);
+    }
     let [x, y] = plane.axes.map(|(_, name, text)| format!("{name}={text}"));
     let assignments = [format!("{}={}", plane.fixed.0, plane.fixed.1)];
     let request = CurveRequest {

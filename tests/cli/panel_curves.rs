@@ -155,10 +155,9 @@ fn bad_curves_flags_are_refused_in_one_line() {
         assert_input_error(&hopf(&args), needle);
     }
     // clap's own refusals (exit 2, the flag named).
-    // 7 and 8 modes: the f64 tracer loses the Hopf curve there (docs/panel-beyond-hopf.md).
     let clap_cases: [&[&str]; 4] = [
         &["--modes", "9"],
-        &["--modes", "7"],
+        &["--modes", "1"],
         &["--format", "latex"],
         &["--max-terms", "0"],
     ];
@@ -168,6 +167,60 @@ fn bad_curves_flags_are_refused_in_one_line() {
         let run = hopf(&args);
         assert_eq!(run.code, 2, "{}", run.stderr);
         assert!(run.stderr.contains(flags[0]), "{}", run.stderr);
+    }
+}
+
+#[test]
+fn at_seven_modes_the_window_ends_where_hopf_flutter_loses_its_window() {
+    // `hopf flutter --modes 7 --p2 0.01` (the criterion solver, an independent route) finds
+    // the window at R_T = 34.3983 (omega 0.17) and none at R_T = 34.4003 (2026-12-25).
+    let run = hopf(&[
+        "curves", "--modes", "7", "--p2", "0.01", "--rt", "0:60", "--p1", "0:400", "--format",
+        "json",
+    ]);
+    assert_eq!(run.code, 0, "{}", run.stderr);
+    let json: serde_json::Value = serde_json::from_str(&run.stdout).unwrap();
+    let points = json["points"].as_array().unwrap();
+    assert_eq!(points.len(), 1, "{}", run.stdout);
+    let r_t = &points[0]["R_T"];
+    let value = r_t["value"].as_f64().unwrap();
+    assert!(34.3983 < value && value < 34.4003, "{value}");
+    let bound = |k: usize| r_t["bounds"][k].as_str().unwrap().parse::<f64>().unwrap();
+    assert!(bound(0) <= value && value <= bound(1) && bound(1) - bound(0) < 1e-12);
+    assert_eq!(points[0]["closes_window"], true);
+}
+
+#[test]
+fn bad_window_end_flags_are_refused_in_one_line() {
+    let base = ["curves", "--modes", "8"];
+    let cases: [(&[&str], &str); 6] = [
+        (
+            &["--p2", "0:1", "--rt", "34", "--p1", "0:400"],
+            "--rt \"34\"",
+        ),
+        (
+            &[
+                "--p2", "0.01", "--rt", "0:60", "--p1", "0:400", "--out", "x",
+            ],
+            "--out",
+        ),
+        (
+            &["--p2", "0.01", "--rt", "60:0", "--p1", "0:400"],
+            "--rt \"60:0\"",
+        ),
+        (
+            &["--p2", "0.01", "--rt", "0:60", "--p1", "0:abc"],
+            "--p1 \"0:abc\"",
+        ),
+        (
+            &["--p2", "0.01", "--rt", "0:inf", "--p1", "0:400"],
+            "--rt \"0:inf\"",
+        ),
+        (&["--p2", "0", "--rt", "0:60", "--p1", "0:400"], "p2 = 0"),
+    ];
+    for (flags, needle) in cases {
+        let args: Vec<&str> = base.iter().chain(flags).copied().collect();
+        assert_input_error(&hopf(&args), needle);
     }
 }
 

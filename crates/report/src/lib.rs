@@ -36,6 +36,7 @@ pub mod regions;
 pub mod schema;
 pub mod smtlib;
 pub mod sweep;
+pub mod window_end;
 
 pub use error::{Error, Result};
 pub use schema::to_json_text;
