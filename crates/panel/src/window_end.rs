@@ -180,7 +180,7 @@ impl ScaledSystem {
         // det(x I - K) = sum c_k x^(N-k), c_k = (-1)^k e_k.
         let c = stiffness.charpoly_berkowitz()?;
         let n = model.modes();
-        let e = |k: usize| if k % 2 == 0 { c[k].clone() } else { -&c[k] };
+        let e = |k: usize| if k.is_multiple_of(2) { c[k].clone() } else { -&c[k] };
         Ok(ScaledSystem {
             det: e(n),
             next: e(n - 1),
