@@ -82,10 +82,11 @@ impl BogdanovTakensPoint {
 ///
 /// # Errors
 ///
-/// [`Error::Modes`] outside `2..=MAX_MODEL_MODES`; [`Error::OutOfRange`] for a range that is not
-/// finite and increasing or a `p2` that is not finite and positive; [`Error::NotBogdanovTakens`]
-/// where the exact check finds a triple zero (`e_(N-2) = 0`), a case this module does not
-/// classify; errors of the exact layer.
+/// [`Error::Modes`] above `MAX_MODEL_MODES`; [`Error::OutOfRange`] for fewer than 2 modes, a
+/// range that is not finite and increasing or a `p2` that is not finite and positive;
+/// [`Error::SharedFactor`] where `det K` and `e_(N-1)` share a factor;
+/// [`Error::NotBogdanovTakens`] where the exact check finds a triple zero (`e_(N-2) = 0`), a
+/// case this module does not classify; errors of the exact layer.
 ///
 /// ```
 /// // N = 2: R_T = 17 pi^2 / 5, p1 = 9 pi^4 / 10 (the closed form of docs/panel-beyond-hopf.md).
@@ -102,9 +103,10 @@ pub fn bogdanov_takens_points(
     p2: f64,
 ) -> Result<Vec<BogdanovTakensPoint>> {
     if modes < 2 {
-        return Err(Error::Modes {
-            modes,
-            max: crate::model::MAX_MODEL_MODES,
+        return Err(Error::OutOfRange {
+            name: "modes".into(),
+            value: modes as f64,
+            allowed: "at least 2 (a double zero root of K needs two modes)".into(),
         });
     }
     check_range("R_T", r_t)?;
@@ -180,7 +182,13 @@ impl ScaledSystem {
         // det(x I - K) = sum c_k x^(N-k), c_k = (-1)^k e_k.
         let c = stiffness.charpoly_berkowitz()?;
         let n = model.modes();
-        let e = |k: usize| if k.is_multiple_of(2) { c[k].clone() } else { -&c[k] };
+        let e = |k: usize| {
+            if k.is_multiple_of(2) {
+                c[k].clone()
+            } else {
+                -&c[k]
+            }
+        };
         Ok(ScaledSystem {
             det: e(n),
             next: e(n - 1),
