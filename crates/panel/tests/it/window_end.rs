@@ -65,7 +65,7 @@ fn bad_input_is_refused_with_its_name() {
     let refused = |modes, r_t, p1, p2| bogdanov_takens_points(modes, r_t, p1, p2).unwrap_err();
     assert!(matches!(
         refused(1, [0.0, 1.0], [0.0, 1.0], 0.1),
-        Error::Modes { modes: 1, .. }
+        Error::OutOfRange { name, .. } if name == "modes"
     ));
     assert!(matches!(
         refused(11, [0.0, 1.0], [0.0, 1.0], 0.1),
