@@ -7,7 +7,8 @@
 //! [`TwoModeFlutter`] (the 2-mode closed forms); SI physics ([`Panel`], [`Flow`],
 //! [`PistonTheory`], the ISA [`atmosphere`]), TOML [`config`]urations, [`si_flutter`] (flutter
 //! speeds) and [`sweep`]s; the convergence study ([`convergence`]); the cubic forces, the
-//! Lyapunov coefficient and time integration ([`nonlinear`], [`simulate`]). The front ends'
+//! Lyapunov coefficient and time integration ([`nonlinear`], [`simulate`]); where the stable
+//! window ends ([`window_end`], exactly). The front ends'
 //! calls: [`check_point_values`] (the bounds of `p2`, `R_T`), [`point::analyse_point`],
 //! [`grid::flutter_grid`], [`lco::lco_run`], [`convergence::convergence_study`] and
 //! [`analyse_panel`]; every [`Error`] says its [`Error::kind`].
