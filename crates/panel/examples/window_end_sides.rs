@@ -21,7 +21,10 @@ fn main() {
         .find(|p| p.closes_window())
         .expect("a BT point closing the window");
     let (r_bt, p1_bt) = (bt.r_t.value, bt.p1.value);
-    println!("N = {modes}, p2 = {p2}: BT at R_T = {r_bt}, p1 = {p1_bt}");
+    println!(
+        "N = {modes}, p2 = {p2}: BT at R_T = {r_bt}, p1 = {p1_bt}; singular values of K there: the least but one {}",
+        bt.second_singular_value
+    );
     let dynamics = PanelDynamics::of_modes(modes).expect("the model");
     let mut solver = FlutterSolver::new(Method::Hurwitz, modes).expect("the solver");
     for d in [1e-3, 1e-4, 1e-5] {
