@@ -95,7 +95,13 @@ fn window_end(args: &CurvesArgs, plane: &Plane) -> Outcome {
         r_t: range("--rt", &args.rt)?,
         p1: range("--p1", &args.p1)?,
     };
-    let points = crate::panel_curves::panel_window_end(&window)?;
+    let points = crate::panel_curves::panel_window_end(&window).map_err(|f| match f {
+        // The one input the library checks that the flags above do not: p2's sign.
+        Failure::Input(message) if message.starts_with("p2 = ") => {
+            Failure::input(format!("--p2 {:?}: {message}", shown(&args.p2)))
+        }
+        other => other,
+    })?;
     Ok(if args.format == PointFormat::Json {
         window_end_json(&points, &window)
     } else {

@@ -216,7 +216,10 @@ fn bad_window_end_flags_are_refused_in_one_line() {
             &["--p2", "0.01", "--rt", "0:inf", "--p1", "0:400"],
             "--rt \"0:inf\"",
         ),
-        (&["--p2", "0", "--rt", "0:60", "--p1", "0:400"], "p2 = 0"),
+        (
+            &["--p2", "0", "--rt", "0:60", "--p1", "0:400"],
+            "--p2 \"0\": p2 = 0",
+        ),
     ];
     for (flags, needle) in cases {
         let args: Vec<&str> = base.iter().chain(flags).copied().collect();
