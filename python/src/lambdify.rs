@@ -1,7 +1,7 @@
 //! `hopf.lambdify`: polynomials compiled by `hopf_eval::compile` to a tape, and the tape's
 //! `evaluate_parallel` over many points, without the GIL.
 
-use hopf_eval::compile::{compile, evaluate_parallel, Output, PI};
+use hopf_eval::compile::{compile, evaluate_parallel_into, Output, PI};
 use hopf_poly::{Poly, VarMap};
 use pyo3::prelude::*;
 use pyo3::types::PyBytes;
@@ -70,17 +70,29 @@ impl Tape {
                 self.inputs
             )));
         }
-        let values: Vec<f64> = inputs
-            .chunks_exact(8)
-            .map(|b| f64::from_ne_bytes(b.try_into().expect("8 bytes")))
-            .collect();
-        let out = py.detach(|| {
+        // A bytes object's data is aligned for f64 in CPython; copy only where it is not.
+        let copied: Vec<f64>;
+        let values: &[f64] = match bytemuck::try_cast_slice(inputs) {
+            Ok(values) => values,
+            Err(_) => {
+                copied = inputs
+                    .chunks_exact(8)
+                    .map(|b| f64::from_ne_bytes(b.try_into().expect("8 bytes")))
+                    .collect();
+                &copied
+            }
+        };
+        let n = points * self.outputs;
+        let mut out = vec![0.0; n];
+        py.detach(|| {
             guarded(|| {
-                evaluate_parallel(&self.tape, &values, points)
+                evaluate_parallel_into(&self.tape, values, points, &mut out)
                     .ok_or_else(|| input_error("the inputs do not match the tape"))
             })
         })?;
-        let bytes: Vec<u8> = out.iter().flat_map(|v| v.to_ne_bytes()).collect();
-        Ok(PyBytes::new(py, &bytes))
+        PyBytes::new_with(py, n * 8, |bytes| {
+            bytes.copy_from_slice(bytemuck::cast_slice(&out));
+            Ok(())
+        })
     }
 }

@@ -2,6 +2,8 @@
 //! remainder sequences, with square-free parts and the split into constant, monomial and the
 //! rest.
 
+use std::borrow::Cow;
+
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{One, Signed, Zero};
@@ -10,6 +12,27 @@ use crate::error::{Error, Result};
 use crate::modular_resultant::bivariate_resultant;
 use crate::poly::Poly;
 use crate::univariate::UniPoly;
+
+/// `a` and `b` over the union of their variables, with the new number of `a`'s variable
+/// number `index`.
+pub(crate) fn aligned_at<'a>(
+    a: &'a Poly,
+    b: &'a Poly,
+    index: usize,
+) -> Result<(Cow<'a, Poly>, Cow<'a, Poly>, usize)> {
+    let name = a
+        .vars()
+        .names()
+        .get(index)
+        .ok_or_else(|| Error::UnknownVariable(format!("number {index}")))?
+        .clone();
+    let (a, b) = Poly::aligned(a, b);
+    let index = a
+        .vars()
+        .index_of(&name)
+        .expect("the union holds a's variables");
+    Ok((a, b, index))
+}
 
 /// A polynomial as its coefficients in one variable, ascending; each coefficient is free of
 /// that variable. Trimmed: the last coefficient is not zero.
@@ -99,17 +122,7 @@ fn divided(d: Dense, by: &Poly) -> Result<Dense> {
 /// assert_eq!(resultant(&circle, &line, y).unwrap().to_plain(), "2*x^2 - 1");
 /// ```
 pub fn resultant(a: &Poly, b: &Poly, index: usize) -> Result<Poly> {
-    let name = a
-        .vars()
-        .names()
-        .get(index)
-        .ok_or_else(|| Error::UnknownVariable(format!("number {index}")))?
-        .clone();
-    let (a, b) = Poly::aligned(a, b);
-    let index = a
-        .vars()
-        .index_of(&name)
-        .expect("the union holds a's variables");
+    let (a, b, index) = aligned_at(a, b, index)?;
     let zero = a.zero();
     if a.degree(index) > 0 && b.degree(index) > 0 {
         let (da, db) = (a.degrees(), b.degrees());

@@ -5,6 +5,7 @@
 use crate::error::{Error, Result};
 use crate::matrix::PolyMatrix;
 use crate::poly::Poly;
+use crate::resultant::aligned_at;
 
 /// The first subresultant `S_1 = s_1 x + s_0` of `a` and `b` in their variable number `index`
 /// (`x`), as `[s_0, s_1]`, both free of `x`.
@@ -32,21 +33,11 @@ use crate::poly::Poly;
 /// assert_eq!((s0.to_plain(), s1.to_plain()), ("y".to_string(), "-y".to_string()));
 /// ```
 pub fn first_subresultant(a: &Poly, b: &Poly, index: usize) -> Result<[Poly; 2]> {
-    let name = a
-        .vars()
-        .names()
-        .get(index)
-        .ok_or_else(|| Error::UnknownVariable(format!("number {index}")))?
-        .clone();
-    let (a, b) = Poly::aligned(a, b);
-    let index = a
-        .vars()
-        .index_of(&name)
-        .expect("the union holds a's variables");
+    let (a, b, index) = aligned_at(a, b, index)?;
     let (m, n) = (a.degree(index) as usize, b.degree(index) as usize);
     if m.min(n) < 1 || m.max(n) < 2 {
         return Err(Error::LowDegree {
-            variable: name,
+            variable: a.vars().names()[index].clone(),
             degrees: (m, n),
         });
     }

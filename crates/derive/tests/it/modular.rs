@@ -63,6 +63,14 @@ mod random_matrices {
 
     /// One entry `c0 + c1 x + c2 y + c3 x y + c4 x^2` as text, with denominators on any term
     /// (among them a prime above the small-prime limit of the scaling).
+    /// The `size x size` matrix whose rows are the first `size^2` of `entries`, in order.
+    fn square_matrix(size: usize, entries: &[String]) -> PolyMatrix {
+        let text: Vec<String> = (0..size)
+            .map(|r| entries[r * size..(r + 1) * size].join(", "))
+            .collect();
+        PolyMatrix::parse_text(&text.join("\n"), &[]).unwrap()
+    }
+
     fn entry() -> impl Strategy<Value = String> {
         let coefficient = (
             -9i64..=9,
@@ -106,10 +114,7 @@ mod random_matrices {
             entries in prop::collection::vec(entry(), 16),
         ) {
             use hopf_derive::{derive, hopf_conditions, Algorithm};
-            let text: Vec<String> = (0..size)
-                .map(|r| entries[r * size..(r + 1) * size].join(", "))
-                .collect();
-            let m = PolyMatrix::parse_text(&text.join("\n"), &[]).unwrap();
+            let m = square_matrix(size, &entries);
             let a = characteristic_coefficients(&m).unwrap();
             let minors = hurwitz_minors(&a).unwrap();
             let d = derive(&m, Algorithm::Bareiss, None).unwrap();
@@ -130,10 +135,7 @@ mod random_matrices {
             size in 1usize..=4,
             entries in prop::collection::vec(entry(), 16),
         ) {
-            let text: Vec<String> = (0..size)
-                .map(|r| entries[r * size..(r + 1) * size].join(", "))
-                .collect();
-            let m = PolyMatrix::parse_text(&text.join("\n"), &[]).unwrap();
+            let m = square_matrix(size, &entries);
             let a = characteristic_coefficients(&m).unwrap();
             let whole = hopf_derive::hurwitz_matrix(&a).leading_principal_minors().unwrap();
             prop_assert_eq!(hurwitz_minors(&a).unwrap(), whole);

@@ -14,7 +14,7 @@ use hopf_poly::{BigRational, Poly, VarMap};
 use num_traits::Zero;
 
 pub use evaluator::Evaluator;
-pub use parallel::evaluate_parallel;
+pub use parallel::{evaluate_parallel, evaluate_parallel_into};
 pub use tape::{Constant, Instr, OpCount, Slot, Tape};
 
 use crate::error::{Error, Result};

@@ -24,11 +24,33 @@ const POINTS_PER_BLOCK: usize = 16_384;
 /// assert_eq!(out, vec![11.0, 24.0, 39.0]);
 /// ```
 pub fn evaluate_parallel(tape: &Tape, inputs: &[f64], points: usize) -> Option<Vec<f64>> {
+    let mut out = vec![0.0; Evaluator::new(tape).outputs() * points];
+    evaluate_parallel_into(tape, inputs, points, &mut out)?;
+    Some(out)
+}
+
+/// [`evaluate_parallel`] into `out` (output-major, `outputs * points` long, checked): `None`
+/// where a length does not match.
+///
+/// ```
+/// use hopf_eval::compile::{compile, evaluate_parallel_into, Output};
+/// use hopf_poly::Poly;
+/// let tape = compile(&[Output::poly("f", Poly::parse("x*y").unwrap())], &["x", "y"], &[]).unwrap();
+/// let mut out = [0.0; 2];
+/// evaluate_parallel_into(&tape, &[1.0, 2.0, 3.0, 4.0], 2, &mut out).unwrap();
+/// assert_eq!(out, [3.0, 8.0]);
+/// ```
+pub fn evaluate_parallel_into(
+    tape: &Tape,
+    inputs: &[f64],
+    points: usize,
+    out: &mut [f64],
+) -> Option<()> {
     let n_inputs = tape.inputs.len();
-    if inputs.len() != n_inputs * points {
+    let n_outputs = Evaluator::new(tape).outputs();
+    if inputs.len() != n_inputs * points || out.len() != n_outputs * points {
         return None;
     }
-    let n_outputs = Evaluator::new(tape).outputs();
     let blocks: Vec<(usize, usize)> = (0..points)
         .step_by(POINTS_PER_BLOCK)
         .map(|s| (s, (s + POINTS_PER_BLOCK).min(points)))
@@ -45,12 +67,11 @@ pub fn evaluate_parallel(tape: &Tape, inputs: &[f64], points: usize) -> Option<V
             out
         })
         .collect();
-    let mut out = vec![0.0; n_outputs * points];
     for (&(s, e), block) in blocks.iter().zip(&results) {
         for k in 0..n_outputs {
             out[k * points + s..k * points + e]
                 .copy_from_slice(&block[k * (e - s)..(k + 1) * (e - s)]);
         }
     }
-    Some(out)
+    Some(())
 }
