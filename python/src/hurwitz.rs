@@ -81,12 +81,11 @@ fn read_matrix(text: &str, name: &str) -> PyResult<PolyMatrix> {
 pub fn analysis_dict<'py>(
     py: Python<'py>,
     report: impl Report + 'static,
-    variables: &[String],
 ) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
     let analysis = report.hurwitz();
     let polys = |ps: &[Poly]| -> Vec<Terms> { ps.iter().map(terms).collect() };
-    d.set_item("variables", variables.to_vec())?;
+    d.set_item("variables", report.variables())?;
     d.set_item("charpoly", polys(&analysis.coefficients))?;
     d.set_item("minors", polys(&analysis.minors))?;
     d.set_item("route", analysis.route.name())?;
@@ -124,6 +123,10 @@ struct MatrixReport {
 impl Report for MatrixReport {
     fn hurwitz(&self) -> &HurwitzAnalysis {
         &self.analysis
+    }
+
+    fn variables(&self) -> Vec<String> {
+        self.variables.clone()
     }
 
     fn text(&self) -> String {
@@ -172,8 +175,7 @@ pub fn hurwitz_text<'py>(
             })
         })
     })?;
-    let variables = report.variables.clone();
-    analysis_dict(py, report, &variables)
+    analysis_dict(py, report)
 }
 
 /// Refuses a derivation under weights that `lambda I - A` is not homogeneous under: then the

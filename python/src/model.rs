@@ -55,6 +55,10 @@ impl Report for ModelReport {
         &self.analysis.hurwitz
     }
 
+    fn variables(&self) -> Vec<String> {
+        self.analysis.linearisation.cleared.vars().names().to_vec()
+    }
+
     fn text(&self) -> String {
         let file = &self.file;
         analysis_report(
@@ -261,16 +265,7 @@ impl NativeModel {
             })
         })?;
         match analysis {
-            Ok(report) => {
-                let variables = report
-                    .analysis
-                    .linearisation
-                    .cleared
-                    .vars()
-                    .names()
-                    .to_vec();
-                analysis_dict(py, report, &variables)
-            }
+            Ok(report) => analysis_dict(py, report),
             Err(text) => {
                 let d = PyDict::new(py);
                 d.set_item("text", text)?;

@@ -56,12 +56,11 @@ pub fn panel_derive<'py>(
     let derived = run_long(py, 0, None, move |_| {
         guarded(|| analyse_panel(modes, algorithm).map_err(failure))
     })?;
-    let variables = derived.analysis.coefficients[0].vars().names().to_vec();
     let report = PanelReport {
         analysis: derived.analysis,
         modes,
     };
-    analysis_dict(py, report, &variables)
+    analysis_dict(py, report)
 }
 
 /// The panel's analysis and its number of modes, for `hopf derive`'s report.
@@ -73,6 +72,10 @@ struct PanelReport {
 impl Report for PanelReport {
     fn hurwitz(&self) -> &HurwitzAnalysis {
         &self.analysis
+    }
+
+    fn variables(&self) -> Vec<String> {
+        self.analysis.coefficients[0].vars().names().to_vec()
     }
 
     fn text(&self) -> String {

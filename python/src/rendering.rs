@@ -14,6 +14,8 @@ use crate::boundary::guarded;
 pub trait Report: Send + Sync {
     /// The coefficients, minors and Liu's conditions.
     fn hurwitz(&self) -> &HurwitzAnalysis;
+    /// The variables, in the order of the terms' exponents.
+    fn variables(&self) -> Vec<String>;
     /// The CLI's text report.
     fn text(&self) -> String;
 }

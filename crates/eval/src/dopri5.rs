@@ -5,6 +5,8 @@ use nalgebra::allocator::Allocator;
 use nalgebra::{DVector, DefaultAllocator, Dim, OVector};
 use ode_solvers::{Dopri5, System};
 
+use crate::dop853::Dop853Error;
+
 /// A trajectory sampled every `dt`: the times and the states there, for every client (the
 /// panel's simulations, users' models).
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -109,12 +111,13 @@ where
     }
 }
 
-/// The solver's failure in words, with times as `t`.
+/// The solver's failure in words, with times as `t` (the words of [`Dop853Error`]).
 fn describe(e: &ode_solvers::dop_shared::IntegrationError) -> String {
     use ode_solvers::dop_shared::IntegrationError as E;
-    match e {
-        E::MaxNumStepReached { x, .. } => format!("stopped at t = {x}, out of steps"),
-        E::StepSizeUnderflow { x } => format!("stopped at t = {x}, the step size underflowed"),
-        E::StiffnessDetected { x } => format!("stopped at t = {x}, the problem became stiff"),
+    match *e {
+        E::MaxNumStepReached { x, .. } => Dop853Error::OutOfSteps(x),
+        E::StepSizeUnderflow { x } => Dop853Error::StepUnderflow(x),
+        E::StiffnessDetected { x } => Dop853Error::Stiff(x),
     }
+    .to_string()
 }

@@ -24,7 +24,7 @@ const POINTS_PER_BLOCK: usize = 16_384;
 /// assert_eq!(out, vec![11.0, 24.0, 39.0]);
 /// ```
 pub fn evaluate_parallel(tape: &Tape, inputs: &[f64], points: usize) -> Option<Vec<f64>> {
-    let mut out = vec![0.0; Evaluator::new(tape).outputs() * points];
+    let mut out = vec![0.0; tape.outputs.len() * points];
     evaluate_parallel_into(tape, inputs, points, &mut out)?;
     Some(out)
 }
@@ -47,9 +47,14 @@ pub fn evaluate_parallel_into(
     out: &mut [f64],
 ) -> Option<()> {
     let n_inputs = tape.inputs.len();
-    let n_outputs = Evaluator::new(tape).outputs();
+    let n_outputs = tape.outputs.len();
     if inputs.len() != n_inputs * points || out.len() != n_outputs * points {
         return None;
+    }
+    if points <= POINTS_PER_BLOCK {
+        // One block: its batch layout is `out`'s, and the inputs need no gathering.
+        Evaluator::new(tape).evaluate_batch(inputs, out);
+        return Some(());
     }
     let blocks: Vec<(usize, usize)> = (0..points)
         .step_by(POINTS_PER_BLOCK)
