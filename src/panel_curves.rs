@@ -6,6 +6,7 @@
 use hopf_model::{hopf_curves_within, CurveDiagram, CurveRequest, Model};
 
 use crate::failure::Failure;
+use crate::range::shown;
 
 /// The diagram of the `modes`-mode panel for `request`; `model_failure` words an error of the
 /// curve library (given the model's name).
@@ -21,14 +22,17 @@ pub fn panel_diagram(
         .map_err(|e| model_failure(e, &model.name))
 }
 
-/// The Bogdanov-Takens points of the flat panel in `window`'s box, checked at its `p2`.
+/// The Bogdanov-Takens points of the flat panel in `window`'s box, checked at its `p2` (given
+/// as `p2_text` by `--p2`: the one input the library checks that the flags do not, its sign).
 pub fn panel_window_end(
     window: &hopf_report::window_end::WindowBox,
+    p2_text: &str,
 ) -> Result<Vec<hopf_panel::window_end::BogdanovTakensPoint>, Failure> {
-    Ok(hopf_panel::window_end::bogdanov_takens_points(
-        window.modes,
-        window.r_t,
-        window.p1,
-        window.p2,
-    )?)
+    use hopf_panel::window_end::bogdanov_takens_points;
+    bogdanov_takens_points(window.modes, window.r_t, window.p1, window.p2).map_err(|e| match e {
+        hopf_panel::Error::OutOfRange { ref name, .. } if name == "p2" => {
+            Failure::input(format!("--p2 {:?}: {e}", shown(p2_text)))
+        }
+        other => other.into(),
+    })
 }

@@ -54,9 +54,6 @@ fn plane(args: &CurvesArgs) -> Result<Plane<'_>, Failure> {
     }
 }
 
-/// The most modes whose curves are traced; above, only the window's end is computed.
-const MAX_TRACED_MODES: u32 = 6;
-
 /// `LO:HI` of `option`, finite with `LO < HI`.
 fn range(option: &str, text: &str) -> Result<[f64; 2], Failure> {
     let refused = || {
@@ -95,13 +92,7 @@ fn window_end(args: &CurvesArgs, plane: &Plane) -> Outcome {
         r_t: range("--rt", &args.rt)?,
         p1: range("--p1", &args.p1)?,
     };
-    let points = crate::panel_curves::panel_window_end(&window).map_err(|f| match f {
-        // The one input the library checks that the flags above do not: p2's sign.
-        Failure::Input(message) if message.starts_with("p2 = ") => {
-            Failure::input(format!("--p2 {:?}: {message}", shown(&args.p2)))
-        }
-        other => other,
-    })?;
+    let points = crate::panel_curves::panel_window_end(&window, &args.p2)?;
     Ok(if args.format == PointFormat::Json {
         window_end_json(&points, &window)
     } else {
@@ -116,7 +107,7 @@ fn window_end(args: &CurvesArgs, plane: &Plane) -> Outcome {
 /// Runs the subcommand.
 pub fn run(args: &CurvesArgs) -> Outcome {
     let plane = plane(args)?;
-    if args.modes > MAX_TRACED_MODES {
+    if args.modes as usize > hopf_panel::window_end::MAX_TRACED_MODES {
         return window_end(args, &plane);
     }
     let [x, y] = plane.axes.map(|(_, name, text)| format!("{name}={text}"));

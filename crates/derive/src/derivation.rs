@@ -56,7 +56,8 @@ pub struct Derivation {
     pub route: Algorithm,
     /// `(stage, wall time)` in order.
     pub stages: Vec<(String, Duration)>,
-    /// Liu's `a_n Delta_(n-3)` when the route formed it (the modular route does, in integers).
+    /// Liu's `a_n Delta_(n-3)` when the route formed it (in integers: the modular route, and
+    /// the Bareiss route from 2x2 up).
     omega_numerator: Option<Poly>,
 }
 

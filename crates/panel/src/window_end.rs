@@ -29,9 +29,13 @@ use crate::error::{Error, Result};
 use crate::model::PanelModel;
 
 /// `pi` rounded down to 40 decimals.
-pub const PI_LOWER: &str = "3.1415926535897932384626433832795028841971";
+const PI_LOWER: &str = "3.1415926535897932384626433832795028841971";
 /// `pi` rounded up to 40 decimals.
-pub const PI_UPPER: &str = "3.1415926535897932384626433832795028841972";
+const PI_UPPER: &str = "3.1415926535897932384626433832795028841972";
+
+/// The most modes whose curves the f64 tracer follows (`hopf curves`); above, it loses the
+/// flutter curve (docs/panel-beyond-hopf.md) and only the window's end is computed, here.
+pub const MAX_TRACED_MODES: usize = 6;
 
 /// The width, relative to the value, to which the roots `r` and `s` are refined.
 const RELATIVE_WIDTH: f64 = 1e-30;
@@ -129,10 +133,9 @@ pub fn bogdanov_takens_points(
                 p1: pi.value(&s, 4),
             });
         }
-        let point = eigenvalue_check(&model, pi.enclose(r, "r", 2), pi.enclose(s, "s", 4), p2)?;
-        if (r_t[0]..=r_t[1]).contains(&point.r_t.value) && (p1[0]..=p1[1]).contains(&point.p1.value)
-        {
-            out.push(point);
+        let (r, s) = (pi.enclose(r, "r", 2), pi.enclose(s, "s", 4));
+        if (r_t[0]..=r_t[1]).contains(&r.value) && (p1[0]..=p1[1]).contains(&s.value) {
+            out.push(eigenvalue_check(&model, r, s, p2)?);
         }
     }
     out.sort_by(|a, b| a.r_t.value.total_cmp(&b.r_t.value));
@@ -267,7 +270,7 @@ fn common_roots_in(
     for r in &rs {
         if let Some((s0, nonzero)) = &parametrised {
             if nonzero.iter().all(|p| nonzero_at(r, p)) {
-                if let Some(k) = matched_root(r.clone(), s0, &nonzero[0], &mut ws, w_range) {
+                if let Some(k) = matched_root(r.clone(), s0, &nonzero[0], &mut ws) {
                     out.push((r.clone(), ws[k].clone()));
                 }
                 continue;
@@ -483,17 +486,16 @@ fn eigenvalue_check(
 }
 
 /// The index of the isolated root in `candidates` that is `w = -s_0(r)/s_1(r)` (`s_1(r) != 0`;
-/// `w` a root of the polynomial whose roots in `range` the candidates all are), or `None`
-/// where `w` lies outside every candidate's interval, hence outside `range`. `r` is refined
-/// until the enclosure of `w` decides: inside `range` and meeting one candidate only (then `w`,
-/// a root in the range, is that one), or meeting none; candidates are refined while several
-/// meet it.
+/// `w` a root of the polynomial whose roots in a range the candidates all are), or `None`
+/// where `w` lies outside every candidate's interval. `r` is refined until the enclosure of
+/// `w` decides: inside one candidate's isolating interval (then `w`, a root of the same
+/// polynomial, is that one; for an exact candidate `q`, `s_0 + q s_1` vanishing at `r`
+/// decides), or meeting none; candidates are refined while several meet it.
 fn matched_root(
     mut r: RealRoot,
     s0: &UniPoly,
     s1: &UniPoly,
     candidates: &mut [RealRoot],
-    range: &[BigRational; 2],
 ) -> Option<usize> {
     loop {
         let (lo, hi) = r.interval();
@@ -510,8 +512,18 @@ fn matched_root(
                 .collect();
             match met[..] {
                 [] => return None,
-                [k] if range[0] <= value[0] && value[1] <= range[1] => return Some(k),
-                [_] => {}
+                [k] => {
+                    if let Some(q) = candidates[k].exact() {
+                        if r.vanishes(&s0.sub(&s1.scale(&-q))) {
+                            return Some(k);
+                        }
+                    } else {
+                        let (a, b) = candidates[k].interval();
+                        if a <= &value[0] && &value[1] <= b {
+                            return Some(k);
+                        }
+                    }
+                }
                 _ => met.iter().for_each(|&k| candidates[k].bisect()),
             }
         }
@@ -534,7 +546,7 @@ fn nonzero_at(r: &RealRoot, p: &UniPoly) -> bool {
         }
         copy.bisect();
     }
-    r.sign_at(p) != Ordering::Equal
+    !r.vanishes(p)
 }
 
 /// An interval holding `p(x)` for every `x` in `[lo, hi]` (Horner in interval arithmetic).

@@ -132,7 +132,7 @@ fn mul_by_integers(a: &Poly, b: &Poly, method: MulMethod) -> Result<Option<Poly>
     let mut product = integral(a, &da).mul_with(&integral(b, &db), method)?;
     let d = BigRational::from_integer(da * db);
     for c in &mut product.coeffs {
-        *c = &*c / &d;
+        *c = coeff::div(c, &d);
     }
     product.debug_check();
     Ok(Some(product))
